@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.25)
+project(vsss_workbench VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Determinism: no fused multiply-add contraction, so the same inputs give the same bits
+# whatever the optimiser decides (the habit Box2D's determinism tests rely on).
+add_compile_options(-Wall -Wextra -ffp-contract=off)
+
+find_package(Threads REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(fmt REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+
+include(cmake/version.cmake)
+
+enable_testing()
+
+add_subdirectory(core)
+add_subdirectory(cli)
+add_subdirectory(tests)
+add_subdirectory(bench)

@@ -1,0 +1,1 @@
+target_sources(vsss_core PRIVATE referee_command.cpp)

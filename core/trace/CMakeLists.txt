@@ -1,0 +1,1 @@
+target_sources(vsss_core PRIVATE tick_trace.cpp)

@@ -1,0 +1,54 @@
+// One vision frame as the core receives it, in field coordinates (metres, radians), before any
+// mirroring: the ball and every robot of both teams.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/geometry/pose.h"
+
+namespace vsss {
+
+enum class TeamColor : int { Blue = 0, Yellow = 1, None = 2 };
+
+struct BallObservation {
+  bool seen = false;
+  Vec2 position_m;
+  bool has_velocity = false;  // false when the source gives none (the world model estimates it)
+  Vec2 velocity_mps;
+
+  bool operator==(const BallObservation&) const = default;
+};
+
+struct RobotObservation {
+  int id = 0;
+  bool seen = false;
+  Pose pose;
+  bool has_velocity = false;
+  Vec2 velocity_mps;
+  double angular_velocity_radps = 0.0;
+
+  bool operator==(const RobotObservation&) const = default;
+};
+
+struct Frame {
+  std::int64_t number = 0;  // 0-based, one per camera frame
+  double time_s = 0.0;      // since the start of the match
+  BallObservation ball;
+  std::vector<RobotObservation> yellow;
+  std::vector<RobotObservation> blue;
+
+  bool operator==(const Frame&) const = default;
+  std::vector<RobotObservation>& team(TeamColor c) {
+    return c == TeamColor::Yellow ? yellow : blue;
+  }
+  const std::vector<RobotObservation>& team(TeamColor c) const {
+    return c == TeamColor::Yellow ? yellow : blue;
+  }
+};
+
+inline TeamColor opponent_of(TeamColor c) {
+  return c == TeamColor::Yellow ? TeamColor::Blue : TeamColor::Yellow;
+}
+const char* to_string(TeamColor c);
+
+}  // namespace vsss

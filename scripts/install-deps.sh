@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs, with apt-get, every Debian 12 package the project needs that is missing.
+# Does nothing (and needs no network) when all of them are already there.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git clang-format
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libeigen3-dev
+  libompl-dev libboost-filesystem-dev
+  libcgal-dev libgmp-dev libmpfr-dev
+  libbox2d-dev
+  libsqlite3-dev sqlite3
+  libpugixml-dev libcli11-dev nlohmann-json3-dev libfmt-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+if [ "$(id -u)" -ne 0 ]; then
+  sudo=sudo
+else
+  sudo=
+fi
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
