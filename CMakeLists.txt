@@ -22,12 +22,18 @@ find_package(fmt REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
+find_package(Eigen3 REQUIRED)
 
 include(cmake/version.cmake)
 
 enable_testing()
 
 add_subdirectory(core)
+add_subdirectory(sim)
+# The match log lands in its own step; until then a checkout may not have it.
+if(EXISTS ${CMAKE_SOURCE_DIR}/replay/CMakeLists.txt)
+  add_subdirectory(replay)
+endif()
 add_subdirectory(cli)
 add_subdirectory(tests)
 add_subdirectory(bench)

@@ -1,2 +1,2 @@
-add_executable(vsss main.cpp)
-target_link_libraries(vsss PRIVATE vsss_core CLI11::CLI11 fmt::fmt)
+add_executable(vsss bench_command.cpp main.cpp tree_command.cpp)
+target_link_libraries(vsss PRIVATE vsss_core CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)

@@ -2,6 +2,9 @@
 #include <fmt/core.h>
 #include <CLI/CLI.hpp>
 
+#include <exception>
+
+#include "cli/commands.h"
 #include "core/version.h"
 
 int main(int argc, char** argv) {
@@ -10,6 +13,14 @@ int main(int argc, char** argv) {
     return fmt::format("vsss {} (commit {})", vsss::software_version(), vsss::software_commit());
   });
   app.require_subcommand(1);
+  vsss::cli::Runner run;
+  vsss::cli::add_tree_command(app, run);
+  vsss::cli::add_bench_command(app, run);
   CLI11_PARSE(app, argc, argv);
-  return 0;
+  try {
+    return run ? run() : 0;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "vsss: {}\n", e.what());
+    return 2;
+  }
 }

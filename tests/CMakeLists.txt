@@ -10,9 +10,12 @@ function(vsss_add_test name)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# VSSS_TEST_DIRS (a regular expression, empty = all) limits which test folders are built, for
+# working on one module while another is half-written.
+set(VSSS_TEST_DIRS "" CACHE STRING "Regular expression of the test folders to build (empty: all)")
 file(GLOB_RECURSE vsss_test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${vsss_test_dirs})
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt AND (VSSS_TEST_DIRS STREQUAL "" OR dir MATCHES "${VSSS_TEST_DIRS}"))
     add_subdirectory(${dir})
   endif()
 endforeach()

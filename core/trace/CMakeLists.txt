@@ -1,1 +1,1 @@
-target_sources(vsss_core PRIVATE tick_trace.cpp)
+target_sources(vsss_core PRIVATE clock.cpp tick_trace.cpp timing_summary.cpp trace_diff.cpp)

@@ -1,0 +1,14 @@
+// The subcommands of `vsss`, one file each; each adds itself to the CLI11 app and sets `run`
+// to the function that carries it out (its return value is the exit code).
+#pragma once
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace vsss::cli {
+
+using Runner = std::function<int()>;
+
+void add_tree_command(CLI::App& app, Runner& run);
+void add_bench_command(CLI::App& app, Runner& run);
+
+}  // namespace vsss::cli

@@ -1,0 +1,153 @@
+#include "core/behaviours/conditions.h"
+
+#include <cmath>
+#include <functional>
+#include <numbers>
+
+#include "core/geometry/angle.h"
+
+namespace vsss {
+
+using bt::NodeKind;
+using bt::ParamType;
+
+Vec2 aim_direction(const WorldState& w, Aim aim) {
+  const Vec2 ball = w.ball.position_m;
+  const Vec2 d =
+      aim == Aim::EnemyGoal ? w.field.enemy_goal_centre() - ball : ball - w.field.own_goal_centre();
+  const Vec2 n = d.normalized();
+  return n == Vec2{} ? Vec2{1.0, 0.0} : n;
+}
+
+bool aligned_with_ball(const RobotState& robot, const BallState& ball, Vec2 aim,
+                       double angle_tolerance_rad, double lateral_tolerance_m,
+                       double max_distance_m) {
+  if (!robot.present || !ball.present) return false;
+  const Vec2 to_ball = ball.position_m - robot.pose.position_m;
+  const double along = to_ball.dot(aim);
+  const double lateral = std::abs(to_ball.cross(aim));
+  if (along <= 0.0 || along > max_distance_m || lateral > lateral_tolerance_m) return false;
+  double heading_error = angle_difference_rad(aim.angle_rad(), robot.pose.heading_rad);
+  if (std::abs(heading_error) > std::numbers::pi / 2)
+    heading_error = wrap_angle_rad(heading_error + std::numbers::pi);
+  return std::abs(heading_error) <= angle_tolerance_rad;
+}
+
+namespace {
+
+// A condition whose check is a function of the context and its parameters.
+class Predicate final : public bt::ConditionNode {
+ public:
+  using Fn = std::function<bool(const RobotContext&, const bt::Params&)>;
+  Predicate(const bt::Params& p, RobotContext& ctx, Fn fn)
+      : params_(p), ctx_(ctx), fn_(std::move(fn)) {}
+
+ protected:
+  bool check() override { return fn_(ctx_, params_); }
+
+ private:
+  bt::Params params_;
+  RobotContext& ctx_;
+  Fn fn_;
+};
+
+void add(bt::Factory<RobotContext>& f, std::string name, std::vector<bt::ParamSpec> params,
+         std::string description, Predicate::Fn fn) {
+  f.register_builder(
+      {std::move(name), NodeKind::Condition, std::move(params), std::move(description)},
+      [fn = std::move(fn)](const bt::Params& p, RobotContext& ctx) {
+        return std::make_unique<Predicate>(p, ctx, fn);
+      });
+}
+
+bt::ParamSpec num(const char* name, const char* what) {
+  return {name, ParamType::Double, what};
+}
+
+}  // namespace
+
+void register_conditions(bt::Factory<RobotContext>& f) {
+  add(f, "BallFar", {num("distance_m", "ball farther than this from the own goal centre")},
+      "the ball is far from the own goal", [](const RobotContext& c, const bt::Params& p) {
+        return c.ball().present && distance(c.ball().position_m, c.field().own_goal_centre()) >
+                                       p.get_double("distance_m");
+      });
+  add(f, "BallFast", {num("speed_mps", "ball faster than this")}, "the ball moves fast",
+      [](const RobotContext& c, const bt::Params& p) {
+        return c.ball().present && c.ball().velocity_mps.norm() > p.get_double("speed_mps");
+      });
+  add(f, "BallTowardOwnGoal", {num("margin_m", "beyond the goal posts that still counts")},
+      "the ball's line crosses the own goal line between the posts",
+      [](const RobotContext& c, const bt::Params& p) {
+        const BallState& b = c.ball();
+        if (!b.present) return false;
+        const auto crossing =
+            ball_line_crossing(b.position_m, b.velocity_mps, -c.field().half_length_m());
+        return crossing &&
+               std::abs(crossing->first) <= c.field().goal_width_m / 2 + p.get_double("margin_m");
+      });
+  add(f, "BallNearRobot", {num("distance_m", "ball closer than this to the robot")},
+      "the ball is near this robot", [](const RobotContext& c, const bt::Params& p) {
+        return c.ball().present &&
+               distance(c.ball().position_m, c.self().pose.position_m) < p.get_double("distance_m");
+      });
+  add(f, "OpponentNearBall", {num("distance_m", "an opponent closer than this to the ball")},
+      "an opponent is near the ball", [](const RobotContext& c, const bt::Params& p) {
+        if (!c.ball().present) return false;
+        for (const RobotState& o : c.world->opponents)
+          if (o.present &&
+              distance(o.pose.position_m, c.ball().position_m) < p.get_double("distance_m"))
+            return true;
+        return false;
+      });
+  add(f, "BallInAllyGoalArea", {num("margin_m", "grows the area")},
+      "the ball is inside the own goal area (a second defender there is a penalty)",
+      [](const RobotContext& c, const bt::Params& p) {
+        return c.ball().present &&
+               c.field().in_own_goal_area(c.ball().position_m, p.get_double("margin_m"));
+      });
+  add(f, "BallInCornerQuadrant",
+      {num("depth_m", "from the end wall"), num("width_m", "from the side wall")},
+      "the ball is in one of the four corners of the field",
+      [](const RobotContext& c, const bt::Params& p) {
+        const Vec2 b = c.ball().position_m;
+        return c.ball().present &&
+               std::abs(b.x) > c.field().half_length_m() - p.get_double("depth_m") &&
+               std::abs(b.y) > c.field().half_width_m() - p.get_double("width_m");
+      });
+  add(f, "BallInDefence", {num("line_x_m", "the ball is behind this line (team frame)")},
+      "the ball is in the team's defensive zone", [](const RobotContext& c, const bt::Params& p) {
+        return c.ball().present && c.ball().position_m.x < p.get_double("line_x_m");
+      });
+  add(f, "RobotInGoal",
+      {num("depth_m", "from the own end wall"), num("margin_m", "beyond the goal posts")},
+      "the robot is in front of its own goal", [](const RobotContext& c, const bt::Params& p) {
+        const Vec2 r = c.self().pose.position_m;
+        return r.x < -c.field().half_length_m() + p.get_double("depth_m") &&
+               std::abs(r.y) < c.field().goal_width_m / 2 + p.get_double("margin_m");
+      });
+  const std::vector<bt::ParamSpec> alignment = {
+      num("angle_tolerance_rad", "heading off the aim line"),
+      num("lateral_tolerance_m", "ball off the robot's line"),
+      num("max_distance_m", "robot at most this far behind the ball")};
+  for (const auto& [name, aim] :
+       {std::pair{"AlignedWithBallAndGoal", Aim::EnemyGoal},
+        std::pair{"AlignedWithBallAndFarFromAllyGoal", Aim::FarFromAllyGoal}}) {
+    add(f, name, alignment, "behind the ball, facing the aim",
+        [aim = aim](const RobotContext& c, const bt::Params& p) {
+          return c.ball().present &&
+                 aligned_with_ball(c.self(), c.ball(), aim_direction(*c.world, aim),
+                                   p.get_double("angle_tolerance_rad"),
+                                   p.get_double("lateral_tolerance_m"),
+                                   p.get_double("max_distance_m"));
+        });
+  }
+  add(f, "FreeBallRestart", {num("window_s", "how long after GAME_ON the restart lasts")},
+      "play has just resumed after a FREE_BALL", [](const RobotContext& c, const bt::Params& p) {
+        const GameState& g = c.world->game;
+        return g.foul == Foul::GameOn && g.last_set_piece == Foul::FreeBall &&
+               g.since_command_s < p.get_double("window_s");
+      });
+}
+
+}  // namespace vsss

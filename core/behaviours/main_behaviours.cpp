@@ -1,0 +1,187 @@
+#include "core/behaviours/main_behaviours.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/behaviours/action.h"
+#include "core/behaviours/conditions.h"
+#include "core/behaviours/goalkeeper_behaviours.h"
+#include "core/geometry/angle.h"
+
+namespace vsss {
+
+namespace {
+
+// How far the robot's axis is from `heading` (either end may lead: the robot is symmetric).
+double axis_error_rad(double robot_heading_rad, double heading_rad) {
+  const double e = std::abs(angle_difference_rad(heading_rad, robot_heading_rad));
+  return std::min(e, std::numbers::pi - e);
+}
+
+// Wait for Ball to leave Ally Goalie Area: hold the user-calibrated position for this ball
+// position (Delaunay-interpolated, main_wait.txt), outside the area: a second defender inside it
+// is a penalty.
+class WaitForBallToLeaveAllyGoalieArea final : public StrategyAction {
+ public:
+  using StrategyAction::StrategyAction;
+
+ protected:
+  bt::Status tick(bt::TickRecorder*) override {
+    const Pose p = ctx().main_wait_positions->query(ctx().ball().position_m);
+    ctx().plan_and_follow(
+        p.position_m, "WaitForBallToLeaveAllyGoalieArea",
+        {.avoid_ball = false, .avoid_own_goal_area = true, .final_heading_rad = p.heading_rad});
+    return bt::Status::Running;
+  }
+};
+
+// RRT to Ball (aiming at the enemy goal or away from the own goal): plan to the point behind the
+// ball on the aim line; SUCCESS once close to it (or already aligned), so the sequence goes on.
+// Aiming away from the own goal, the next step shoots at once, so "close" also needs the robot to
+// face along the aim: otherwise the shot's alignment check fails, the clearance fails, and the
+// robot stops for good beside the ball. Aiming at the enemy goal, Predictive RRT to Ball turns it.
+class RrtToBall final : public StrategyAction {
+ public:
+  RrtToBall(const bt::Params& p, RobotContext& c, Aim aim, const char* purpose,
+            bool near_needs_heading)
+      : StrategyAction(p, c),
+        aim_(aim),
+        purpose_(purpose),
+        near_needs_heading_(near_needs_heading) {}
+
+ protected:
+  bt::Status tick(bt::TickRecorder*) override {
+    const Vec2 aim = aim_direction(*ctx().world, aim_);
+    const Vec2 behind = ctx().ball().position_m - aim * param("behind_m");
+    const RobotState& me = ctx().self();
+    const bool near =
+        distance(me.pose.position_m, behind) < param("near_m") &&
+        (!near_needs_heading_ ||
+         axis_error_rad(me.pose.heading_rad, aim.angle_rad()) <= param("aligned_angle_rad"));
+    if (near || aligned_with_ball(me, ctx().ball(), aim, param("aligned_angle_rad"),
+                                  param("aligned_lateral_m"), param("behind_m") + param("near_m")))
+      return bt::Status::Success;
+    ctx().plan_and_follow(behind, purpose_,
+                          {.avoid_ball = true, .final_heading_rad = aim.angle_rad()});
+    return bt::Status::Running;
+  }
+
+ private:
+  Aim aim_;
+  const char* purpose_;
+  bool near_needs_heading_;
+};
+
+// Predictive RRT to Ball: like RRT to Ball, but toward where the ball will be when the robot
+// gets there (linear prediction: the ball keeps its velocity); SUCCESS when aligned behind it.
+class PredictiveRrtToBall final : public StrategyAction {
+ public:
+  using StrategyAction::StrategyAction;
+
+ protected:
+  bt::Status tick(bt::TickRecorder*) override {
+    const RobotState& me = ctx().self();
+    const BallState& b = ctx().ball();
+    const Vec2 aim = aim_direction(*ctx().world, Aim::EnemyGoal);
+    if (aligned_with_ball(me, b, aim, param("aligned_angle_rad"), param("aligned_lateral_m"),
+                          param("max_distance_m")))
+      return bt::Status::Success;
+    const double eta_s =
+        std::min(param("max_horizon_s"),
+                 distance(me.pose.position_m, b.position_m) / param("approach_speed_mps"));
+    const BallPrediction pred =
+        predict_ball(ctx().field(), b.position_m, b.velocity_mps, eta_s, 0.0, false);
+    const Vec2 behind = pred.position_m - aim * param("behind_m");
+    ctx().plan_and_follow(behind, "PredictiveRRTToBall",
+                          {.avoid_ball = true, .final_heading_rad = aim.angle_rad()});
+    return bt::Status::Running;
+  }
+};
+
+// Shoot (to the goal, or far from the own goal): already aligned; accelerate in a straight line
+// through the ball.
+class Shoot final : public StrategyAction {
+ public:
+  Shoot(const bt::Params& p, RobotContext& c, Aim aim) : StrategyAction(p, c), aim_(aim) {}
+
+ protected:
+  bt::Status tick(bt::TickRecorder*) override {
+    const Vec2 aim = aim_direction(*ctx().world, aim_);
+    return run(MotionRequest::go_to(ctx().ball().position_m + aim * param("through_m"),
+                                    param("speed_mps")));
+  }
+
+ private:
+  Aim aim_;
+};
+
+// Free Ball Foul Follow Line: at a free-ball restart, race straight at the ball along the line
+// toward the enemy goal, to own it before the opponent does.
+class FreeBallFoulFollowLine final : public StrategyAction {
+ public:
+  using StrategyAction::StrategyAction;
+
+ protected:
+  bt::Status tick(bt::TickRecorder*) override {
+    const Vec2 aim = aim_direction(*ctx().world, Aim::EnemyGoal);
+    return run(MotionRequest::go_to(ctx().ball().position_m + aim * param("through_m"),
+                                    param("speed_mps")));
+  }
+};
+
+// Spin Principal: the ball is in a corner. Come to it, then spin: in a defensive corner the spin
+// throws the ball forward; in an attacking corner, toward the centre of the field.
+class SpinPrincipal final : public StrategyAction {
+ public:
+  using StrategyAction::StrategyAction;
+
+ protected:
+  bt::Status tick(bt::TickRecorder*) override {
+    const Vec2 ball = ctx().ball().position_m;
+    const Vec2 me = ctx().self().pose.position_m;
+    if (distance(me, ball) > param("spin_distance_m"))
+      return run(MotionRequest::go_to(ball, param("approach_speed_mps")));
+    const Vec2 push = ball.x < 0 ? Vec2{1.0, 0.0} : Vec2{0.0, ball.y > 0 ? -1.0 : 1.0};
+    return run(MotionRequest::spin(spin_sign_toward(me, ball, push) * param("spin_radps")));
+  }
+};
+
+}  // namespace
+
+void register_main_behaviours(bt::Factory<RobotContext>& f) {
+  const auto behind = number_param("behind_m", "distance behind the ball");
+  const auto near = number_param("near_m", "close enough to the point behind the ball");
+  const auto a_angle = number_param("aligned_angle_rad", "heading tolerance of 'aligned'");
+  const auto a_lat = number_param("aligned_lateral_m", "lateral tolerance of 'aligned'");
+  register_action<WaitForBallToLeaveAllyGoalieArea>(f, "WaitForBallToLeaveAllyGoalieArea", {},
+                                                    "hold outside the own goal area");
+  register_action<RrtToBall>(f, "RRTToBallAimingEnemyGoal", {behind, near, a_angle, a_lat},
+                             "get behind the ball, aiming at the enemy goal", Aim::EnemyGoal,
+                             "RRTToBallAimingEnemyGoal", false);
+  register_action<RrtToBall>(f, "RRTToBallAimingFarFromAllyGoal", {behind, near, a_angle, a_lat},
+                             "get behind the ball, aiming away from the own goal",
+                             Aim::FarFromAllyGoal, "RRTToBallAimingFarFromAllyGoal", true);
+  register_action<PredictiveRrtToBall>(
+      f, "PredictiveRRTToBall",
+      {behind, a_angle, a_lat, number_param("max_distance_m", "aligned at most this far"),
+       number_param("approach_speed_mps", "for the time to reach the ball"),
+       number_param("max_horizon_s", "longest prediction")},
+      "get behind where the ball will be");
+  const auto speed = number_param("speed_mps", "shot speed");
+  const auto through = number_param("through_m", "aim this far past the ball");
+  register_action<Shoot>(f, "ShootToGoal", {speed, through}, "shoot at the enemy goal",
+                         Aim::EnemyGoal);
+  register_action<Shoot>(f, "ShootToFarFromAllyGoal", {speed, through},
+                         "clear away from the own goal", Aim::FarFromAllyGoal);
+  register_action<FreeBallFoulFollowLine>(f, "FreeBallFoulFollowLine", {speed, through},
+                                          "race for the ball at a free-ball restart");
+  register_action<SpinPrincipal>(
+      f, "SpinPrincipal",
+      {number_param("spin_distance_m", "spin when this close to the ball"),
+       number_param("spin_radps", "spin speed"),
+       number_param("approach_speed_mps", "approach speed")},
+      "spin the ball out of a corner");
+}
+
+}  // namespace vsss

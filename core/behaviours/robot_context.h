@@ -1,0 +1,55 @@
+// What a behaviour leaf sees and does: the world in the team's frame, its robot, the team's
+// planner and positioning, and this tick's outputs (the motion for control, the trace).
+#pragma once
+#include <cstdint>
+
+#include "core/control/motion_request.h"
+#include "core/planning/planning.h"
+#include "core/positioning/positioning.h"
+#include "core/trace/clock.h"
+#include "core/trace/tick_trace.h"
+#include "core/world/world_state.h"
+
+namespace vsss {
+
+// Team-wide numbers the behaviours share (leaf-specific numbers are leaf parameters).
+struct BehaviourSettings {
+  double robot_clearance_m = 0.04;       // the robot's radius for planning
+  double obstacle_radius_m = 0.045;      // another robot's radius as an obstacle
+  double ball_obstacle_radius_m = 0.03;  // keeps a path from hitting the ball from the wrong side
+  int max_rrt_calls_per_robot = 3;       // per tick; a further request reuses the last path
+  bool keep_rrt_trees = false;           // replay: regenerate every vertex of every tree
+};
+
+struct RobotContext {
+  // Set by the team before each tick.
+  const WorldState* world = nullptr;
+  int robot_index = 0;  // into world->allies
+  std::uint64_t match_seed = 0;
+  RrtPlanner* planner = nullptr;
+  const DelaunayPositioning* assistant_positions = nullptr;
+  const DelaunayPositioning* main_wait_positions = nullptr;
+  const Clock* clock = nullptr;
+  const BehaviourSettings* settings = nullptr;
+
+  // Outputs of this tick.
+  MotionRequest motion;
+  RobotTrace* trace = nullptr;
+  int rrt_calls = 0;
+
+  const RobotState& self() const { return world->allies[robot_index]; }
+  const FieldGeometry& field() const { return world->field; }
+  const BallState& ball() const { return world->ball; }
+
+  struct PathOptions {
+    bool avoid_ball = false;
+    bool avoid_own_goal_area = true;  // every robot but the goalkeeper
+    std::optional<double> final_heading_rad;
+    double speed_mps = 0.0;
+  };
+  // Plans with RRT from the robot to `goal_m` (recording the call in the trace) and sets this
+  // tick's motion to follow the path.
+  void plan_and_follow(Vec2 goal_m, const char* purpose, const PathOptions& options);
+};
+
+}  // namespace vsss

@@ -1,0 +1,1 @@
+target_sources(vsss_core PRIVATE differential_drive.cpp)

@@ -1,0 +1,109 @@
+#include "core/control/differential_drive.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/geometry/angle.h"
+
+namespace vsss {
+
+WheelCommand wheels_from_twist(double v_mps, double w_radps, const DriveSettings& s) {
+  double left = (v_mps - w_radps * s.half_track_m) / s.wheel_radius_m;
+  double right = (v_mps + w_radps * s.half_track_m) / s.wheel_radius_m;
+  const double biggest = std::max(std::abs(left), std::abs(right));
+  if (biggest > s.max_wheel_radps) {
+    const double k = s.max_wheel_radps / biggest;
+    left *= k;
+    right *= k;
+  }
+  return {left, right};
+}
+
+namespace {
+
+// The point `lookahead` ahead along the path from the point of the path closest to the robot.
+Vec2 pursuit_point(const std::vector<Vec2>& path, Vec2 robot, double lookahead) {
+  if (path.size() < 2) return path.empty() ? robot : path.back();
+  std::size_t best_seg = 0;
+  double best_t = 0, best_d = 1e300;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const Vec2 a = path[i], ab = path[i + 1] - path[i];
+    const double len2 = ab.squared_norm();
+    const double t = len2 > 0 ? std::clamp((robot - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    const double d = (a + ab * t - robot).squared_norm();
+    if (d < best_d) best_d = d, best_seg = i, best_t = t;
+  }
+  double remaining = lookahead;
+  Vec2 p = path[best_seg] + (path[best_seg + 1] - path[best_seg]) * best_t;
+  for (std::size_t i = best_seg; i + 1 < path.size(); ++i) {
+    const Vec2 to_end = path[i + 1] - p;
+    const double len = to_end.norm();
+    if (len >= remaining) return p + to_end * (remaining / len);
+    remaining -= len;
+    p = path[i + 1];
+  }
+  return path.back();
+}
+
+// Drives toward `aim`, forwards or backwards, slowing near `final_target`.
+WheelCommand drive_to(const Pose& pose, Vec2 aim, Vec2 final_target, double cruise_mps,
+                      bool allow_reverse, const DriveSettings& s) {
+  const Vec2 to_aim = aim - pose.position_m;
+  double error = angle_difference_rad(to_aim.angle_rad(), pose.heading_rad);
+  double direction = 1.0;
+  if (allow_reverse && std::abs(error) > std::numbers::pi / 2) {
+    direction = -1.0;
+    error = wrap_angle_rad(error + std::numbers::pi);
+  }
+  const double remaining = distance(pose.position_m, final_target);
+  double speed = cruise_mps * std::min(1.0, remaining / s.slow_radius_m + 0.15);
+  // Turn first when the heading is far off; full speed when aligned.
+  speed *= std::max(0.0, std::cos(error));
+  const double w = std::clamp(s.heading_gain * error, -s.max_turn_radps, s.max_turn_radps);
+  return wheels_from_twist(direction * speed, w, s);
+}
+
+WheelCommand align(const Pose& pose, double heading, const DriveSettings& s) {
+  // Symmetric robot: either end may face `heading`.
+  double error = angle_difference_rad(heading, pose.heading_rad);
+  if (std::abs(error) > std::numbers::pi / 2) error = wrap_angle_rad(error + std::numbers::pi);
+  if (std::abs(error) < s.align_tolerance_rad) return {};
+  const double w = std::clamp(s.heading_gain * error, -s.max_turn_radps, s.max_turn_radps);
+  return wheels_from_twist(0.0, w, s);
+}
+
+}  // namespace
+
+WheelCommand follow(const Pose& pose, const MotionRequest& r, const DriveSettings& s, Vec2* aim_m) {
+  const double cruise = r.speed_mps > 0 ? r.speed_mps : s.max_speed_mps;
+  auto report = [&](Vec2 p) {
+    if (aim_m) *aim_m = p;
+  };
+  switch (r.kind) {
+    case MotionRequest::Kind::Stop: report(pose.position_m); return {};
+    case MotionRequest::Kind::Spin:
+      report(pose.position_m);
+      return wheels_from_twist(0.0, r.spin_radps, s);
+    case MotionRequest::Kind::Drive:
+      report(pose.position_m + pose.forward() * r.v_mps);
+      return wheels_from_twist(r.v_mps, r.w_radps, s);
+    case MotionRequest::Kind::GoTo:
+    case MotionRequest::Kind::FollowPath: {
+      const Vec2 end =
+          r.kind == MotionRequest::Kind::GoTo || r.path_m.empty() ? r.target_m : r.path_m.back();
+      if (distance(pose.position_m, end) < s.arrive_radius_m) {
+        report(end);
+        return r.final_heading_rad ? align(pose, *r.final_heading_rad, s) : WheelCommand{};
+      }
+      const Vec2 aim = r.kind == MotionRequest::Kind::GoTo
+                           ? end
+                           : pursuit_point(r.path_m, pose.position_m, s.lookahead_m);
+      report(aim);
+      return drive_to(pose, aim, end, cruise, r.allow_reverse, s);
+    }
+  }
+  return {};
+}
+
+}  // namespace vsss

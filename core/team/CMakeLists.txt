@@ -1,0 +1,1 @@
+target_sources(vsss_core PRIVATE team.cpp team_config.cpp)

@@ -1,0 +1,180 @@
+#include "core/team/team.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/behaviours/behaviours.h"
+#include "core/control/differential_drive.h"
+
+namespace vsss {
+
+struct Team::Robot {
+  int id = 0;
+  RobotContext ctx;
+  std::array<std::optional<bt::Tree>, kRoleCount> trees;
+  std::optional<Role> role;
+};
+
+Team::Team(std::shared_ptr<const TeamConfig> config, TeamSetup setup, const Clock& clock)
+    : config_(std::move(config)),
+      setup_(setup),
+      clock_(clock),
+      factory_(make_strategy_factory()),
+      world_(config_->field, setup.color, setup.defends_positive_x, config_->world),
+      coach_(config_->coach),
+      planner_(config_->field, config_->planning),
+      behaviour_(config_->behaviour) {
+  behaviour_.keep_rrt_trees = setup.keep_rrt_trees;
+}
+
+Team::~Team() = default;
+
+Team::Robot& Team::robot_slot(int id) {
+  const auto it = std::lower_bound(robots_.begin(), robots_.end(), id,
+                                   [](const auto& r, int i) { return r->id < i; });
+  if (it != robots_.end() && (*it)->id == id) return **it;
+  auto r = std::make_unique<Robot>();
+  r->id = id;
+  Robot& ref = *r;
+  robots_.insert(it, std::move(r));
+  // Each robot has its own instance of every role's tree: RUNNING state is per robot, and a
+  // role change halts the old tree.
+  for (int role = 0; role < kRoleCount; ++role)
+    ref.trees[role].emplace(factory_.instantiate(config_->trees[role], ref.ctx));
+  return ref;
+}
+
+void Team::to_field_frame(RobotTrace& t) const {
+  t.target_m = world_.to_field(t.target_m);
+  for (RrtCall& c : t.rrt_calls) {
+    c.start_m = world_.to_field(c.start_m);
+    c.goal_m = world_.to_field(c.goal_m);
+    c.start_used_m = world_.to_field(c.start_used_m);
+    c.goal_used_m = world_.to_field(c.goal_used_m);
+    for (Vec2& p : c.path_m) p = world_.to_field(p);
+    for (Vec2& p : c.tree_vertex_m) p = world_.to_field(p);
+  }
+}
+
+const TickTrace& Team::tick(const Frame& frame, const RefereeCommand& referee) {
+  const std::int64_t t_start = clock_.now_ns();
+  TickTrace& tr = trace_;
+  tr.frame_number = frame.number;
+  tr.time_s = frame.time_s;
+  tr.switches.clear();
+
+  const WorldState& w = world_.update(frame, referee);
+  const std::int64_t t_world = clock_.now_ns();
+  tr.world_ns = t_world - t_start;
+
+  const std::vector<Role> roles = coach_.assign(w, tr.switches);
+  const std::int64_t t_coach = clock_.now_ns();
+  tr.coach_ns = t_coach - t_world;
+
+  const bool playing = w.game.foul == Foul::GameOn;
+  tr.robots.resize(w.allies.size());
+  for (std::size_t i = 0; i < w.allies.size(); ++i) {
+    const RobotState& me = w.allies[i];
+    RobotTrace& rt = tr.robots[i];
+    rt = RobotTrace{};
+    rt.robot_id = me.id;
+    rt.role = roles[i];
+    rt.present = me.present;
+    Robot& slot = robot_slot(me.id);
+    RobotContext& ctx = slot.ctx;
+    ctx.world = &w;
+    ctx.robot_index = static_cast<int>(i);
+    ctx.match_seed = setup_.match_seed;
+    ctx.planner = &planner_;
+    ctx.assistant_positions = config_->assistant_positions.get();
+    ctx.main_wait_positions = config_->main_wait_positions.get();
+    ctx.clock = &clock_;
+    ctx.settings = &behaviour_;
+    ctx.motion = MotionRequest::stop();
+    ctx.trace = &rt;
+    ctx.rrt_calls = 0;
+
+    const std::int64_t t_tree = clock_.now_ns();
+    bt::TickRecorder rec(clock_);
+    rec.begin(&rt.nodes, &rt.halted);
+    // A robot that changed role, is lost, or must stop releases whatever its trees were doing.
+    for (int r = 0; r < kRoleCount; ++r)
+      if (!playing || !me.present || r != static_cast<int>(roles[i])) slot.trees[r]->halt(&rec);
+    if (playing && me.present && w.ball.present)
+      rt.root_status = slot.trees[static_cast<int>(roles[i])]->tick(&rec);
+    slot.role = roles[i];
+    const std::int64_t t_control = clock_.now_ns();
+    rt.tree_ns = t_control - t_tree;
+    rt.command =
+        me.present ? follow(me.pose, ctx.motion, config_->control, &rt.target_m) : WheelCommand{};
+    rt.control_ns = clock_.now_ns() - t_control;
+    ctx.trace = nullptr;
+    to_field_frame(rt);
+  }
+  tr.total_ns = clock_.now_ns() - t_start;
+  return tr;
+}
+
+std::vector<PlacedRobot> Team::placement(const RefereeCommand& command, const Frame& frame) const {
+  const FieldGeometry& f = config_->field;
+  const bool ours = command.team == setup_.color;
+  const double gk_x = -f.half_length_m() + 0.05;
+  std::vector<Pose> spots;  // team frame, in priority order: goalkeeper, main, assistant, others
+  auto pose = [](double x, double y, double heading = 0.0) { return Pose{{x, y}, heading}; };
+  switch (command.foul) {
+    case Foul::PenaltyKick:
+      if (ours) {
+        spots = {pose(gk_x, 0, std::numbers::pi / 2), pose(f.penalty_mark_x_m - 0.08, 0),
+                 pose(-0.15, 0.35), pose(-0.15, -0.35), pose(-0.30, 0)};
+      } else {
+        spots = {pose(-f.half_length_m() + 0.04, 0, std::numbers::pi / 2), pose(0.15, 0.30),
+                 pose(0.15, -0.30), pose(0.30, 0.45), pose(0.30, -0.45)};
+      }
+      break;
+    case Foul::GoalKick:
+      if (ours) {
+        spots = {pose(-f.half_length_m() + 0.10, 0), pose(-0.20, 0.25), pose(-0.20, -0.25),
+                 pose(-0.35, 0.45), pose(-0.35, -0.45)};
+      } else {
+        spots = {pose(gk_x, 0, std::numbers::pi / 2), pose(0.20, 0.30), pose(0.20, -0.30),
+                 pose(0.0, 0.45), pose(0.0, -0.45)};
+      }
+      break;
+    case Foul::FreeBall: {
+      const Quadrant q = world_.to_team(command.quadrant);
+      const Vec2 mark = f.free_ball_mark(q == Quadrant::None ? Quadrant::Q1 : q);
+      const double other_side_y = mark.y > 0 ? -0.35 : 0.35;
+      spots = {pose(gk_x, 0, std::numbers::pi / 2),
+               pose(mark.x - f.free_ball_robot_distance_m, mark.y),
+               pose(mark.x > 0 ? -0.20 : -0.45, other_side_y), pose(0.0, other_side_y),
+               pose(-0.55, other_side_y)};
+      break;
+    }
+    case Foul::Kickoff:
+    default:
+      spots = {pose(gk_x, 0, std::numbers::pi / 2), pose(ours ? -0.10 : -0.25, 0),
+               pose(-0.40, 0.25), pose(-0.40, -0.25), pose(-0.55, 0.10)};
+      break;
+  }
+  // Goalkeeper first: the robot nearest the own goal; then the others by id.
+  std::vector<int> ids;
+  for (const RobotObservation& r : frame.team(setup_.color)) ids.push_back(r.id);
+  std::sort(ids.begin(), ids.end());
+  if (ids.empty()) return {};
+  auto team_pos = [&](int id) {
+    for (const RobotObservation& r : frame.team(setup_.color))
+      if (r.id == id) return world_.to_team(r.pose.position_m);
+    return Vec2{};
+  };
+  const auto keeper = std::min_element(ids.begin(), ids.end(), [&](int a, int b) {
+    return distance(team_pos(a), f.own_goal_centre()) < distance(team_pos(b), f.own_goal_centre());
+  });
+  std::rotate(ids.begin(), keeper, keeper + 1);
+  std::vector<PlacedRobot> out;
+  for (std::size_t i = 0; i < ids.size() && i < spots.size(); ++i)
+    out.push_back({ids[i], world_.to_field(spots[i])});
+  return out;
+}
+
+}  // namespace vsss

@@ -1,0 +1,71 @@
+// The team: one tick of the whole strategy per camera frame. World model, Coach, each robot's
+// tree for its role, planning, control; returns the wheel commands inside the tick's trace.
+// Deterministic: the decisions depend only on the frames, the referee commands, the
+// configuration and the match seed (the clock only measures).
+#pragma once
+#include <array>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "core/bt/bt.h"
+#include "core/coach/coach.h"
+#include "core/team/team_config.h"
+#include "core/trace/clock.h"
+#include "core/world/world_model.h"
+
+namespace vsss {
+
+struct TeamSetup {
+  TeamColor color = TeamColor::Yellow;
+  bool defends_positive_x = false;  // FIRASim's default: blue defends -x, yellow +x
+  std::uint64_t match_seed = 0;
+  bool keep_rrt_trees = false;  // replay: keep every vertex of every RRT tree in the trace
+};
+
+struct PlacedRobot {
+  int id = 0;
+  Pose pose;  // field coordinates
+};
+
+class Team {
+ public:
+  Team(std::shared_ptr<const TeamConfig> config, TeamSetup setup, const Clock& clock);
+  ~Team();
+  Team(const Team&) = delete;
+  Team& operator=(const Team&) = delete;
+
+  // One tick. The trace's RRT paths and targets are in field coordinates; each robot's command
+  // is in trace.robots[i].command.
+  const TickTrace& tick(const Frame& frame, const RefereeCommand& referee);
+
+  // Where this team wants its robots for the set piece `command` (the placement a team sends to
+  // the referee), for the robots of `frame`, in field coordinates.
+  std::vector<PlacedRobot> placement(const RefereeCommand& command, const Frame& frame) const;
+
+  const TeamSetup& setup() const { return setup_; }
+  const TeamConfig& config() const { return *config_; }
+  const WorldModel& world_model() const { return world_; }
+  // The definition of the tree `role` runs (node ids of the trace refer to it).
+  const bt::TreeDefinition& tree(Role role) const {
+    return *config_->trees[static_cast<int>(role)];
+  }
+
+ private:
+  struct Robot;
+  Robot& robot_slot(int id);
+  void to_field_frame(RobotTrace& t) const;
+
+  std::shared_ptr<const TeamConfig> config_;
+  TeamSetup setup_;
+  const Clock& clock_;
+  bt::Factory<RobotContext> factory_;
+  WorldModel world_;
+  Coach coach_;
+  RrtPlanner planner_;
+  BehaviourSettings behaviour_;  // the config's, with the setup's choice of keeping RRT trees
+  std::vector<std::unique_ptr<Robot>> robots_;  // by id order
+  TickTrace trace_;
+};
+
+}  // namespace vsss

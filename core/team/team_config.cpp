@@ -1,0 +1,301 @@
+#include "core/team/team_config.h"
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/behaviours/behaviours.h"
+#include "core/config_error.h"
+
+namespace vsss {
+
+namespace {
+
+using nlohmann::json;
+
+std::string read_file(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw ConfigError(p.string() + ": cannot open");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Reads the numbers of one section into their fields; an unknown key is an error (a typo must
+// not silently fall back to a default).
+class Section {
+ public:
+  Section(const json& root, const char* name, std::string origin, std::vector<std::string>& errors)
+      : name_(name), origin_(std::move(origin)), errors_(errors) {
+    if (root.contains(name)) {
+      node_ = &root[name];
+      if (!node_->is_object()) {
+        errors_.push_back(origin_ + ": \"" + name_ + "\" must be an object");
+        node_ = nullptr;
+      }
+    }
+  }
+  ~Section() {
+    if (!node_) return;
+    for (const auto& [k, v] : node_->items())
+      if (std::find(used_.begin(), used_.end(), k) == used_.end())
+        errors_.push_back(origin_ + ": unknown key \"" + name_ + "." + k + "\"");
+  }
+  template <class T>
+  void read(const char* key, T& out) {
+    used_.push_back(key);
+    if (!node_ || !node_->contains(key)) return;
+    const json& v = (*node_)[key];
+    try {
+      if constexpr (std::is_same_v<T, bool>) {
+        if (!v.is_boolean()) throw std::runtime_error("expected true or false");
+        out = v.get<bool>();
+      } else if constexpr (std::is_integral_v<T>) {
+        if (!v.is_number_integer()) throw std::runtime_error("expected an integer");
+        out = v.get<T>();
+      } else if constexpr (std::is_floating_point_v<T>) {
+        if (!v.is_number()) throw std::runtime_error("expected a number");
+        out = v.get<T>();
+      } else {
+        out = v.get<T>();
+      }
+    } catch (const std::exception& e) {
+      errors_.push_back(origin_ + ": \"" + name_ + "." + key + "\": " + e.what());
+    }
+  }
+  const json* node() const { return node_; }
+
+ private:
+  std::string name_, origin_;
+  std::vector<std::string>& errors_;
+  const json* node_ = nullptr;
+  std::vector<std::string> used_;
+};
+
+std::optional<Role> role_from_string(const std::string& s) {
+  if (s == "goalkeeper") return Role::Goalkeeper;
+  if (s == "main") return Role::Main;
+  if (s == "assistant") return Role::Assistant;
+  return std::nullopt;
+}
+
+}  // namespace
+
+TeamConfig team_config_from_files(const ConfigFiles& files, const std::string& origin,
+                                  const FieldGeometry& field) {
+  TeamConfig cfg;
+  cfg.origin = origin;
+  cfg.files = files;
+  cfg.field = field;
+  const std::string strategy_path = origin + "/" + kStrategyFile;
+  const auto it = files.find(kStrategyFile);
+  if (it == files.end()) throw ConfigError(strategy_path + ": missing");
+  json root;
+  try {
+    root = json::parse(it->second);
+  } catch (const json::parse_error& e) {
+    throw ConfigError(strategy_path + ": " + e.what());
+  }
+  if (!root.is_object()) throw ConfigError(strategy_path + ": must be a JSON object");
+
+  std::vector<std::string> errors;
+  std::map<std::string, std::string> tree_files, positioning_files;
+  {
+    Section s(root, "trees", strategy_path, errors);
+    for (const char* k : {"goalkeeper", "main", "assistant"}) s.read(k, tree_files[k]);
+  }
+  {
+    Section s(root, "positioning", strategy_path, errors);
+    for (const char* k : {"assistant", "main_wait"}) s.read(k, positioning_files[k]);
+  }
+  {
+    Section s(root, "coach", strategy_path, errors);
+    std::vector<std::string> formation;
+    s.read("formation", formation);
+    if (!formation.empty()) {
+      cfg.coach.formation.clear();
+      for (const std::string& r : formation) {
+        if (const auto role = role_from_string(r))
+          cfg.coach.formation.push_back(*role);
+        else
+          errors.push_back(strategy_path + ": unknown role \"" + r + "\" in coach.formation");
+      }
+    }
+    s.read("switch_margin_s", cfg.coach.switch_margin_s);
+    s.read("goalkeeper_switch_margin_m", cfg.coach.goalkeeper_switch_margin_m);
+    s.read("min_role_time_s", cfg.coach.min_role_time_s);
+    s.read("cruise_speed_mps", cfg.coach.cruise_speed_mps);
+    s.read("turn_speed_radps", cfg.coach.turn_speed_radps);
+  }
+  {
+    Section s(root, "control", strategy_path, errors);
+    DriveSettings& c = cfg.control;
+    s.read("wheel_radius_m", c.wheel_radius_m);
+    s.read("half_track_m", c.half_track_m);
+    s.read("max_wheel_radps", c.max_wheel_radps);
+    s.read("max_speed_mps", c.max_speed_mps);
+    s.read("heading_gain", c.heading_gain);
+    s.read("max_turn_radps", c.max_turn_radps);
+    s.read("lookahead_m", c.lookahead_m);
+    s.read("arrive_radius_m", c.arrive_radius_m);
+    s.read("slow_radius_m", c.slow_radius_m);
+    s.read("align_tolerance_rad", c.align_tolerance_rad);
+  }
+  {
+    Section s(root, "planning", strategy_path, errors);
+    PlannerSettings& p = cfg.planning;
+    std::string algorithm = p.algorithm == PlannerSettings::Algorithm::Rrt ? "RRT" : "RRTConnect";
+    s.read("algorithm", algorithm);
+    if (algorithm == "RRT")
+      p.algorithm = PlannerSettings::Algorithm::Rrt;
+    else if (algorithm == "RRTConnect")
+      p.algorithm = PlannerSettings::Algorithm::RrtConnect;
+    else
+      errors.push_back(strategy_path + ": planning.algorithm must be \"RRT\" or \"RRTConnect\"");
+    s.read("max_iterations", p.max_iterations);
+    s.read("range_m", p.range_m);
+    s.read("goal_bias", p.goal_bias);
+    s.read("goal_tolerance_m", p.goal_tolerance_m);
+    s.read("shortcut", p.shortcut);
+  }
+  {
+    Section s(root, "behaviour", strategy_path, errors);
+    BehaviourSettings& b = cfg.behaviour;
+    s.read("robot_clearance_m", b.robot_clearance_m);
+    s.read("obstacle_radius_m", b.obstacle_radius_m);
+    s.read("ball_obstacle_radius_m", b.ball_obstacle_radius_m);
+    s.read("max_rrt_calls_per_robot", b.max_rrt_calls_per_robot);
+  }
+  {
+    Section s(root, "world", strategy_path, errors);
+    WorldModelSettings& w = cfg.world;
+    s.read("max_frames_unseen", w.max_frames_unseen);
+    s.read("velocity_smoothing", w.velocity_smoothing);
+    s.read("ball_decel_mps2", w.ball_decel_mps2);
+    s.read("field_margin_m", w.field_margin_m);
+  }
+  bt::ParamDefaults defaults;
+  try {
+    defaults = node_defaults(it->second, strategy_path);
+  } catch (const ConfigError& e) {
+    errors.push_back(e.what());
+  }
+  for (const auto& [k, v] : root.items())
+    if (k != "trees" && k != "positioning" && k != "coach" && k != "control" && k != "planning" &&
+        k != "behaviour" && k != "world" && k != "nodes")
+      errors.push_back(strategy_path + ": unknown section \"" + k + "\"");
+
+  const auto factory = make_strategy_factory();
+  const char* role_names[kRoleCount] = {"goalkeeper", "main", "assistant"};
+  for (int r = 0; r < kRoleCount; ++r) {
+    const std::string& name = tree_files[role_names[r]];
+    if (name.empty()) {
+      errors.push_back(strategy_path + ": trees." + role_names[r] + " is not set");
+      continue;
+    }
+    const auto f = files.find(name);
+    if (f == files.end()) {
+      errors.push_back(origin + "/" + name + ": missing");
+      continue;
+    }
+    const bt::LoadResult loaded = factory.load_text(f->second, origin + "/" + name, defaults);
+    if (!loaded.ok()) {
+      for (const auto& e : loaded.errors) errors.push_back(e.to_string());
+      continue;
+    }
+    cfg.trees[r] = loaded.tree;
+  }
+  auto load_positions = [&](const char* key) -> std::shared_ptr<const DelaunayPositioning> {
+    const std::string& name = positioning_files[key];
+    const auto f = files.find(name);
+    if (name.empty() || f == files.end()) {
+      errors.push_back(origin + "/" + (name.empty() ? std::string("positioning.") + key : name) +
+                       ": missing");
+      return nullptr;
+    }
+    try {
+      return std::make_shared<const DelaunayPositioning>(
+          DelaunayPositioning::parse(f->second, origin + "/" + name, field));
+    } catch (const ConfigError& e) {
+      errors.push_back(e.what());
+      return nullptr;
+    }
+  };
+  cfg.assistant_positions = load_positions("assistant");
+  cfg.main_wait_positions = load_positions("main_wait");
+  if (!errors.empty()) {
+    std::string msg;
+    for (const auto& e : errors) msg += (msg.empty() ? "" : "\n") + e;
+    throw ConfigError(msg);
+  }
+  return cfg;
+}
+
+bt::ParamDefaults node_defaults(const std::string& strategy_json, const std::string& origin) {
+  json root;
+  try {
+    root = json::parse(strategy_json);
+  } catch (const json::parse_error& e) {
+    throw ConfigError(origin + ": " + e.what());
+  }
+  bt::ParamDefaults defaults;
+  if (!root.is_object() || !root.contains("nodes")) return defaults;
+  const json& nodes = root["nodes"];
+  if (!nodes.is_object()) throw ConfigError(origin + ": \"nodes\" must be an object");
+  for (const auto& [leaf, params] : nodes.items()) {
+    if (!params.is_object()) throw ConfigError(origin + ": nodes." + leaf + " must be an object");
+    for (const auto& [k, v] : params.items())
+      defaults[leaf][k] = v.is_string() ? v.get<std::string>() : v.dump();
+  }
+  return defaults;
+}
+
+TeamConfig load_team_config(const std::string& directory, const FieldGeometry& field) {
+  namespace fs = std::filesystem;
+  const fs::path dir(directory);
+  ConfigFiles files;
+  files[kStrategyFile] = read_file(dir / kStrategyFile);
+  json root;
+  try {
+    root = json::parse(files[kStrategyFile]);
+  } catch (const json::parse_error& e) {
+    throw ConfigError((dir / kStrategyFile).string() + ": " + e.what());
+  }
+  // Every file the parameter file names, read now so the config is self-contained.
+  for (const char* section : {"trees", "positioning"}) {
+    if (!root.contains(section) || !root[section].is_object()) continue;
+    for (const auto& [k, v] : root[section].items())
+      if (v.is_string()) files[v.get<std::string>()] = read_file(dir / v.get<std::string>());
+  }
+  return team_config_from_files(files, directory, field);
+}
+
+void apply_override(ConfigFiles& files, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw ConfigError("--set " + assignment + ": expected key=value");
+  const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+  json root = json::parse(files.at(kStrategyFile));
+  json value;
+  try {
+    value = json::parse(text);
+  } catch (const json::parse_error&) {
+    value = text;  // a bare word is a string
+  }
+  json* node = &root;
+  std::stringstream path(key);
+  std::string part;
+  std::vector<std::string> parts;
+  while (std::getline(path, part, '.')) parts.push_back(part);
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    if (!node->is_object())
+      throw ConfigError("--set " + key + ": " + parts[i] + " is not a section");
+    node = &(*node)[parts[i]];
+  }
+  if (!node->is_object() && !node->is_null()) throw ConfigError("--set " + key + ": not a section");
+  (*node)[parts.back()] = value;
+  files[kStrategyFile] = root.dump(2);
+}
+
+}  // namespace vsss

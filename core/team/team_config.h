@@ -1,0 +1,61 @@
+// A team's whole configuration: the parameter file (strategy.json), the three role trees and the
+// two positioning sample files. It is built from file texts, so the same code loads a config
+// directory and the copy a match log keeps of what a team ran with.
+#pragma once
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/behaviours/robot_context.h"
+#include "core/bt/tree_definition.h"
+#include "core/bt/vocabulary.h"
+#include "core/control/differential_drive.h"
+#include "core/planning/planning.h"
+#include "core/positioning/positioning.h"
+#include "core/trace/tick_trace.h"
+#include "core/world/world_model.h"
+
+namespace vsss {
+
+struct CoachSettings {
+  std::vector<Role> formation = {Role::Goalkeeper, Role::Main, Role::Assistant};
+  double switch_margin_s = 0.25;             // a challenger must reach the ball this much sooner
+  double goalkeeper_switch_margin_m = 0.15;  // ... or be this much nearer the own goal
+  double min_role_time_s = 0.5;              // no robot changes role again sooner than this
+  double cruise_speed_mps = 0.6;             // for the time-to-ball estimate
+  double turn_speed_radps = 6.0;
+};
+
+// File name (relative to the config directory) -> text.
+using ConfigFiles = std::map<std::string, std::string>;
+
+struct TeamConfig {
+  std::string origin;  // the directory, or the log it came from
+  ConfigFiles files;   // everything it was built from, for the match log
+  std::shared_ptr<const bt::TreeDefinition> trees[kRoleCount];  // by Role
+  std::shared_ptr<const DelaunayPositioning> assistant_positions;
+  std::shared_ptr<const DelaunayPositioning> main_wait_positions;
+  CoachSettings coach;
+  DriveSettings control;
+  PlannerSettings planning;
+  BehaviourSettings behaviour;
+  WorldModelSettings world;
+  FieldGeometry field;
+};
+
+inline constexpr const char* kStrategyFile = "strategy.json";
+
+// Reads strategy.json and every file it names from `directory`. Throws ConfigError with every
+// problem found, each naming its file (and line).
+TeamConfig load_team_config(const std::string& directory, const FieldGeometry& field = {});
+// The same from file texts; `origin` names where they came from in messages.
+TeamConfig team_config_from_files(const ConfigFiles& files, const std::string& origin,
+                                  const FieldGeometry& field = {});
+// The leaf parameter defaults ("nodes") of a strategy.json text; throws ConfigError.
+bt::ParamDefaults node_defaults(const std::string& strategy_json, const std::string& origin);
+// Sets "section.key=value" (e.g. "coach.switch_margin_s=0.4", "nodes.BallFar.distance_m=0.5")
+// in the strategy.json of `files`. Throws ConfigError on a malformed assignment.
+void apply_override(ConfigFiles& files, const std::string& assignment);
+
+}  // namespace vsss

@@ -1,0 +1,35 @@
+#include "core/trace/clock.h"
+
+#include <fstream>
+#include <string>
+
+namespace vsss {
+
+namespace {
+bool has_invariant_tsc() {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(cpuinfo, line))
+    if (line.rfind("flags", 0) == 0)
+      return line.find(" constant_tsc") != std::string::npos &&
+             line.find(" nonstop_tsc") != std::string::npos;
+  return false;
+}
+}  // namespace
+
+TscClock::TscClock() {
+#if defined(__x86_64__) || defined(__i386__)
+  if (!has_invariant_tsc()) return;
+  const std::int64_t t0 = steady_.now_ns();
+  const std::uint64_t c0 = __rdtsc();
+  std::int64_t t1 = t0;
+  while (t1 - t0 < 1'000'000) t1 = steady_.now_ns();
+  const std::uint64_t c1 = __rdtsc();
+  if (c1 <= c0) return;
+  ns_per_tick_ = static_cast<double>(t1 - t0) / static_cast<double>(c1 - c0);
+  base_ns_ = t0;
+  base_tick_ = c0;
+#endif
+}
+
+}  // namespace vsss

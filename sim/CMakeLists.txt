@@ -1,0 +1,9 @@
+# The simulator. Box2D's headers reach only physics_world.cpp (PRIVATE), so the rest of the
+# build, and whoever links vsss_sim, never sees them.
+find_package(box2d REQUIRED)
+
+add_library(vsss_sim STATIC
+  physics_world.cpp
+  vision_model.cpp
+)
+target_link_libraries(vsss_sim PUBLIC vsss_core PRIVATE box2d::box2d)

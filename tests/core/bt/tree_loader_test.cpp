@@ -1,0 +1,218 @@
+// Loading tree files: every node type and alias, SubTrees, parameters, and every error case
+// naming the file and the line.
+#include <gtest/gtest.h>
+
+#include "tests/core/bt/scripted_leaf.h"
+
+namespace vsss::bt::testing {
+namespace {
+
+LoadResult load(const std::string& xml, const ParamDefaults& defaults = {}) {
+  static const auto factory = make_script_factory();
+  return factory.load_text(xml, "trees/broken.xml", defaults);
+}
+
+// The single error of `xml`, asserting it names the file and `line`.
+std::string single_error(const std::string& xml, int line) {
+  const LoadResult r = load(xml);
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.errors.size(), 1u) << r.error_text();
+  if (r.errors.empty()) return "";
+  EXPECT_EQ(r.errors[0].file, "trees/broken.xml");
+  EXPECT_EQ(r.errors[0].line, line) << r.error_text();
+  EXPECT_EQ(r.errors[0].to_string().rfind("trees/broken.xml:" + std::to_string(line) + ": ", 0),
+            0u);
+  return r.errors[0].message;
+}
+
+TEST(TreeLoader, LoadsEveryNodeTypeAndAliasWithDepthFirstIds) {
+  const std::string xml = R"(<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <Selector name="root">
+      <Fallback><Scripted label="a" script="S"/></Fallback>
+      <ReactiveFallback><Scripted label="b" script="S"/></ReactiveFallback>
+      <Sequence><Scripted label="c" script="S"/></Sequence>
+      <ReactiveSequence><Scripted label="d" script="S"/></ReactiveSequence>
+      <Parallel success_count="-1" failure_count="1"><Scripted label="e" script="S"/></Parallel>
+      <AlwaysFail><Flag label="f"/></AlwaysFail>
+      <ForceFailure><Flag label="g"/></ForceFailure>
+      <AlwaysSucceed><Flag label="h"/></AlwaysSucceed>
+      <ForceSuccess><Flag label="i"/></ForceSuccess>
+      <UntilFail><Flag label="j"/></UntilFail>
+      <KeepRunningUntilFailure><Flag label="k"/></KeepRunningUntilFailure>
+      <UntilSucceed><Flag label="l"/></UntilSucceed>
+      <RetryUntilSuccessful num_attempts="-1"><Flag label="m"/></RetryUntilSuccessful>
+      <Invert><Flag label="n"/></Invert>
+      <Inverter><Action ID="Scripted" label="o" script="S"/></Inverter>
+      <Condition ID="Flag" label="p"/>
+      <SubTree ID="Other"/>
+    </Selector>
+  </BehaviorTree>
+  <BehaviorTree ID="Other">
+    <Sequence name="other root"><Flag label="q"/></Sequence>
+  </BehaviorTree>
+  <TreeNodesModel><Action ID="Scripted"/></TreeNodesModel>
+</root>)";
+  const LoadResult r = load(xml);
+  ASSERT_TRUE(r.ok()) << r.error_text();
+  const TreeDefinition& t = *r.tree;
+  EXPECT_EQ(t.main_tree, "Main");
+  const std::vector<std::string> expected_types = {
+      "Selector", "Selector",     "Scripted", "Selector",      "Scripted", "Sequence",
+      "Scripted", "Sequence",     "Scripted", "Parallel",      "Scripted", "AlwaysFail",
+      "Flag",     "AlwaysFail",   "Flag",     "AlwaysSucceed", "Flag",     "AlwaysSucceed",
+      "Flag",     "UntilFail",    "Flag",     "UntilFail",     "Flag",     "UntilSucceed",
+      "Flag",     "UntilSucceed", "Flag",     "Invert",        "Flag",     "Invert",
+      "Scripted", "Flag",         "SubTree",  "Sequence",      "Flag"};
+  ASSERT_EQ(t.size(), expected_types.size());
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    EXPECT_EQ(t.nodes[i].id, i);
+    EXPECT_EQ(t.nodes[i].type, expected_types[i]) << "node " << i;
+  }
+  EXPECT_EQ(t.nodes[0].name, "root");
+  EXPECT_EQ(t.nodes[0].line, 3);
+  EXPECT_EQ(t.nodes[2].path, "Main/root/Selector[0]/Scripted");
+  EXPECT_EQ(t.nodes[2].params.get_string("label"), "a");
+  EXPECT_EQ(t.nodes[31].kind, NodeKind::Condition);
+  EXPECT_EQ(t.nodes[32].kind, NodeKind::SubTree);
+  EXPECT_EQ(t.nodes[32].name, "Other");
+  EXPECT_EQ(t.nodes[33].path, "Main/root/Other/other root");
+  EXPECT_EQ(t.nodes[34].parent, 33);
+  EXPECT_EQ(t.nodes[34].line, 24);
+
+  // And it runs: the first Fallback's leaf succeeds.
+  ScriptEnv env;
+  Tree tree = make_script_factory().instantiate(r.tree, env);
+  EXPECT_EQ(tree.tick(nullptr), Status::Success);
+}
+
+TEST(TreeLoader, ParametersComeFromAttributesThenDefaults) {
+  const LoadResult r = load(wrap(R"(<Scripted label="x"/>)"), {{"Scripted", {{"script", "RS"}}}});
+  ASSERT_TRUE(r.ok()) << r.error_text();
+  EXPECT_EQ(r.tree->nodes[0].params.get_string("script"), "RS");
+}
+
+TEST(TreeLoaderErrors, UnknownNodeNamesItAndSuggests) {
+  const std::string m =
+      single_error(wrap("<Sequence>\n<Scriptd label=\"a\" script=\"S\"/>\n</Sequence>"), 4);
+  EXPECT_NE(m.find("unknown node 'Scriptd'"), std::string::npos) << m;
+  EXPECT_NE(m.find("did you mean Scripted"), std::string::npos) << m;
+}
+
+TEST(TreeLoaderErrors, MissingSubTree) {
+  const std::string m = single_error(wrap("<Sequence>\n<SubTree ID=\"Nowhere\"/>\n</Sequence>"), 4);
+  EXPECT_NE(m.find("missing SubTree 'Nowhere'"), std::string::npos) << m;
+}
+
+TEST(TreeLoaderErrors, RecursiveSubTree) {
+  const std::string xml = R"(<root BTCPP_format="4" main_tree_to_execute="A">
+<BehaviorTree ID="A"><Sequence><SubTree ID="B"/></Sequence></BehaviorTree>
+<BehaviorTree ID="B"><Sequence>
+  <SubTree ID="A"/>
+</Sequence></BehaviorTree>
+</root>)";
+  const std::string m = single_error(xml, 4);
+  EXPECT_NE(m.find("recursive SubTree 'A' (A -> B -> A)"), std::string::npos) << m;
+}
+
+TEST(TreeLoaderErrors, WrongNumberOfChildren) {
+  EXPECT_NE(single_error(wrap("<Sequence>\n<Invert>\n<Flag label=\"a\"/><Flag "
+                              "label=\"b\"/>\n</Invert>\n</Sequence>"),
+                         4)
+                .find("needs exactly one child, it has 2"),
+            std::string::npos);
+  EXPECT_NE(
+      single_error(wrap("<Sequence>\n<Selector/>\n</Sequence>"), 4).find("at least one child"),
+      std::string::npos);
+  EXPECT_NE(
+      single_error(wrap("<Sequence>\n<Flag label=\"a\"><Flag label=\"b\"/></Flag>\n</Sequence>"), 4)
+          .find("takes no children"),
+      std::string::npos);
+  EXPECT_NE(single_error("<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"T\">\n<Flag "
+                         "label=\"a\"/><Flag label=\"b\"/>\n</BehaviorTree></root>",
+                         2)
+                .find("exactly one root node"),
+            std::string::npos);
+}
+
+TEST(TreeLoaderErrors, BadMissingAndUnknownParameters) {
+  EXPECT_NE(
+      single_error(wrap("<Sequence>\n<Flag/>\n</Sequence>"), 4).find("missing parameter 'label'"),
+      std::string::npos);
+  EXPECT_NE(single_error(wrap("<Sequence>\n<Flag label=\"a\" speed=\"2\"/>\n</Sequence>"), 4)
+                .find("unknown parameter 'speed' of Flag (it takes label)"),
+            std::string::npos);
+  EXPECT_NE(single_error(wrap("<Sequence>\n<RetryUntilSuccessful num_attempts=\"3\"><Flag "
+                              "label=\"a\"/></RetryUntilSuccessful>\n</Sequence>"),
+                         4)
+                .find("num_attempts=\"-1\""),
+            std::string::npos);
+  EXPECT_NE(single_error(wrap("<Sequence>\n<Parallel success_count=\"1\"><Flag "
+                              "label=\"a\"/></Parallel>\n</Sequence>"),
+                         4)
+                .find("Parallel supports only"),
+            std::string::npos);
+}
+
+TEST(TreeLoaderErrors, TypedParameterIsValidated) {
+  Factory<ScriptEnv> f = make_script_factory();
+  struct Dummy final : ActionNode {
+    Dummy(const Params&, ScriptEnv&) {}
+    Status tick(TickRecorder*) override { return Status::Success; }
+  };
+  f.register_leaf<Dummy>({"Drive", NodeKind::Action, {{"speed_mps", ParamType::Double, ""}}, ""});
+  const LoadResult r =
+      f.load_text(wrap("<Sequence>\n<Drive speed_mps=\"fast\"/>\n</Sequence>"), "x.xml");
+  ASSERT_EQ(r.errors.size(), 1u);
+  EXPECT_EQ(r.errors[0].to_string(),
+            "x.xml:4: bad parameter speed_mps=\"fast\" of Drive: expected a number");
+  const LoadResult nan = f.load_text(wrap("<Drive speed_mps=\"nan\"/>"), "x.xml");
+  EXPECT_FALSE(nan.ok());
+}
+
+TEST(TreeLoaderErrors, MalformedXmlAndWrongRoot) {
+  EXPECT_NE(single_error("<root BTCPP_format=\"4\">\n<BehaviorTree "
+                         "ID=\"T\">\n<Sequence>\n</BehaviorTree>\n</root>",
+                         4)
+                .find("malformed XML"),
+            std::string::npos);
+  EXPECT_NE(single_error("<tree/>", 1).find("top element"), std::string::npos);
+  EXPECT_NE(single_error("<root BTCPP_format=\"3\"><BehaviorTree ID=\"T\"><Flag "
+                         "label=\"a\"/></BehaviorTree></root>",
+                         1)
+                .find("only version 4"),
+            std::string::npos);
+  EXPECT_NE(single_error("<root BTCPP_format=\"4\" main_tree_to_execute=\"X\"><BehaviorTree "
+                         "ID=\"T\"><Flag label=\"a\"/></BehaviorTree></root>",
+                         1)
+                .find("'X', which is not defined"),
+            std::string::npos);
+}
+
+TEST(TreeLoaderErrors, NeverCrashesOnGarbage) {
+  const std::vector<std::string> inputs = {
+      "",       "\x01\x02\xff",           "<root",
+      "<<<>>>", std::string(100000, '<'), "<root BTCPP_format=\"4\"><BehaviorTree/></root>"};
+  for (const std::string& in : inputs) {
+    const LoadResult r = load(in);
+    EXPECT_FALSE(r.ok());
+    EXPECT_FALSE(r.errors.empty());
+  }
+  std::string deep = "<root BTCPP_format=\"4\"><BehaviorTree ID=\"T\">";
+  for (int i = 0; i < 5000; ++i) deep += "<Invert>";
+  deep += "<Flag label=\"a\"/>";
+  for (int i = 0; i < 5000; ++i) deep += "</Invert>";
+  deep += "</BehaviorTree></root>";
+  const LoadResult r = load(deep);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error_text().find("nested deeper"), std::string::npos);
+}
+
+TEST(TreeLoaderErrors, MissingFileIsAnError) {
+  const LoadResult r = make_script_factory().load_file("/nonexistent/tree.xml");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.errors[0].file, "/nonexistent/tree.xml");
+}
+
+}  // namespace
+}  // namespace vsss::bt::testing

@@ -1,0 +1,183 @@
+// Differential-drive control: twist to wheels with curvature-keeping saturation, driving
+// backwards to a target behind, spinning in place, arriving and aligning with a final heading.
+#include "core/control/differential_drive.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "core/geometry/angle.h"
+
+namespace vsss {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kDt = 1.0 / 60.0;
+
+const DriveSettings kDrive;  // the FIRASim robot: r = 0.02 m, half track 0.04 m, 40 rad/s
+
+double forward_mps(const WheelCommand& c, const DriveSettings& s = kDrive) {
+  return (c.left_radps + c.right_radps) / 2.0 * s.wheel_radius_m;
+}
+double turn_radps(const WheelCommand& c, const DriveSettings& s = kDrive) {
+  return (c.right_radps - c.left_radps) * s.wheel_radius_m / (2.0 * s.half_track_m);
+}
+
+// Unicycle kinematics over one camera frame.
+Pose step(Pose p, const WheelCommand& c) {
+  const double v = forward_mps(c), w = turn_radps(c);
+  p.position_m += Vec2::from_polar(v * kDt, p.heading_rad + w * kDt / 2);
+  p.heading_rad = wrap_angle_rad(p.heading_rad + w * kDt);
+  return p;
+}
+
+TEST(WheelsFromTwist, UnsaturatedIsExact) {
+  const WheelCommand c = wheels_from_twist(0.3, 2.0, kDrive);
+  EXPECT_DOUBLE_EQ(c.left_radps, (0.3 - 2.0 * 0.04) / 0.02);
+  EXPECT_DOUBLE_EQ(c.right_radps, (0.3 + 2.0 * 0.04) / 0.02);
+  EXPECT_NEAR(forward_mps(c), 0.3, 1e-12);
+  EXPECT_NEAR(turn_radps(c), 2.0, 1e-12);
+}
+
+TEST(WheelsFromTwist, SaturationKeepsTheCurvature) {
+  struct Twist {
+    double v, w;
+  };
+  for (const Twist t : {Twist{2.0, 10.0}, Twist{-2.0, 10.0}, Twist{1.5, -30.0}, Twist{0.0, 50.0},
+                        Twist{3.0, 0.0}}) {
+    const double left = (t.v - t.w * kDrive.half_track_m) / kDrive.wheel_radius_m;
+    const double right = (t.v + t.w * kDrive.half_track_m) / kDrive.wheel_radius_m;
+    ASSERT_GT(std::max(std::abs(left), std::abs(right)), kDrive.max_wheel_radps);
+    const WheelCommand c = wheels_from_twist(t.v, t.w, kDrive);
+    EXPECT_NEAR(std::max(std::abs(c.left_radps), std::abs(c.right_radps)), kDrive.max_wheel_radps,
+                1e-9);
+    // The same ratio of wheels: the same arc, only slower.
+    EXPECT_NEAR(c.left_radps * right, c.right_radps * left, 1e-9) << t.v << ", " << t.w;
+    EXPECT_GT(c.left_radps * left, -1e-12);  // same signs
+    EXPECT_GT(c.right_radps * right, -1e-12);
+    if (t.v != 0.0) {
+      EXPECT_NEAR(turn_radps(c) / forward_mps(c), t.w / t.v, 1e-9);
+    }
+  }
+}
+
+TEST(Follow, TargetAheadDrivesForwardTurningTowardIt) {
+  const Pose p{{0.0, 0.0}, 0.0};
+  const WheelCommand c = follow(p, MotionRequest::go_to({0.5, 0.1}), kDrive);
+  EXPECT_GT(c.left_radps, 0.0);
+  EXPECT_GT(c.right_radps, c.left_radps);  // left of the heading: turn counter-clockwise
+  EXPECT_GT(forward_mps(c), 0.5);
+}
+
+TEST(Follow, TargetBehindDrivesBackwards) {
+  for (const double side : {0.0, 0.1, -0.1}) {
+    const Pose p{{0.0, 0.0}, 0.0};
+    const WheelCommand c = follow(p, MotionRequest::go_to({-0.5, side}), kDrive);
+    EXPECT_LT(c.left_radps, 0.0) << side;
+    EXPECT_LT(c.right_radps, 0.0) << side;
+    EXPECT_LT(forward_mps(c), -0.5) << side;
+    // Backing toward the target: the rear swings toward it.
+    Pose q = p;
+    for (int i = 0; i < 30; ++i) q = step(q, follow(q, MotionRequest::go_to({-0.5, side}), kDrive));
+    EXPECT_LT(distance(q.position_m, {-0.5, side}), 0.5 - 0.2) << side;
+  }
+}
+
+TEST(Follow, NoReverseWhenForbidden) {
+  MotionRequest m = MotionRequest::go_to({-0.5, 0.0});
+  m.allow_reverse = false;
+  const WheelCommand c = follow({{0.0, 0.0}, 0.0}, m, kDrive);
+  EXPECT_GE(forward_mps(c), -1e-9);  // turns around first
+  EXPECT_GT(std::abs(turn_radps(c)), 5.0);
+}
+
+TEST(Follow, SpinIsInPlace) {
+  for (const double w : {25.0, -25.0, 5.0}) {
+    const WheelCommand c = follow({{0.1, 0.2}, 1.0}, MotionRequest::spin(w), kDrive);
+    EXPECT_DOUBLE_EQ(c.left_radps, -c.right_radps);
+    EXPECT_GT(c.right_radps * w, 0.0);  // counter-clockwise: right wheel forward
+    EXPECT_LE(std::abs(c.left_radps), kDrive.max_wheel_radps + 1e-9);
+  }
+  const WheelCommand slow = follow({{0, 0}, 0}, MotionRequest::spin(5.0), kDrive);
+  EXPECT_NEAR(turn_radps(slow), 5.0, 1e-12);
+}
+
+TEST(Follow, StopIsZero) {
+  EXPECT_EQ(follow({{0.1, 0.2}, 1.0}, MotionRequest::stop(), kDrive), WheelCommand{});
+}
+
+TEST(Follow, ArrivedWithAFinalHeadingTurnsInPlaceTheShortWay) {
+  MotionRequest m = MotionRequest::go_to({0.2, 0.1});
+  m.final_heading_rad = kPi / 2;
+  // At the target, heading 0.5 rad short of it: turn counter-clockwise, in place.
+  const WheelCommand c = follow({{0.2, 0.1}, kPi / 2 - 0.5}, m, kDrive);
+  EXPECT_DOUBLE_EQ(c.left_radps, -c.right_radps);
+  EXPECT_GT(turn_radps(c), 0.0);
+  // Either end may face the heading: 0.3 rad past the opposite direction, turn back clockwise.
+  const WheelCommand d = follow({{0.2, 0.1}, -kPi / 2 + 0.3}, m, kDrive);
+  EXPECT_LT(turn_radps(d), 0.0);
+  EXPECT_NEAR(forward_mps(d), 0.0, 1e-12);
+  // Within the tolerance: still.
+  EXPECT_EQ(follow({{0.2, 0.1}, kPi / 2 + 0.05}, m, kDrive), WheelCommand{});
+  EXPECT_EQ(follow({{0.2, 0.1}, -kPi / 2 - 0.05}, m, kDrive), WheelCommand{});
+}
+
+TEST(Follow, ArrivesAndAligns) {
+  struct Case {
+    Pose start;
+    Vec2 target;
+    double heading;
+  };
+  const Case cases[] = {{{{-0.4, -0.3}, 0.0}, {0.2, 0.1}, kPi / 2},
+                        {{{0.3, 0.3}, 2.5}, {-0.2, 0.0}, 0.0},
+                        {{{0.0, 0.0}, kPi}, {0.3, -0.2}, -0.7}};
+  for (const Case& k : cases) {
+    MotionRequest m = MotionRequest::go_to(k.target);
+    m.final_heading_rad = k.heading;
+    Pose p = k.start;
+    for (int i = 0; i < 240; ++i) p = step(p, follow(p, m, kDrive));
+    EXPECT_LT(distance(p.position_m, k.target), 0.03) << k.target.x << ", " << k.target.y;
+    double err = std::abs(angle_difference_rad(k.heading, p.heading_rad));
+    err = std::min(err, kPi - err);  // either end
+    EXPECT_LT(err, kDrive.align_tolerance_rad + 0.02) << k.target.x << ", " << k.target.y;
+    EXPECT_EQ(follow(p, m, kDrive), WheelCommand{}) << "settled";
+  }
+}
+
+TEST(Follow, PathIsFollowedThroughItsCorner) {
+  MotionRequest m;
+  m.kind = MotionRequest::Kind::FollowPath;
+  m.path_m = {{-0.5, 0.0}, {0.0, 0.0}, {0.0, 0.4}};
+  m.target_m = m.path_m.back();
+  Pose p{{-0.5, 0.0}, 0.0};
+  Vec2 aim;
+  follow(p, m, kDrive, &aim);
+  EXPECT_NEAR(aim.x, -0.5 + kDrive.lookahead_m, 1e-12);  // the look-ahead point on the path
+  EXPECT_NEAR(aim.y, 0.0, 1e-12);
+  double worst = 0.0;
+  for (int i = 0; i < 240; ++i) {
+    p = step(p, follow(p, m, kDrive));
+    // Distance from the path (the two segments).
+    const Vec2 q = p.position_m;
+    const double d1 = q.x <= 0 ? std::abs(q.y) : q.norm();
+    const double d2 = q.y >= 0 && q.y <= 0.4 ? std::abs(q.x) : 1.0;
+    worst = std::max(worst, std::min(d1, d2));
+  }
+  EXPECT_LT(distance(p.position_m, {0.0, 0.4}), 0.03);
+  EXPECT_LT(worst, 0.06);  // cuts the corner by less than the look-ahead
+}
+
+TEST(Follow, SlowsDownNearTheTarget) {
+  const Pose p{{0.0, 0.0}, 0.0};
+  const double far = forward_mps(follow(p, MotionRequest::go_to({0.5, 0.0}), kDrive));
+  const double near = forward_mps(follow(p, MotionRequest::go_to({0.04, 0.0}), kDrive));
+  EXPECT_GT(far, 0.7);
+  EXPECT_GT(near, 0.0);
+  EXPECT_LT(near, far / 2);
+  // A requested speed is honoured.
+  EXPECT_NEAR(forward_mps(follow(p, MotionRequest::go_to({0.5, 0.0}, 0.4), kDrive)), 0.4, 1e-9);
+}
+
+}  // namespace
+}  // namespace vsss

@@ -1,0 +1,396 @@
+// The main player's tree (source design, Fig. 5): Wait for Ball to leave Ally Goalie Area; the
+// attack (RRT to Ball aiming to Enemy Goal, Predictive RRT to Ball, Shoot to Goal); Free Ball
+// Foul Follow Line; Spin Principal; the clearance (RRT to Ball aiming to far from Ally Goal,
+// Shoot to Far from Ally Goal). The assistant's Position at the optimal place is here too.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/geometry/angle.h"
+#include "core/planning/ball_prediction.h"
+#include "tests/core/team/scenario.h"
+
+namespace vsss::testing {
+namespace {
+
+using bt::Status;
+constexpr double kPi = std::numbers::pi;
+constexpr double kRobotHalf = 0.0375;
+constexpr double kNoContact = kRobotHalf + 0.0215;  // robot centre to ball centre at contact
+
+Vec2 enemy_aim(Vec2 ball) {
+  return (Vec2{0.75, 0.0} - ball).normalized();
+}
+Vec2 clear_aim(Vec2 ball) {
+  return (ball - Vec2{-0.75, 0.0}).normalized();
+}
+
+// Keeper 0 in goal, main 1 at `main`, assistant 2 at `assistant`, opponents out of the way.
+Scenario main_scenario(Vec2 main, double main_heading, Vec2 assistant = {-0.45, -0.45},
+                       ScenarioOptions o = {}) {
+  Scenario s(std::move(o));
+  s.ally(0, {-0.70, 0.0}, kPi / 2).ally(1, main, main_heading).ally(2, assistant);
+  s.opponent(0, {0.70, 0.0}, kPi).opponent(1, {0.50, 0.50}, kPi).opponent(2, {0.50, -0.55}, kPi);
+  return s;
+}
+
+// The velocity points at `target` (within `cos_min` of its direction) at more than `min_mps`.
+void expect_moves_toward(const Scenario& s, int id, Vec2 target, double min_mps = 0.05,
+                         double cos_min = 0.9) {
+  const Motion m = s.motion(id);
+  const Vec2 to = target - s.ally_pose(id).position_m;
+  ASSERT_GT(m.velocity_mps.norm(), min_mps) << "robot " << id << " does not move";
+  EXPECT_GT(m.velocity_mps.normalized().dot(to.normalized()), cos_min)
+      << "robot " << id << " moves along (" << m.velocity_mps.x << ", " << m.velocity_mps.y
+      << "), the target is along (" << to.x << ", " << to.y << ")";
+}
+
+bool in_area_with_body(const FieldGeometry& f, Vec2 p) {
+  return f.in_own_goal_area(p, kRobotHalf);
+}
+
+// Points along the polyline, every centimetre.
+std::vector<Vec2> densify(const std::vector<Vec2>& path) {
+  std::vector<Vec2> out;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const int n = std::max(1, static_cast<int>(distance(path[i], path[i + 1]) / 0.01));
+    for (int k = 0; k < n; ++k) out.push_back(path[i] + (path[i + 1] - path[i]) * (double(k) / n));
+  }
+  if (!path.empty()) out.push_back(path.back());
+  return out;
+}
+
+// --- Wait for Ball to leave Ally Goalie Area --------------------------------------------------
+
+// The required scenario: the ball in the own goal area; the main waits outside it.
+TEST(Main, WaitsOutsideTheGoalAreaWhileTheBallIsInIt) {
+  Scenario s = main_scenario({-0.20, 0.25}, 0.0, {0.20, -0.30});
+  s.ball({-0.68, 0.10});
+  s.tick();
+  ASSERT_EQ(s.role(1), Role::Main);
+  const RobotTrace& r = s.robot(1);
+  EXPECT_TRUE(ticked_with(s.team(), r, "BallInAllyGoalArea", Status::Success));
+  EXPECT_EQ(running_action(s.team(), r), "WaitForBallToLeaveAllyGoalieArea");
+  ASSERT_EQ(r.rrt_calls.size(), 1u);
+  EXPECT_EQ(r.rrt_calls[0].purpose, "WaitForBallToLeaveAllyGoalieArea");
+  // main_wait.txt: in front of the area at the ball's height.
+  const Vec2 goal = s.to_team(r.rrt_calls[0].goal_m);
+  EXPECT_NEAR(goal.x, -0.50, 1e-6);
+  EXPECT_NEAR(goal.y, 0.10, 1e-6);
+  const auto end = s.path_end(1);
+  ASSERT_TRUE(end);
+  EXPECT_FALSE(in_area_with_body(s.field(), *end)) << end->x << ", " << end->y;
+  EXPECT_FALSE(in_area_with_body(s.field(), s.target(1)));
+  for (Vec2 p : densify(s.path(1))) EXPECT_FALSE(in_area_with_body(s.field(), p));
+  expect_moves_toward(s, 1, s.target(1), 0.05, 0.7);
+}
+
+TEST(Main, WaitingMainNeverEntersTheAreaAndHoldsItsPost) {
+  ScenarioOptions o;
+  o.drive_allies = true;
+  // Starts beside the area, on the far side of the ball.
+  Scenario s = main_scenario({-0.55, 0.50}, -kPi / 2, {0.20, -0.30}, o);
+  s.hide_ally(2);  // no assistant to take over meanwhile
+  s.ball({-0.66, -0.15});
+  for (int i = 0; i < 180; ++i) {
+    s.tick();
+    ASSERT_EQ(running_action(s.team(), s.robot(1)), "WaitForBallToLeaveAllyGoalieArea");
+    const Vec2 p = s.ally_pose(1).position_m;
+    ASSERT_FALSE(in_area_with_body(s.field(), p)) << "frame " << i << " at " << p.x << ", " << p.y;
+  }
+  EXPECT_NEAR(s.ally_pose(1).position_m.x, -0.50, 0.03);
+  EXPECT_NEAR(s.ally_pose(1).position_m.y, -0.15, 0.03);
+}
+
+// --- the attack ---------------------------------------------------------------------------
+
+TEST(Main, RrtToBallAimingEnemyGoalPlansBehindTheBall) {
+  Scenario s = main_scenario({-0.25, 0.20}, 0.0);
+  const Vec2 ball{0.15, -0.05};
+  s.ball(ball);
+  s.tick();
+  ASSERT_EQ(s.role(1), Role::Main);
+  const RobotTrace& r = s.robot(1);
+  EXPECT_TRUE(ticked_with(s.team(), r, "BallInAllyGoalArea", Status::Failure));
+  EXPECT_TRUE(ticked_with(s.team(), r, "FreeBallRestart", Status::Failure));
+  EXPECT_TRUE(ticked_with(s.team(), r, "BallInCornerQuadrant", Status::Failure));
+  EXPECT_TRUE(ticked_with(s.team(), r, "BallInDefence", Status::Failure));
+  EXPECT_EQ(running_action(s.team(), r), "RRTToBallAimingEnemyGoal");
+  ASSERT_FALSE(r.rrt_calls.empty());
+  EXPECT_EQ(r.rrt_calls[0].purpose, "RRTToBallAimingEnemyGoal");
+  const Vec2 behind = ball - enemy_aim(ball) * leaf_param(s.team(), Role::Main,
+                                                          "RRTToBallAimingEnemyGoal", "behind_m");
+  const Vec2 goal = s.to_team(r.rrt_calls[0].goal_m);
+  EXPECT_NEAR(goal.x, behind.x, 1e-9);
+  EXPECT_NEAR(goal.y, behind.y, 1e-9);
+  ASSERT_TRUE(s.path_end(1));
+  EXPECT_LT(distance(*s.path_end(1), behind), 0.01);
+  // The path does not touch the ball: the robot comes from behind, it does not push it now.
+  for (Vec2 p : densify(s.path(1))) EXPECT_GT(distance(p, ball), kNoContact + 0.02);
+  expect_moves_toward(s, 1, s.target(1), 0.05, 0.5);
+}
+
+TEST(Main, RrtToBallGoesAroundABallItIsInFrontOf) {
+  ScenarioOptions o;
+  o.drive_allies = true;
+  // In front of the ball (between it and the enemy goal), facing it.
+  Scenario s = main_scenario({0.35, 0.0}, kPi, {-0.45, -0.45}, o);
+  s.hide_ally(2);  // no assistant to take over the ball meanwhile
+  const Vec2 ball{0.15, 0.0};
+  s.ball(ball);
+  s.tick();
+  EXPECT_EQ(running_action(s.team(), s.robot(1)), "RRTToBallAimingEnemyGoal");
+  for (Vec2 p : densify(s.path(1))) EXPECT_GT(distance(p, ball), kNoContact + 0.02);
+  // The robot gets around and behind the ball without touching it.
+  bool shot = false;
+  for (int i = 0; i < 240 && !shot; ++i) {
+    s.tick();
+    shot = running_action(s.team(), s.robot(1)) == "ShootToGoal";
+    if (!shot) {
+      ASSERT_GT(distance(s.ally_pose(1).position_m, ball), kNoContact) << "frame " << i;
+    }
+  }
+  EXPECT_TRUE(shot);
+  EXPECT_LT(s.ally_pose(1).position_m.x, ball.x);
+}
+
+TEST(Main, PredictiveRrtToBallPlansToWhereTheBallWillBe) {
+  const Vec2 ball{0.15, -0.05}, v{0.0, 0.15};
+  const Vec2 aim = enemy_aim(ball);
+  // Near the point behind the ball, but turned 0.6 rad off the aim: not aligned yet.
+  const Vec2 me = ball - aim * 0.13;
+  Scenario s = main_scenario(me, aim.angle_rad() + 0.6);
+  s.ball(ball, v);
+  s.tick();
+  ASSERT_EQ(s.role(1), Role::Main);
+  const RobotTrace& r = s.robot(1);
+  EXPECT_TRUE(ticked_with(s.team(), r, "RRTToBallAimingEnemyGoal", Status::Success));
+  EXPECT_EQ(running_action(s.team(), r), "PredictiveRRTToBall");
+  ASSERT_EQ(r.rrt_calls.size(), 1u);
+  EXPECT_EQ(r.rrt_calls[0].purpose, "PredictiveRRTToBall");
+  // Linear prediction over the time to reach the ball at approach_speed_mps = 0.6.
+  const auto param = [&](const char* n) {
+    return leaf_param(s.team(), Role::Main, "PredictiveRRTToBall", n);
+  };
+  const double eta =
+      std::min(param("max_horizon_s"), distance(me, ball) / param("approach_speed_mps"));
+  const Vec2 expected = ball + v * eta - aim * param("behind_m");
+  const Vec2 goal = s.to_team(r.rrt_calls[0].goal_m);
+  EXPECT_NEAR(goal.x, expected.x, 1e-9);
+  EXPECT_NEAR(goal.y, expected.y, 1e-9);
+  EXPECT_GT(goal.y, ball.y - aim.y * param("behind_m"));  // ahead of the ball's present position
+  expect_moves_toward(s, 1, expected, 0.02, 0.3);
+}
+
+TEST(Main, ShootToGoalWhenAligned) {
+  const Vec2 ball{0.20, 0.10};
+  const Vec2 aim = enemy_aim(ball);
+  for (const double flip : {0.0, kPi}) {  // either end of the robot may lead
+    Scenario s = main_scenario(ball - aim * 0.07, aim.angle_rad() + flip);
+    s.ball(ball);
+    s.tick();
+    const RobotTrace& r = s.robot(1);
+    EXPECT_TRUE(ticked_with(s.team(), r, "RRTToBallAimingEnemyGoal", Status::Success));
+    EXPECT_TRUE(ticked_with(s.team(), r, "PredictiveRRTToBall", Status::Success));
+    EXPECT_TRUE(ticked_with(s.team(), r, "AlignedWithBallAndGoal", Status::Success));
+    EXPECT_EQ(running_action(s.team(), r), "ShootToGoal");
+    EXPECT_TRUE(r.rrt_calls.empty());  // straight, no planning
+    const Motion m = s.motion(1);
+    EXPECT_GT(m.velocity_mps.dot(aim), 0.5) << "flip " << flip;
+    EXPECT_GT(m.velocity_mps.normalized().dot(aim), 0.99);
+    EXPECT_EQ(m.forward_mps > 0, flip == 0.0);
+  }
+}
+
+// --- Free Ball Foul Follow Line -------------------------------------------------------------
+
+// The required scenario: FREE_BALL, then STOP, then GAME_ON: the main races for the ball.
+TEST(Main, FreeBallRestartRacesForTheBall) {
+  for (const bool ours : {true, false}) {
+    const Vec2 mark{0.375, 0.25};
+    Scenario s = main_scenario(mark - Vec2{0.20, 0.0}, 0.0, {-0.20, -0.35});
+    s.opponent(0, mark + Vec2{0.20, 0.0}, kPi);
+    s.ball(mark);
+    s.referee(Foul::FreeBall, ours, Quadrant::Q1).run(30);
+    for (const RobotTrace& r : s.last().robots) {
+      EXPECT_TRUE(r.nodes.empty());
+      EXPECT_EQ(r.command, WheelCommand{});
+    }
+    s.referee(Foul::Stop).run(30);
+    for (const RobotTrace& r : s.last().robots) EXPECT_TRUE(r.nodes.empty());
+    s.referee(Foul::GameOn).tick();
+    const RobotTrace& r = s.robot(1);
+    ASSERT_EQ(r.role, Role::Main);
+    EXPECT_TRUE(ticked_with(s.team(), r, "FreeBallRestart", Status::Success));
+    EXPECT_EQ(running_action(s.team(), r), "FreeBallFoulFollowLine") << "ours " << ours;
+    const Vec2 expected =
+        mark +
+        enemy_aim(mark) * leaf_param(s.team(), Role::Main, "FreeBallFoulFollowLine", "through_m");
+    EXPECT_NEAR(s.target(1).x, expected.x, 1e-9);
+    EXPECT_NEAR(s.target(1).y, expected.y, 1e-9);
+    expect_moves_toward(s, 1, mark, 0.5, 0.95);  // flat out, at the ball
+    // Only for the restart: a second later the normal attack is back.
+    s.run(61);
+    EXPECT_TRUE(ticked_with(s.team(), s.robot(1), "FreeBallRestart", Status::Failure));
+    EXPECT_NE(running_action(s.team(), s.robot(1)), "FreeBallFoulFollowLine");
+  }
+}
+
+TEST(Main, FreeBallInTheOwnHalfAlsoRaces) {
+  const Vec2 mark{-0.375, -0.25};
+  Scenario s = main_scenario(mark - Vec2{0.20, 0.0}, 0.0, {0.0, 0.35});
+  s.ball(mark);
+  s.referee(Foul::FreeBall, false, Quadrant::Q3).run(10);
+  s.referee(Foul::Stop).run(10);
+  s.referee(Foul::GameOn).tick();
+  EXPECT_EQ(running_action(s.team(), s.robot(1)), "FreeBallFoulFollowLine");
+  expect_moves_toward(s, 1, mark, 0.5, 0.9);
+}
+
+// --- Spin Principal -------------------------------------------------------------------------
+
+TEST(Main, SpinPrincipalComesToACornerBall) {
+  const Vec2 ball{0.67, 0.55};
+  const Vec2 me{0.40, 0.40};
+  Scenario s = main_scenario(me, (ball - me).angle_rad(), {-0.30, -0.30});
+  s.ball(ball);
+  s.tick();
+  ASSERT_EQ(s.role(1), Role::Main);
+  const RobotTrace& r = s.robot(1);
+  EXPECT_TRUE(ticked_with(s.team(), r, "BallInCornerQuadrant", Status::Success));
+  EXPECT_EQ(running_action(s.team(), r), "SpinPrincipal");
+  expect_moves_toward(s, 1, ball, 0.3, 0.95);
+}
+
+TEST(Main, SpinPrincipalPushesToTheCentreInAttackAndForwardInDefence) {
+  struct Case {
+    Vec2 ball, offset;  // robot = ball + offset
+    Vec2 push;          // where the ball should go
+  };
+  const Case cases[] = {
+      {{0.67, 0.55}, {-0.065, 0.0}, {0.0, -1.0}},  // attack, top: toward y = 0
+      {{0.67, -0.55}, {-0.065, 0.0}, {0.0, 1.0}},  // attack, bottom
+      {{-0.67, -0.55}, {0.0, 0.065}, {1.0, 0.0}},  // defence: forward
+      {{-0.67, 0.55}, {0.0, -0.065}, {1.0, 0.0}},
+  };
+  for (const Case& c : cases) {
+    Scenario s = main_scenario(c.ball + c.offset, kPi / 2, {0.0, 0.0});
+    s.ball(c.ball);
+    s.tick();
+    ASSERT_EQ(s.role(1), Role::Main);
+    const RobotTrace& r = s.robot(1);
+    ASSERT_EQ(running_action(s.team(), r), "SpinPrincipal") << c.ball.x << ", " << c.ball.y;
+    EXPECT_DOUBLE_EQ(r.command.left_radps, -r.command.right_radps);
+    const Motion m = s.motion(1);
+    ASSERT_GT(std::abs(m.turn_radps), 10.0);
+    // The robot's side touching the ball moves along the push.
+    const Vec2 sweep = (c.ball - (c.ball + c.offset)).perpendicular() * m.turn_radps;
+    EXPECT_GT(sweep.normalized().dot(c.push), 0.99) << c.ball.x << ", " << c.ball.y;
+  }
+}
+
+// --- the clearance --------------------------------------------------------------------------
+
+TEST(Main, RrtToBallAimingFarFromAllyGoalInDefence) {
+  const Vec2 ball{-0.42, 0.12};
+  Scenario s = main_scenario({-0.15, 0.30}, 0.0);
+  s.ball(ball);
+  s.tick();
+  ASSERT_EQ(s.role(1), Role::Main);
+  const RobotTrace& r = s.robot(1);
+  EXPECT_TRUE(ticked_with(s.team(), r, "BallInDefence", Status::Success));
+  EXPECT_TRUE(ticked_with(s.team(), r, "BallInCornerQuadrant", Status::Failure));
+  EXPECT_EQ(running_action(s.team(), r), "RRTToBallAimingFarFromAllyGoal");
+  ASSERT_FALSE(r.rrt_calls.empty());
+  EXPECT_EQ(r.rrt_calls[0].purpose, "RRTToBallAimingFarFromAllyGoal");
+  const Vec2 behind =
+      ball - clear_aim(ball) *
+                 leaf_param(s.team(), Role::Main, "RRTToBallAimingFarFromAllyGoal", "behind_m");
+  const Vec2 goal = s.to_team(r.rrt_calls[0].goal_m);
+  EXPECT_NEAR(goal.x, behind.x, 1e-9);
+  EXPECT_NEAR(goal.y, behind.y, 1e-9);
+  // It comes round the ball (it is on the wrong side), never through it.
+  for (Vec2 p : densify(s.path(1))) EXPECT_GT(distance(p, ball), kNoContact + 0.02);
+  expect_moves_toward(s, 1, s.target(1), 0.05, 0.3);
+}
+
+TEST(Main, ShootToFarFromAllyGoalWhenAligned) {
+  const Vec2 ball{-0.42, 0.12};
+  const Vec2 aim = clear_aim(ball);
+  Scenario s = main_scenario(ball - aim * 0.07, aim.angle_rad());
+  s.ball(ball);
+  s.tick();
+  const RobotTrace& r = s.robot(1);
+  EXPECT_TRUE(ticked_with(s.team(), r, "RRTToBallAimingFarFromAllyGoal", Status::Success));
+  EXPECT_TRUE(ticked_with(s.team(), r, "AlignedWithBallAndFarFromAllyGoal", Status::Success));
+  EXPECT_EQ(running_action(s.team(), r), "ShootToFarFromAllyGoal");
+  const Motion m = s.motion(1);
+  EXPECT_GT(m.velocity_mps.dot(aim), 0.5);
+  EXPECT_GT(m.velocity_mps.normalized().dot(aim), 0.99);
+}
+
+// Near the point behind the ball but facing across the aim: the main must finish getting into
+// position, not stop (the clearance sequence has no Predictive step to turn it).
+TEST(Main, ClearanceNearTheBallButMisalignedKeepsPositioning) {
+  ScenarioOptions o;
+  o.drive_allies = true;
+  const Vec2 ball{-0.42, 0.12};
+  const Vec2 aim = clear_aim(ball);
+  Scenario s = main_scenario(ball - aim * 0.10 + aim.perpendicular() * 0.02,
+                             aim.angle_rad() + kPi / 2, {-0.45, -0.45}, o);
+  s.ball(ball);
+  s.tick();
+  const RobotTrace& r = s.robot(1);
+  EXPECT_NE(r.root_status, Status::Failure);
+  EXPECT_EQ(running_action(s.team(), r), "RRTToBallAimingFarFromAllyGoal");
+  EXPECT_GT(std::abs(s.motion(1).turn_radps) + std::abs(s.motion(1).forward_mps), 0.1);
+  bool shot = false;
+  for (int i = 0; i < 120 && !shot; ++i) {
+    s.tick();
+    ASSERT_NE(s.robot(1).root_status, Status::Failure) << "frame " << i;
+    shot = running_action(s.team(), s.robot(1)) == "ShootToFarFromAllyGoal";
+  }
+  EXPECT_TRUE(shot);
+}
+
+// --- the assistant --------------------------------------------------------------------------
+
+TEST(Assistant, PositionAtOptimalPlaceHoldsTheTrainedPose) {
+  struct Case {
+    Vec2 ball, place;
+  };
+  // Samples of config/positioning/assistant.txt (and the mirror image of one).
+  const Case cases[] = {{{0.20, 0.0}, {-0.10, 0.0}},
+                        {{0.40, 0.20}, {0.10, 0.09}},
+                        {{0.40, -0.20}, {0.10, -0.09}},
+                        {{-0.40, 0.20}, {-0.50, 0.14}}};
+  for (const Case& c : cases) {
+    Scenario s = main_scenario(c.ball - Vec2{0.12, 0.0}, 0.0, {-0.30, -0.50});
+    s.ball(c.ball);
+    s.tick();
+    ASSERT_EQ(s.role(2), Role::Assistant);
+    const RobotTrace& r = s.robot(2);
+    EXPECT_EQ(running_action(s.team(), r), "PositionAtOptimalPlace");
+    ASSERT_EQ(r.rrt_calls.size(), 1u);
+    EXPECT_EQ(r.rrt_calls[0].purpose, "PositionAtOptimalPlace");
+    const Vec2 goal = s.to_team(r.rrt_calls[0].goal_m);
+    EXPECT_NEAR(goal.x, c.place.x, 1e-9) << c.ball.x << ", " << c.ball.y;
+    EXPECT_NEAR(goal.y, c.place.y, 1e-9) << c.ball.x << ", " << c.ball.y;
+    EXPECT_GT(s.motion(2).velocity_mps.dot(s.target(2) - s.ally_pose(2).position_m), 0.0);
+  }
+}
+
+TEST(Assistant, ReachesItsPlace) {
+  ScenarioOptions o;
+  o.drive_allies = true;
+  Scenario s = main_scenario({0.05, 0.0}, 0.0, {-0.30, -0.50}, o);
+  s.ball({0.20, 0.0});
+  s.run(150);
+  ASSERT_EQ(s.role(2), Role::Assistant);
+  EXPECT_LT(distance(s.ally_pose(2).position_m, {-0.10, 0.0}), 0.03);
+}
+
+}  // namespace
+}  // namespace vsss::testing
