@@ -4,6 +4,8 @@ find_package(box2d REQUIRED)
 
 add_library(vsss_sim STATIC
   physics_world.cpp
+  referee.cpp
   vision_model.cpp
 )
 target_link_libraries(vsss_sim PUBLIC vsss_core PRIVATE box2d::box2d)
+target_sources(vsss_sim PRIVATE match_runner.cpp team_controller.cpp)

@@ -1,5 +1,6 @@
 #include "core/behaviours/conditions.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -11,10 +12,46 @@ namespace vsss {
 using bt::NodeKind;
 using bt::ParamType;
 
+namespace {
+
+// How far the opponents stand from the segment ball -> target: the open shot scores highest.
+double shot_clearance_m(const WorldState& w, Vec2 ball, Vec2 target) {
+  const Vec2 d = target - ball;
+  const double len2 = d.squared_norm();
+  double clearance = 1e9;
+  for (const RobotState& o : w.opponents) {
+    if (!o.present) continue;
+    const double t =
+        len2 > 0 ? std::clamp((o.pose.position_m - ball).dot(d) / len2, 0.0, 1.0) : 0.0;
+    clearance = std::min(clearance, distance(ball + d * t, o.pose.position_m));
+  }
+  return clearance;
+}
+
+}  // namespace
+
 Vec2 aim_direction(const WorldState& w, Aim aim) {
   const Vec2 ball = w.ball.position_m;
-  const Vec2 d =
-      aim == Aim::EnemyGoal ? w.field.enemy_goal_centre() - ball : ball - w.field.own_goal_centre();
+  Vec2 d;
+  if (aim == Aim::EnemyGoal) {
+    // Aim at the centre of the goal unless an opponent (the goalkeeper, say) stands on that
+    // line; then at a third of the way to the post that is more open.
+    constexpr double kBlocked_m = 0.08;  // robot half-diagonal + ball radius, and a margin
+    const Vec2 centre = w.field.enemy_goal_centre();
+    const double third = w.field.goal_width_m / 3.0;
+    Vec2 best = centre;
+    double best_clearance = shot_clearance_m(w, ball, centre);
+    if (best_clearance < kBlocked_m) {
+      for (const double y : {third, -third}) {
+        const Vec2 target{centre.x, y};
+        const double c = shot_clearance_m(w, ball, target);
+        if (c > best_clearance) best = target, best_clearance = c;
+      }
+    }
+    d = best - ball;
+  } else {
+    d = ball - w.field.own_goal_centre();
+  }
   const Vec2 n = d.normalized();
   return n == Vec2{} ? Vec2{1.0, 0.0} : n;
 }

@@ -134,7 +134,7 @@ std::vector<PlacedRobot> Team::placement(const RefereeCommand& command, const Fr
       break;
     case Foul::GoalKick:
       if (ours) {
-        spots = {pose(-f.half_length_m() + 0.10, 0), pose(-0.20, 0.25), pose(-0.20, -0.25),
+        spots = {pose(-f.half_length_m() + 0.045, 0), pose(-0.20, 0.25), pose(-0.20, -0.25),
                  pose(-0.35, 0.45), pose(-0.35, -0.45)};
       } else {
         spots = {pose(gk_x, 0, std::numbers::pi / 2), pose(0.20, 0.30), pose(0.20, -0.30),

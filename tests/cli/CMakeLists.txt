@@ -1,3 +1,5 @@
 # The `vsss` command end to end.
 add_test(NAME cli.tree_validate COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tree_validate_test.sh $<TARGET_FILE:vsss>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+add_test(NAME cli.simulate COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/simulate_test.sh $<TARGET_FILE:vsss>
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

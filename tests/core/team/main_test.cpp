@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/behaviours/conditions.h"
 #include "core/geometry/angle.h"
 #include "core/planning/ball_prediction.h"
 #include "tests/core/team/scenario.h"
@@ -32,7 +33,8 @@ Scenario main_scenario(Vec2 main, double main_heading, Vec2 assistant = {-0.45, 
                        ScenarioOptions o = {}) {
   Scenario s(std::move(o));
   s.ally(0, {-0.70, 0.0}, kPi / 2).ally(1, main, main_heading).ally(2, assistant);
-  s.opponent(0, {0.70, 0.0}, kPi).opponent(1, {0.50, 0.50}, kPi).opponent(2, {0.50, -0.55}, kPi);
+  // Opponent 0 beside its goal, off the shot line (a keeper on it moves the aim: see Aim tests).
+  s.opponent(0, {0.70, 0.30}, kPi).opponent(1, {0.50, 0.50}, kPi).opponent(2, {0.50, -0.55}, kPi);
   return s;
 }
 
@@ -394,3 +396,28 @@ TEST(Assistant, ReachesItsPlace) {
 
 }  // namespace
 }  // namespace vsss::testing
+
+namespace vsss {
+namespace {
+
+// The shot goes where the goalkeeper is not: the centre while it is open, a third of the way
+// to the more open post when an opponent stands on the centre line.
+TEST(Aim, EnemyGoalAimAvoidsAnOpponentOnTheCentreLine) {
+  WorldState w;
+  w.ball = {true, {0.30, 0.0}, {}, 0};
+  EXPECT_EQ(aim_direction(w, Aim::EnemyGoal), (Vec2{1.0, 0.0}));
+  RobotState keeper;
+  keeper.present = true;
+  keeper.pose.position_m = {0.70, 0.03};  // on the centre line, a little to +y
+  w.opponents.push_back(keeper);
+  const Vec2 aim = aim_direction(w, Aim::EnemyGoal);
+  const Vec2 expected = (Vec2{0.75, -w.field.goal_width_m / 3.0} - w.ball.position_m).normalized();
+  EXPECT_NEAR(aim.x, expected.x, 1e-12);
+  EXPECT_NEAR(aim.y, expected.y, 1e-12);
+  keeper.pose.position_m = {0.70, 0.30};  // beside the goal: the centre is open again
+  w.opponents = {keeper};
+  EXPECT_EQ(aim_direction(w, Aim::EnemyGoal), (Vec2{1.0, 0.0}));
+}
+
+}  // namespace
+}  // namespace vsss

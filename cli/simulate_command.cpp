@@ -1,0 +1,200 @@
+// `vsss simulate`: plays a whole match in the simulator and writes its match log.
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <ctime>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli/commands.h"
+#include "core/version.h"
+#include "replay/match_log_writer.h"
+#include "sim/match_runner.h"
+
+namespace vsss::cli {
+
+namespace {
+
+struct SimulateOptions {
+  std::uint64_t seed = 1;
+  double duration_s = 600.0;
+  std::string yellow = "vsss", blue = "chaser";
+  std::string yellow_config = "config", blue_config = "config";
+  std::string noise;
+  int substeps = 4;
+  std::string out;
+  bool json = false;
+};
+
+// "position=0.002,angle=0.01,drop=0.02,latency=1" -> VisionNoise.
+sim::VisionNoise parse_noise(const std::string& text) {
+  sim::VisionNoise n;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos)
+      throw std::runtime_error("--noise: expected key=value, got '" + item + "'");
+    const std::string k = item.substr(0, eq), v = item.substr(eq + 1);
+    double value = 0;
+    try {
+      value = std::stod(v);
+    } catch (const std::exception&) {
+      throw std::runtime_error("--noise: '" + v + "' is not a number");
+    }
+    if (k == "position")
+      n.position_sigma_m = value;
+    else if (k == "angle")
+      n.angle_sigma_rad = value;
+    else if (k == "drop")
+      n.drop_probability = value;
+    else if (k == "latency")
+      n.latency_frames = static_cast<int>(value);
+    else
+      throw std::runtime_error("--noise: unknown key '" + k + "' (position, angle, drop, latency)");
+  }
+  return n;
+}
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+// Sends everything the match produces to the match log (the writer copies and returns at once;
+// its thread does the disk work) and draws a progress bar on a terminal.
+class Recorder final : public sim::MatchObserver {
+ public:
+  Recorder(replay::MatchLogWriter* log, bool progress) : log_(log), progress_(progress) {}
+  void on_frame(const Frame& f) override {
+    if (log_) log_->add_frame(f);
+  }
+  void on_referee(std::int64_t frame, const RefereeCommand& c) override {
+    if (log_) log_->add_referee(frame, c);
+  }
+  void on_trace(TeamColor team, const TickTrace& t) override {
+    if (log_) log_->add_trace(team, t);
+  }
+  void on_event(const sim::RefereeEvent& e) override {
+    if (log_) log_->add_event({e.frame, e.time_s, e.kind, e.team, -1, e.detail});
+  }
+  void on_progress(double fraction) override {
+    if (!progress_) return;
+    const int width = 40, filled = static_cast<int>(fraction * width);
+    fmt::print(stderr, "\r[{}{}] {:3.0f}%", std::string(filled, '#'),
+               std::string(width - filled, ' '), fraction * 100);
+    if (fraction >= 1.0) fmt::print(stderr, "\n");
+  }
+
+ private:
+  replay::MatchLogWriter* log_;
+  bool progress_;
+};
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app, Runner& run) {
+  auto o = std::make_shared<SimulateOptions>();
+  CLI::App* cmd =
+      app.add_subcommand("simulate", "Play a whole match in the simulator and write its log");
+  cmd->add_option("--seed", o->seed, "Match seed (planner, vision noise)");
+  cmd->add_option("--duration", o->duration_s, "Match length in seconds (two halves)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--yellow", o->yellow, "vsss | idle | chaser | wall");
+  cmd->add_option("--blue", o->blue, "vsss | idle | chaser | wall");
+  cmd->add_option("--yellow-config", o->yellow_config,
+                  "Configuration directory of a vsss yellow team");
+  cmd->add_option("--blue-config", o->blue_config, "Configuration directory of a vsss blue team");
+  cmd->add_option("--noise", o->noise,
+                  "Vision noise: position=SIGMA_M,angle=SIGMA_RAD,drop=P,latency=FRAMES");
+  cmd->add_option("--substeps", o->substeps, "Physics substeps per frame")
+      ->check(CLI::Range(1, 64));
+  cmd->add_option("--out", o->out, "Match log to write (.vsslog)")->required();
+  cmd->add_flag("--json", o->json, "Print the summary as one JSON object");
+  cmd->callback([o, &run] {
+    run = [o] {
+      sim::MatchSettings s;
+      s.seed = o->seed;
+      s.duration_s = o->duration_s;
+      s.yellow = o->yellow;
+      s.blue = o->blue;
+      s.noise = parse_noise(o->noise);
+      s.physics.substeps = o->substeps;
+      if (o->yellow == "vsss")
+        s.yellow_config =
+            std::make_shared<const TeamConfig>(load_team_config(o->yellow_config, s.field));
+      if (o->blue == "vsss")
+        s.blue_config =
+            std::make_shared<const TeamConfig>(load_team_config(o->blue_config, s.field));
+
+      replay::MatchMetadata meta;
+      meta.created_utc = utc_now();
+      meta.match_seed = o->seed;
+      meta.source = "simulate";
+      meta.field = s.field;
+      meta.extra["duration_s"] = fmt::format("{}", o->duration_s);
+      meta.extra["substeps"] = std::to_string(o->substeps);
+      meta.extra["noise"] = o->noise;
+      meta.extra["blue_on_left"] = s.referee.blue_on_left ? "true" : "false";
+      for (const auto& [color, kind, config] :
+           {std::tuple{TeamColor::Yellow, o->yellow, s.yellow_config},
+            std::tuple{TeamColor::Blue, o->blue, s.blue_config}}) {
+        replay::TeamInfo info;
+        info.color = color;
+        info.kind = kind;
+        info.name =
+            kind == "vsss"
+                ? "vsss (" + (color == TeamColor::Yellow ? o->yellow_config : o->blue_config) + ")"
+                : kind;
+        if (config) info.config_files = config->files;
+        meta.teams.push_back(info);
+      }
+      replay::MatchLogWriter log(o->out, meta);
+      Recorder recorder(&log, !o->json && isatty(STDERR_FILENO));
+      TscClock clock;
+      const auto t0 = std::chrono::steady_clock::now();
+      const sim::MatchSummary m = sim::run_match(s, &recorder, clock);
+      const double wall_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      log.set_final("score_yellow", std::to_string(m.score.yellow));
+      log.set_final("score_blue", std::to_string(m.score.blue));
+      log.set_final("frames", std::to_string(m.frames));
+      log.set_final("final_state_hash", std::to_string(m.final_state_hash));
+      log.close();
+      const double rtf = wall_s > 0 ? m.match_s / wall_s : 0.0;
+
+      nlohmann::ordered_json j;
+      j["score"] = {{"yellow", m.score.yellow}, {"blue", m.score.blue}};
+      j["fouls"] = nlohmann::json::object();
+      for (const auto& [kind, teams] : m.fouls)
+        for (const auto& [team, count] : teams) j["fouls"][kind][team] = count;
+      j["frames"] = m.frames;
+      j["match_s"] = m.match_s;
+      j["wall_s"] = wall_s;
+      j["real_time_factor"] = rtf;
+      j["final_state_hash"] = m.final_state_hash;
+      j["log"] = o->out;
+      if (o->json) {
+        fmt::print("{}\n", j.dump());
+        return 0;
+      }
+      fmt::print("{} (yellow) {} - {} {} (blue)\n", o->yellow, m.score.yellow, m.score.blue,
+                 o->blue);
+      if (m.fouls.empty()) fmt::print("fouls: none\n");
+      for (const auto& [kind, teams] : m.fouls) {
+        std::string line;
+        for (const auto& [team, count] : teams) line += fmt::format(" {} {}", team, count);
+        fmt::print("fouls {}:{}\n", kind, line);
+      }
+      fmt::print("{} frames ({:.0f} s of play) in {:.2f} s: {:.0f} times real time\n", m.frames,
+                 m.match_s, wall_s, rtf);
+      fmt::print("match log: {}\n", o->out);
+      return 0;
+    };
+  });
+}
+
+}  // namespace vsss::cli

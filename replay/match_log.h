@@ -1,0 +1,69 @@
+// The match log (architecture.md, contract 4): one SQLite 3 file per match, suffix .vsslog,
+// holding the metadata and configuration needed to re-execute, every input frame and referee
+// command, every team tick's trace, the match events and, for live play, latency figures.
+// docs/log-format.md describes the file for anyone querying it with sqlite3 or Python.
+// This header holds the value types shared by MatchLogWriter and MatchLogReader.
+#pragma once
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/geometry/field_geometry.h"
+#include "core/world/frame.h"
+
+namespace vsss::replay {
+
+// The version of the file layout. A reader reads every minor version of its major (a minor
+// version only adds tables, columns or meta keys) and refuses a newer major.
+inline constexpr int kLogFormatMajor = 1;
+inline constexpr int kLogFormatMinor = 0;
+inline constexpr const char* kLogSuffix = ".vsslog";
+
+struct TeamInfo {
+  TeamColor color = TeamColor::None;
+  std::string name;
+  std::string kind;  // "vsss", "chaser", ...
+  // Everything the team ran with, file name -> file text: behaviour trees, positioning samples,
+  // parameters. Enough to rebuild the team for re-execution without the original files.
+  std::map<std::string, std::string> config_files;
+
+  bool operator==(const TeamInfo&) const = default;
+};
+
+struct MatchMetadata {
+  int format_major = 0;  // set by the writer; the reader reports the file's
+  int format_minor = 0;
+  std::string software_version;  // the writer fills these three when left empty
+  std::string software_commit;
+  std::string created_utc;  // ISO 8601, "2024-05-01T12:34:56Z"
+  std::uint64_t match_seed = 0;
+  std::string source;  // "simulate" | "live"
+  FieldGeometry field;
+  std::vector<TeamInfo> teams;  // at most one per colour
+  std::map<std::string, std::string> extra;
+};
+
+// Goals, fouls, half changes and the like.
+struct MatchEvent {
+  std::int64_t frame = 0;
+  double time_s = 0.0;
+  std::string kind;  // "goal", "foul", "half", ...
+  TeamColor team = TeamColor::None;
+  int robot_id = -1;  // -1 when no robot is concerned
+  std::string detail;
+
+  bool operator==(const MatchEvent&) const = default;
+};
+
+// Live play only: how late the commands of one team tick were.
+struct LatencySample {
+  TeamColor team = TeamColor::None;
+  std::int64_t frame = 0;
+  std::int64_t arrival_to_command_ns = 0;  // frame arrival to the command leaving for the radio
+  int frames_skipped = 0;  // frames dropped before this one because the tick was late
+
+  bool operator==(const LatencySample&) const = default;
+};
+
+}  // namespace vsss::replay

@@ -1,0 +1,525 @@
+#include "replay/match_log_writer.h"
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <ctime>
+#include <filesystem>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <unordered_map>
+#include <variant>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/version.h"
+#include "replay/log_codec.h"
+#include "replay/log_schema.h"
+#include "replay/log_sqlite.h"
+
+namespace vsss::replay {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct RefereeItem {
+  std::int64_t frame;
+  RefereeCommand command;
+};
+struct TraceItem {
+  TeamColor team;
+  TickTrace trace;
+};
+struct LatencyItem {
+  LatencySample sample;
+};
+struct FinalItem {
+  std::string key, value;
+};
+using Item = std::variant<Frame, RefereeItem, TraceItem, MatchEvent, LatencyItem, FinalItem>;
+
+// Both queue vectors keep this capacity, so handing an item over does not allocate.
+constexpr std::size_t kQueueReserve = 8192;
+// The tick wakes the writer only when this many items wait; otherwise the writer polls.
+constexpr std::size_t kWakeItems = 256;
+constexpr auto kPollPeriod = std::chrono::milliseconds(20);
+// Commit policy: what a SIGKILL may lose.
+constexpr int kCommitFrames = 30;
+constexpr double kCommitMatchSeconds = 0.5;
+constexpr auto kCommitWallTime = std::chrono::milliseconds(250);
+
+std::string utc_now() {
+  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+// JSON has no infinity or NaN: those are written as strings.
+nlohmann::json json_number(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return v;
+}
+
+std::string costs_json(const std::vector<RoleCosts>& costs) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::array();
+  for (const auto& c : costs) {
+    nlohmann::ordered_json o;
+    o["robot"] = c.robot_id;
+    o["to_ball_s"] = json_number(c.to_ball_s);
+    o["to_own_goal_m"] = json_number(c.to_own_goal_m);
+    j.push_back(std::move(o));
+  }
+  return j.dump();
+}
+
+std::int64_t team_code(TeamColor c) {
+  return static_cast<std::int64_t>(c);
+}
+
+}  // namespace
+
+struct MatchLogWriter::Impl {
+  std::string path;
+  std::uint64_t match_seed = 0;
+  detail::Database db;
+  detail::Statement insert_frame, insert_tick, insert_switch, delete_switches, insert_referee,
+      insert_event, insert_latency, put_meta, insert_string;
+
+  // Used by the writer thread only.
+  detail::BitWriter blob;
+  detail::FrameColumns frame_cols;
+  detail::TickColumns tick_cols;
+  std::unordered_map<std::string, std::uint64_t> strings;
+  std::int64_t last_tick_frame[3] = {INT64_MIN, INT64_MIN, INT64_MIN};
+  bool in_txn = false;
+  int frames_in_txn = 0;
+  std::optional<double> txn_first_time_s;
+  Clock::time_point txn_begin;
+  std::string error;         // the first write failure; later items are dropped
+  std::int64_t dropped = 0;  // items that could not be encoded (beyond the format's limits)
+
+  // Shared with the callers.
+  mutable std::mutex mutex;
+  std::condition_variable wake;
+  std::vector<Item> queue;
+  std::atomic<std::size_t> batch_left{0};
+  bool stop = false;
+  bool closed = false;
+  bool error_reported = false;
+  std::thread thread;
+
+  Impl(const std::string& p, const MatchMetadata& meta);
+  void write_metadata(const MatchMetadata& meta);
+  void prepare();
+  void run();
+  void write(Item& item);
+  void write_frame(const Frame& f);
+  void write_trace(TeamColor team, const TickTrace& t);
+  void write_referee(const RefereeItem& r);
+  void write_event(const MatchEvent& e);
+  void write_latency(const LatencySample& s);
+  void write_final(const FinalItem& f);
+  void begin();
+  void commit();
+  void finish();
+  std::uint64_t intern(const std::string& s);
+
+  template <class T, class... A>
+  void push(A&&... args) {
+    bool notify;
+    {
+      std::lock_guard lock(mutex);
+      if (closed) throw std::logic_error(path + ": match log already closed");
+      queue.emplace_back(std::in_place_type<T>, std::forward<A>(args)...);
+      notify = queue.size() == kWakeItems;
+    }
+    if (notify) wake.notify_one();
+  }
+};
+
+MatchLogWriter::Impl::Impl(const std::string& p, const MatchMetadata& meta)
+    : path(p), match_seed(meta.match_seed) {
+  std::error_code ec;
+  for (const char* suffix : {"", "-wal", "-shm", "-journal"})
+    std::filesystem::remove(path + suffix, ec);
+  db = detail::Database(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+  // The page size must be set before WAL mode fixes it.
+  db.exec(("PRAGMA page_size=" + std::to_string(detail::kPageSize)).c_str());
+  // A file system without shared memory keeps a rollback journal: recording still works, only
+  // a live reader cannot open the file during play.
+  detail::query_text(db, "PRAGMA journal_mode=WAL");
+  db.exec("PRAGMA synchronous=NORMAL");
+  sqlite3_busy_timeout(db.get(), 2000);
+  db.exec("BEGIN");
+  db.exec(detail::kSchemaSql);
+  write_metadata(meta);
+  db.exec("COMMIT");
+  prepare();
+  queue.reserve(kQueueReserve);
+  thread = std::thread([this] { run(); });
+}
+
+void MatchLogWriter::Impl::write_metadata(const MatchMetadata& meta) {
+  detail::Statement put(db, "INSERT OR REPLACE INTO meta (key, value) VALUES (?1, ?2)");
+  auto kv = [&](const std::string& k, const std::string& v) {
+    put.bind(1, k);
+    put.bind(2, v);
+    put.run();
+  };
+  kv("format_major", std::to_string(kLogFormatMajor));
+  kv("format_minor", std::to_string(kLogFormatMinor));
+  kv("software_version",
+     meta.software_version.empty() ? std::string(software_version()) : meta.software_version);
+  kv("software_commit",
+     meta.software_commit.empty() ? std::string(software_commit()) : meta.software_commit);
+  kv("created_utc", meta.created_utc.empty() ? utc_now() : meta.created_utc);
+  kv("match_seed", std::to_string(meta.match_seed));
+  kv("source", meta.source);
+  kv("field", field_geometry_to_json(meta.field));
+  for (const auto& [k, v] : meta.extra) kv("extra." + k, v);
+
+  detail::Statement team(db, "INSERT OR REPLACE INTO teams (team, name, kind) VALUES (?1, ?2, ?3)");
+  detail::Statement file(
+      db, "INSERT OR REPLACE INTO config_files (team, name, text) VALUES (?1, ?2, ?3)");
+  for (const auto& t : meta.teams) {
+    team.bind(1, team_code(t.color));
+    team.bind(2, t.name);
+    team.bind(3, t.kind);
+    team.run();
+    for (const auto& [name, text] : t.config_files) {
+      file.bind(1, team_code(t.color));
+      file.bind(2, name);
+      file.bind(3, text);
+      file.run();
+    }
+  }
+}
+
+void MatchLogWriter::Impl::prepare() {
+  insert_frame = detail::Statement(
+      db,
+      "INSERT OR REPLACE INTO frames (frame, time_s, ball_seen, ball_x, ball_y, "
+      "ball_has_velocity, ball_vx, ball_vy, robots) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)");
+  insert_tick = detail::Statement(
+      db,
+      "INSERT OR REPLACE INTO ticks (id, frame, team, time_s, world_ns, coach_ns, total_ns, "
+      "robot0, role0, robot1, role1, robot2, role2, trace) "
+      "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14)");
+  insert_switch = detail::Statement(
+      db,
+      "INSERT INTO role_switches (team, frame, time_s, robot, from_role, to_role, reason, costs) "
+      "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
+  delete_switches =
+      detail::Statement(db, "DELETE FROM role_switches WHERE frame = ?1 AND team = ?2");
+  insert_referee =
+      detail::Statement(db,
+                        "INSERT INTO referee (frame, foul, team, quadrant, timestamp_s, half) "
+                        "VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
+  insert_event = detail::Statement(db,
+                                   "INSERT INTO events (frame, time_s, kind, team, robot, detail) "
+                                   "VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
+  insert_latency = detail::Statement(
+      db,
+      "INSERT OR REPLACE INTO latency (id, frame, team, arrival_to_command_ns, frames_skipped) "
+      "VALUES (?1, ?2, ?3, ?4, ?5)");
+  put_meta = detail::Statement(db, "INSERT OR REPLACE INTO meta (key, value) VALUES (?1, ?2)");
+  insert_string = detail::Statement(db, "INSERT INTO strings (id, text) VALUES (?1, ?2)");
+}
+
+void MatchLogWriter::Impl::run() {
+  std::vector<Item> batch;
+  batch.reserve(kQueueReserve);
+  for (;;) {
+    bool stopping;
+    {
+      std::unique_lock lock(mutex);
+      wake.wait_for(lock, kPollPeriod, [&] { return stop || queue.size() >= kWakeItems; });
+      batch.swap(queue);
+      stopping = stop;
+    }
+    batch_left = batch.size();
+    for (auto& item : batch) {
+      write(item);
+      --batch_left;
+    }
+    // Destroying the items here keeps their deallocation off the tick's thread.
+    batch.clear();
+    if (in_txn && error.empty() && Clock::now() - txn_begin >= kCommitWallTime) {
+      try {
+        commit();
+      } catch (const std::exception& e) {
+        error = e.what();
+      }
+    }
+    if (stopping) break;
+  }
+  finish();
+}
+
+void MatchLogWriter::Impl::write(Item& item) {
+  if (!error.empty()) return;
+  try {
+    std::visit(
+        [this](auto& v) {
+          using T = std::decay_t<decltype(v)>;
+          if constexpr (std::is_same_v<T, Frame>) write_frame(v);
+          if constexpr (std::is_same_v<T, TraceItem>) write_trace(v.team, v.trace);
+          if constexpr (std::is_same_v<T, RefereeItem>) write_referee(v);
+          if constexpr (std::is_same_v<T, MatchEvent>) write_event(v);
+          if constexpr (std::is_same_v<T, LatencyItem>) write_latency(v.sample);
+          if constexpr (std::is_same_v<T, FinalItem>) write_final(v);
+        },
+        item);
+  } catch (const detail::SqliteError& e) {
+    error = e.what();
+  } catch (const std::length_error&) {
+    // One absurd item must not end the recording: it is left out, and counted in meta.
+    ++dropped;
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+}
+
+void MatchLogWriter::Impl::begin() {
+  if (in_txn) return;
+  db.exec("BEGIN");
+  in_txn = true;
+  frames_in_txn = 0;
+  txn_first_time_s.reset();
+  txn_begin = Clock::now();
+}
+
+void MatchLogWriter::Impl::commit() {
+  if (!in_txn) return;
+  in_txn = false;
+  db.exec("COMMIT");
+}
+
+void MatchLogWriter::Impl::write_frame(const Frame& f) {
+  // Committing before a new frame, never after one, ends each transaction after the traces of
+  // its last frame: what survives a kill is whole frames.
+  if (in_txn && (frames_in_txn >= kCommitFrames ||
+                 (txn_first_time_s && f.time_s - *txn_first_time_s >= kCommitMatchSeconds)))
+    commit();
+  begin();
+  if (!txn_first_time_s) txn_first_time_s = f.time_s;
+  ++frames_in_txn;
+
+  detail::encode_frame(f, frame_cols, blob);
+  auto& s = insert_frame;
+  s.bind(1, f.number);
+  s.bind(2, frame_cols.time_s);
+  s.bind(3, std::int64_t{frame_cols.ball_seen});
+  s.bind(4, frame_cols.ball_x);
+  s.bind(5, frame_cols.ball_y);
+  s.bind(6, std::int64_t{frame_cols.ball_has_velocity});
+  s.bind(7, frame_cols.ball_vx);
+  s.bind(8, frame_cols.ball_vy);
+  const std::string& bytes = blob.bytes();
+  s.bind_blob(9, bytes.data(), bytes.size());
+  s.run();
+}
+
+std::uint64_t MatchLogWriter::Impl::intern(const std::string& text) {
+  if (auto it = strings.find(text); it != strings.end()) return it->second;
+  const std::uint64_t id = strings.size() + 1;
+  insert_string.bind(1, static_cast<std::int64_t>(id));
+  insert_string.bind(2, text);
+  insert_string.run();
+  strings.emplace(text, id);
+  return id;
+}
+
+void MatchLogWriter::Impl::write_trace(TeamColor team, const TickTrace& t) {
+  begin();
+  detail::encode_trace(
+      t, match_seed, [this](const std::string& s) { return intern(s); }, tick_cols, blob);
+  auto& s = insert_tick;
+  s.bind(1, detail::team_frame_id(t.frame_number, team));
+  s.bind(2, t.frame_number);
+  s.bind(3, team_code(team));
+  s.bind(4, tick_cols.time_s);
+  s.bind(5, tick_cols.world_ns);
+  s.bind(6, tick_cols.coach_ns);
+  s.bind(7, tick_cols.total_ns);
+  for (int i = 0; i < detail::kRobotColumnSlots; ++i) {
+    const auto& slot = tick_cols.slots[i];
+    if (!slot.present) continue;  // left NULL by reset()
+    s.bind(8 + 2 * i, slot.robot_id);
+    s.bind(9 + 2 * i, slot.role);
+  }
+  const std::string& bytes = blob.bytes();
+  s.bind_blob(14, bytes.data(), bytes.size());
+  s.run();
+
+  // A replaced tick takes its switches with it.
+  auto& last = last_tick_frame[static_cast<int>(team)];
+  if (t.frame_number <= last) {
+    delete_switches.bind(1, t.frame_number);
+    delete_switches.bind(2, team_code(team));
+    delete_switches.run();
+  }
+  last = std::max(last, t.frame_number);
+  for (const auto& sw : t.switches) {
+    auto& q = insert_switch;
+    q.bind(1, team_code(team));
+    q.bind(2, t.frame_number);
+    q.bind(3, t.time_s);
+    q.bind(4, std::int64_t{sw.robot_id});
+    q.bind(5, std::string_view(to_string(sw.from)));
+    q.bind(6, std::string_view(to_string(sw.to)));
+    q.bind(7, sw.reason);
+    q.bind(8, costs_json(sw.costs));
+    q.run();
+  }
+}
+
+void MatchLogWriter::Impl::write_referee(const RefereeItem& r) {
+  begin();
+  auto& s = insert_referee;
+  s.bind(1, r.frame);
+  s.bind(2, to_string(r.command.foul));
+  s.bind(3, team_code(r.command.team));
+  s.bind(4, static_cast<std::int64_t>(r.command.quadrant));
+  s.bind(5, r.command.timestamp_s);
+  s.bind(6, to_string(r.command.half));
+  s.run();
+}
+
+void MatchLogWriter::Impl::write_event(const MatchEvent& e) {
+  begin();
+  auto& s = insert_event;
+  s.bind(1, e.frame);
+  s.bind(2, e.time_s);
+  s.bind(3, e.kind);
+  s.bind(4, team_code(e.team));
+  s.bind(5, std::int64_t{e.robot_id});
+  s.bind(6, e.detail);
+  s.run();
+}
+
+void MatchLogWriter::Impl::write_latency(const LatencySample& l) {
+  begin();
+  auto& s = insert_latency;
+  s.bind(1, detail::team_frame_id(l.frame, l.team));
+  s.bind(2, l.frame);
+  s.bind(3, team_code(l.team));
+  s.bind(4, l.arrival_to_command_ns);
+  s.bind(5, std::int64_t{l.frames_skipped});
+  s.run();
+}
+
+void MatchLogWriter::Impl::write_final(const FinalItem& f) {
+  begin();
+  put_meta.bind(1, "final." + f.key);
+  put_meta.bind(2, f.value);
+  put_meta.run();
+}
+
+void MatchLogWriter::Impl::finish() {
+  // Best effort after a failure too: whatever can still be committed is worth keeping.
+  auto attempt = [this](auto&& step) {
+    try {
+      step();
+    } catch (const std::exception& e) {
+      if (error.empty()) error = e.what();
+    }
+  };
+  if (dropped > 0) {
+    attempt([this] {
+      begin();
+      put_meta.bind(1, std::string_view("writer.dropped_items"));
+      put_meta.bind(2, std::to_string(dropped));
+      put_meta.run();
+    });
+  }
+  attempt([this] { commit(); });
+  // Statements hold the schema; they go before the journal mode changes.
+  for (auto* s : {&insert_frame, &insert_tick, &insert_switch, &delete_switches, &insert_referee,
+                  &insert_event, &insert_latency, &put_meta, &insert_string})
+    *s = detail::Statement();
+  // Fold the WAL into the file and leave WAL mode, so that the finished log is one
+  // self-contained file that opens read-only anywhere. With a live reader still attached the
+  // WAL stays (busy): the data is safe either way.
+  attempt([this] { db.exec("PRAGMA wal_checkpoint(TRUNCATE)"); });
+  attempt([this] { detail::query_text(db, "PRAGMA journal_mode=DELETE"); });
+  db.close();
+}
+
+// ---------------------------------------------------------------------------------------------
+
+MatchLogWriter::MatchLogWriter(const std::string& path, const MatchMetadata& meta)
+    : impl_(std::make_unique<Impl>(path, meta)) {}
+
+MatchLogWriter::~MatchLogWriter() {
+  try {
+    close();
+  } catch (...) {
+    // A destructor cannot report; close() explicitly to see the error.
+  }
+}
+
+void MatchLogWriter::add_frame(const Frame& f) {
+  impl_->push<Frame>(f);
+}
+
+void MatchLogWriter::add_referee(std::int64_t frame, const RefereeCommand& c) {
+  impl_->push<RefereeItem>(RefereeItem{frame, c});
+}
+
+namespace {
+// Checked on the caller's thread: a bad argument is the caller's bug and must not stop the
+// recording on the writer's thread.
+void require_playing_team(TeamColor team, const char* what) {
+  if (team != TeamColor::Blue && team != TeamColor::Yellow)
+    throw std::invalid_argument(std::string(what) + " needs the blue or the yellow team");
+}
+}  // namespace
+
+void MatchLogWriter::add_trace(TeamColor team, TickTrace trace) {
+  require_playing_team(team, "add_trace");
+  impl_->push<TraceItem>(TraceItem{team, std::move(trace)});
+}
+
+void MatchLogWriter::add_event(const MatchEvent& e) {
+  impl_->push<MatchEvent>(e);
+}
+
+void MatchLogWriter::add_latency(TeamColor team, std::int64_t frame,
+                                 std::int64_t arrival_to_command_ns, int frames_skipped) {
+  require_playing_team(team, "add_latency");
+  impl_->push<LatencyItem>(LatencyItem{{team, frame, arrival_to_command_ns, frames_skipped}});
+}
+
+void MatchLogWriter::set_final(const std::string& key, const std::string& value) {
+  impl_->push<FinalItem>(FinalItem{key, value});
+}
+
+void MatchLogWriter::close() {
+  Impl& d = *impl_;
+  {
+    std::lock_guard lock(d.mutex);
+    d.closed = true;
+    d.stop = true;
+  }
+  d.wake.notify_one();
+  if (d.thread.joinable()) d.thread.join();
+  if (!d.error.empty() && !d.error_reported) {
+    d.error_reported = true;
+    throw std::runtime_error(d.path + ": writing the match log failed: " + d.error);
+  }
+}
+
+std::size_t MatchLogWriter::pending() const {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->queue.size() + impl_->batch_left.load();
+}
+
+}  // namespace vsss::replay

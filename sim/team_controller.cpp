@@ -1,0 +1,119 @@
+#include "sim/team_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/control/differential_drive.h"
+
+namespace vsss::sim {
+
+namespace {
+
+// The strategy.
+class StrategyTeam final : public TeamController {
+ public:
+  StrategyTeam(std::shared_ptr<const TeamConfig> config, TeamSetup setup, const Clock& clock)
+      : team_(std::move(config), setup, clock) {}
+  std::vector<std::pair<int, WheelCommand>> tick(const Frame& f, const RefereeCommand& r) override {
+    trace_ = &team_.tick(f, r);
+    std::vector<std::pair<int, WheelCommand>> out;
+    for (const RobotTrace& rt : trace_->robots) out.emplace_back(rt.robot_id, rt.command);
+    return out;
+  }
+  std::vector<PlacedRobot> placement(const RefereeCommand& c, const Frame& f) override {
+    return team_.placement(c, f);
+  }
+  const TickTrace* last_trace() const override { return trace_; }
+  const Team* team() const override { return &team_; }
+  std::string kind() const override { return "vsss"; }
+
+ private:
+  Team team_;
+  const TickTrace* trace_ = nullptr;
+};
+
+// Baselines: simple on purpose, but they play by the rules (stop unless GAME_ON) and drive
+// with the same differential-drive control as the strategy.
+class Baseline : public TeamController {
+ public:
+  Baseline(TeamColor color, bool defends_positive_x)
+      : color_(color), sign_(defends_positive_x ? -1.0 : 1.0) {}
+  std::vector<std::pair<int, WheelCommand>> tick(const Frame& f, const RefereeCommand& r) override {
+    std::vector<std::pair<int, WheelCommand>> out;
+    for (const RobotObservation& robot : f.team(color_)) {
+      WheelCommand cmd;
+      if (r.foul == Foul::GameOn && robot.seen && f.ball.seen) cmd = drive(robot, f);
+      out.emplace_back(robot.id, cmd);
+    }
+    return out;
+  }
+  std::vector<PlacedRobot> placement(const RefereeCommand&, const Frame&) override { return {}; }
+
+ protected:
+  virtual WheelCommand drive(const RobotObservation& robot, const Frame& f) = 0;
+  WheelCommand go_to(const RobotObservation& robot, Vec2 target, double speed_mps) const {
+    MotionRequest m = MotionRequest::go_to(target, speed_mps);
+    return follow(robot.pose, m, drive_, nullptr);
+  }
+  TeamColor color_;
+  double sign_;  // +1 when the team attacks +x
+  DriveSettings drive_;
+};
+
+class IdleTeam final : public Baseline {
+ public:
+  using Baseline::Baseline;
+  std::string kind() const override { return "idle"; }
+
+ protected:
+  WheelCommand drive(const RobotObservation&, const Frame&) override { return {}; }
+};
+
+// Every robot drives straight at the ball.
+class ChaserTeam final : public Baseline {
+ public:
+  using Baseline::Baseline;
+  std::string kind() const override { return "chaser"; }
+
+ protected:
+  WheelCommand drive(const RobotObservation& robot, const Frame& f) override {
+    return go_to(robot, f.ball.position_m, 0.6);
+  }
+};
+
+// Three robots guard their goal: one on the goal line, two in a line in front of the goal area
+// (a second robot inside the area would be a penalty), all following the ball's y.
+class WallTeam final : public Baseline {
+ public:
+  using Baseline::Baseline;
+  std::string kind() const override { return "wall"; }
+
+ protected:
+  WheelCommand drive(const RobotObservation& robot, const Frame& f) override {
+    const int k = robot.id % 3;
+    const double x = -sign_ * (k == 0 ? 0.69 : 0.52);
+    const double lane = k == 0 ? 0.0 : (k == 1 ? 0.10 : -0.10);
+    const double y = std::clamp(f.ball.position_m.y + lane, -0.3, 0.3);
+    return go_to(robot, {x, y}, 0.5);
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<TeamController> make_team_controller(const std::string& kind, TeamColor color,
+                                                     bool defends_positive_x,
+                                                     std::shared_ptr<const TeamConfig> config,
+                                                     std::uint64_t match_seed, const Clock& clock) {
+  if (kind == "vsss") {
+    if (!config) throw std::invalid_argument("the vsss team needs a configuration");
+    return std::make_unique<StrategyTeam>(
+        std::move(config), TeamSetup{color, defends_positive_x, match_seed, false}, clock);
+  }
+  if (kind == "idle") return std::make_unique<IdleTeam>(color, defends_positive_x);
+  if (kind == "chaser") return std::make_unique<ChaserTeam>(color, defends_positive_x);
+  if (kind == "wall") return std::make_unique<WallTeam>(color, defends_positive_x);
+  throw std::invalid_argument("unknown team '" + kind + "' (vsss, idle, chaser or wall)");
+}
+
+}  // namespace vsss::sim

@@ -1,0 +1,40 @@
+// Who plays a team in a simulated match: the strategy (`vsss`) or a baseline. The match runner
+// sees only this interface, and gives each controller exactly what a live team would get: the
+// vision frame and the referee command.
+#pragma once
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/referee/referee_command.h"
+#include "core/team/team.h"
+#include "core/world/frame.h"
+
+namespace vsss::sim {
+
+class TeamController {
+ public:
+  virtual ~TeamController() = default;
+  // One tick: a wheel command per robot id.
+  virtual std::vector<std::pair<int, WheelCommand>> tick(const Frame& frame,
+                                                         const RefereeCommand& referee) = 0;
+  // The team's placement for a set piece; empty = let the referee place it.
+  virtual std::vector<PlacedRobot> placement(const RefereeCommand& command, const Frame& frame) = 0;
+  // The trace of the last tick, for teams that have one (the strategy).
+  virtual const TickTrace* last_trace() const { return nullptr; }
+  virtual const Team* team() const { return nullptr; }
+  virtual std::string kind() const = 0;
+};
+
+// The names `vsss simulate --yellow/--blue` accepts.
+inline constexpr const char* kTeamKinds[] = {"vsss", "idle", "chaser", "wall"};
+
+// Makes a controller of `kind`; `config` is used by "vsss" only. Throws std::invalid_argument on
+// an unknown kind.
+std::unique_ptr<TeamController> make_team_controller(const std::string& kind, TeamColor color,
+                                                     bool defends_positive_x,
+                                                     std::shared_ptr<const TeamConfig> config,
+                                                     std::uint64_t match_seed, const Clock& clock);
+
+}  // namespace vsss::sim

@@ -1,0 +1,9 @@
+vsss_add_test(test_replay_log
+  SOURCES
+    test_codec.cpp
+    test_damage.cpp
+    test_kill.cpp
+    test_metadata.cpp
+    test_round_trip.cpp
+    test_size.cpp
+  LIBS vsss_replay)

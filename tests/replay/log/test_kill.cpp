@@ -1,0 +1,91 @@
+// A recording killed mid-match (SIGKILL, or an exit that never closes the writer) opens
+// afterwards with every frame up to about half a second before the kill, exactly as written.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
+#include "tests/replay/log/log_test_util.h"
+
+namespace vsss::replay::test {
+namespace {
+
+constexpr int kFramesBeforeKill = 300;  // 5 s of match time
+constexpr double kFrameRateHz = 60.0;
+// Twice real time: quick, yet the writer keeps up as it does in live play.
+constexpr double kPlaybackSpeed = 2.0;
+
+enum class Death { Sigkill, ExitWithoutClose };
+
+// In the child: records the synthetic match, paced, and dies right after handing over the
+// traces of frame kFramesBeforeKill - 1, without closing the writer.
+[[noreturn]] void record_and_die(const std::string& path, Death death) {
+  SyntheticMatch match({.seed = 21});
+  MatchLogWriter* writer = new MatchLogWriter(path, match.metadata());
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < kFramesBeforeKill; ++i) {
+    std::this_thread::sleep_until(
+        start + std::chrono::duration<double>(i / (kFrameRateHz * kPlaybackSpeed)));
+    writer->add_frame(match.next_frame());
+    writer->add_trace(TeamColor::Blue, match.trace(TeamColor::Blue));
+    writer->add_trace(TeamColor::Yellow, match.trace(TeamColor::Yellow));
+  }
+  if (death == Death::Sigkill) raise(SIGKILL);
+  _exit(0);
+}
+
+void check_killed_recording(Death death) {
+  TempDir dir;
+  const std::string path = dir.file("killed.vsslog");
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) record_and_die(path, death);
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  if (death == Death::Sigkill) {
+    ASSERT_TRUE(WIFSIGNALED(status));
+    ASSERT_EQ(WTERMSIG(status), SIGKILL);
+  } else {
+    ASSERT_TRUE(WIFEXITED(status));
+  }
+
+  const auto reader = MatchLogReader::open(path);
+  // T is the match time of the last frame handed over; everything up to T - 1 s must be there.
+  const double t_kill = (kFramesBeforeKill - 1) / kFrameRateHz;
+  const auto must_have = static_cast<std::int64_t>((t_kill - 1.0) * kFrameRateHz);
+  EXPECT_GE(reader.last_frame(), must_have);
+  EXPECT_LT(reader.last_frame(), kFramesBeforeKill);
+  EXPECT_EQ(reader.first_frame(), 0);
+  EXPECT_EQ(reader.frame_count(), reader.last_frame() + 1);
+  EXPECT_EQ(reader.metadata().match_seed, 21u);
+
+  // Exactly what the child recorded: the same seed gives the same match.
+  SyntheticMatch match({.seed = 21});
+  for (std::int64_t i = 0; i <= reader.last_frame(); ++i) {
+    const Frame f = match.next_frame();
+    const TickTrace blue = match.trace(TeamColor::Blue);
+    const TickTrace yellow = match.trace(TeamColor::Yellow);
+    const auto got = reader.frame(i);
+    ASSERT_TRUE(got);
+    EXPECT_EQ(*got, f);
+    const auto got_blue = reader.trace(TeamColor::Blue, i);
+    const auto got_yellow = reader.trace(TeamColor::Yellow, i);
+    ASSERT_TRUE(got_blue && got_yellow);
+    expect_same_trace(blue, *got_blue);
+    expect_same_trace(yellow, *got_yellow);
+  }
+  EXPECT_TRUE(reader.damage().empty()) << reader.damage().front();
+}
+
+TEST(MatchLogKilled, SigkillKeepsAllButTheLastHalfSecond) {
+  check_killed_recording(Death::Sigkill);
+}
+
+TEST(MatchLogKilled, ExitWithoutCloseKeepsAllButTheLastHalfSecond) {
+  check_killed_recording(Death::ExitWithoutClose);
+}
+
+}  // namespace
+}  // namespace vsss::replay::test

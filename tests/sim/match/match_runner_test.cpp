@@ -1,0 +1,96 @@
+// Whole simulated matches: deterministic, the strategy plays, the baselines do what they say.
+#include <gtest/gtest.h>
+
+#include "sim/match_runner.h"
+#include "sim/physics_world.h"
+
+namespace vsss::sim {
+namespace {
+
+std::shared_ptr<const TeamConfig> strategy() {
+  static const auto config = std::make_shared<const TeamConfig>(load_team_config("config"));
+  return config;
+}
+
+MatchSettings settings(const std::string& yellow, const std::string& blue, double duration_s,
+                       std::uint64_t seed = 3) {
+  MatchSettings s;
+  s.seed = seed;
+  s.duration_s = duration_s;
+  s.yellow = yellow;
+  s.blue = blue;
+  if (yellow == "vsss") s.yellow_config = strategy();
+  if (blue == "vsss") s.blue_config = strategy();
+  return s;
+}
+
+struct Counting final : MatchObserver {
+  std::int64_t frames = 0, traces = 0, referee_changes = 0;
+  std::vector<RefereeEvent> events;
+  void on_frame(const Frame&) override { ++frames; }
+  void on_trace(TeamColor, const TickTrace&) override { ++traces; }
+  void on_referee(std::int64_t, const RefereeCommand&) override { ++referee_changes; }
+  void on_event(const RefereeEvent& e) override { events.push_back(e); }
+};
+
+TEST(MatchRunner, SameSettingsGiveTheSameMatchBitForBit) {
+  SteadyClock clock;
+  const MatchSummary a = run_match(settings("vsss", "chaser", 20.0), nullptr, clock);
+  const MatchSummary b = run_match(settings("vsss", "chaser", 20.0), nullptr, clock);
+  EXPECT_EQ(a.final_state_hash, b.final_state_hash);
+  EXPECT_EQ(a.frames, 1200);
+  EXPECT_EQ(a.score.yellow, b.score.yellow);
+  const MatchSummary c = run_match(settings("vsss", "chaser", 20.0, 4), nullptr, clock);
+  EXPECT_NE(a.final_state_hash, c.final_state_hash);  // the seed matters (RRT, and so play)
+}
+
+TEST(MatchRunner, ReportsEveryFrameTraceAndRefereeChange) {
+  SteadyClock clock;
+  Counting seen;
+  const MatchSummary m = run_match(settings("vsss", "vsss", 10.0), &seen, clock);
+  EXPECT_EQ(seen.frames, m.frames);
+  EXPECT_EQ(seen.traces, 2 * m.frames);  // both teams are the strategy
+  EXPECT_GE(seen.referee_changes, 3);    // KICKOFF, STOP, GAME_ON
+}
+
+TEST(MatchRunner, TheStrategyScoresAgainstIdle) {
+  SteadyClock clock;
+  const MatchSummary m = run_match(settings("vsss", "idle", 120.0), nullptr, clock);
+  EXPECT_GE(m.score.yellow, 1) << "no goal in 120 s against robots that stand still";
+  EXPECT_EQ(m.score.blue, 0);
+}
+
+TEST(MatchRunner, UnknownTeamKindIsAnError) {
+  SteadyClock clock;
+  EXPECT_THROW(run_match(settings("vsss", "nobody", 1.0), nullptr, clock), std::invalid_argument);
+}
+
+// Baselines: a chaser's robots close in on a still ball; the wall's stay at their goal.
+TEST(Baselines, ChaserDrivesAtTheBallAndWallGuardsItsGoal) {
+  SteadyClock clock;
+  for (const char* kind : {"chaser", "wall", "idle"}) {
+    auto team = make_team_controller(kind, TeamColor::Blue, false, nullptr, 1, clock);
+    PhysicsWorld world(FieldGeometry{}, PhysicsSettings{});
+    world.set_kickoff_positions(true);
+    world.place_ball({0.3, 0.3});
+    RefereeCommand game_on;
+    game_on.foul = Foul::GameOn;
+    const double before = distance(world.robot(TeamColor::Blue, 1).pose.position_m, {0.3, 0.3});
+    for (int i = 0; i < 90; ++i) {
+      for (const auto& [id, w] : team->tick(world.observe(i, i / 60.0), game_on))
+        world.set_command(TeamColor::Blue, id, w);
+      world.step();
+    }
+    const Vec2 p = world.robot(TeamColor::Blue, 1).pose.position_m;
+    if (std::string(kind) == "chaser") {
+      EXPECT_LT(distance(p, {0.3, 0.3}), before - 0.2) << kind;
+    } else if (std::string(kind) == "wall") {
+      EXPECT_LT(p.x, -0.4) << kind;
+    } else {
+      EXPECT_NEAR(distance(p, {0.3, 0.3}), before, 1e-9) << kind;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace vsss::sim
