@@ -11,5 +11,6 @@ using Runner = std::function<int()>;
 void add_tree_command(CLI::App& app, Runner& run);
 void add_bench_command(CLI::App& app, Runner& run);
 void add_simulate_command(CLI::App& app, Runner& run);
+void add_replay_command(CLI::App& app, Runner& run);
 
 }  // namespace vsss::cli

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   vsss::cli::add_tree_command(app, run);
   vsss::cli::add_bench_command(app, run);
   vsss::cli::add_simulate_command(app, run);
+  vsss::cli::add_replay_command(app, run);
   CLI11_PARSE(app, argc, argv);
   try {
     return run ? run() : 0;

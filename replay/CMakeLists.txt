@@ -6,7 +6,8 @@ add_library(vsss_replay STATIC
   log_sqlite.cpp
   match_log_reader.cpp
   match_log_synthetic.cpp
-  match_log_writer.cpp)
+  match_log_writer.cpp
+  reexecution.cpp)
 target_link_libraries(vsss_replay
   PUBLIC vsss_core SQLite::SQLite3 Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json)

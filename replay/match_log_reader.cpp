@@ -4,8 +4,9 @@
 #include <charconv>
 #include <limits>
 #include <map>
-#include <mutex>
 #include <set>
+#include <string_view>
+#include <type_traits>
 
 #include "replay/log_codec.h"
 #include "replay/log_schema.h"
@@ -57,9 +58,8 @@ double real_or_flag(const Statement& s, int c, bool& null_flag) {
 }
 
 // Columns as in kFrameColumns, from column `c0`.
-Frame read_frame_row(const Statement& s, int c0) {
+detail::FrameColumns read_frame_columns(const Statement& s, int c0) {
   detail::FrameColumns cols;
-  const std::int64_t number = required_int(s, c0);
   cols.time_s = real_or_flag(s, c0 + 1, cols.any_null);
   cols.ball_seen = required_int(s, c0 + 2) != 0;
   cols.ball_x = real_or_flag(s, c0 + 3, cols.any_null);
@@ -67,13 +67,33 @@ Frame read_frame_row(const Statement& s, int c0) {
   cols.ball_has_velocity = required_int(s, c0 + 5) != 0;
   cols.ball_vx = real_or_flag(s, c0 + 6, cols.any_null);
   cols.ball_vy = real_or_flag(s, c0 + 7, cols.any_null);
-  return detail::decode_frame(number, cols, s.blob(c0 + 8));
+  return cols;
 }
 
-struct TickRow {
-  TeamColor team;
-  TickTrace trace;
-};
+// Columns as in kTickColumns, from column `c0`; checks that the key matches frame and team.
+detail::TickColumns read_tick_columns(const Statement& s, int c0, std::int64_t& frame,
+                                      TeamColor& team) {
+  detail::TickColumns cols;
+  const std::int64_t id = required_int(s, c0);
+  frame = required_int(s, c0 + 1);
+  const auto t = detail::team_from_code(required_int(s, c0 + 2));
+  if (!t || *t == TeamColor::None || detail::team_frame_id(frame, *t) != id)
+    throw DecodeError("the row's key does not match its frame and team");
+  team = *t;
+  cols.time_s = real_or_flag(s, c0 + 3, cols.time_null);
+  cols.world_ns = required_int(s, c0 + 4);
+  cols.coach_ns = required_int(s, c0 + 5);
+  cols.total_ns = required_int(s, c0 + 6);
+  for (int i = 0; i < detail::kRobotColumnSlots; ++i) {
+    auto& slot = cols.slots[i];
+    const int c = c0 + 7 + 2 * i;
+    slot.present = !s.is_null(c);
+    if (!slot.present) continue;
+    slot.robot_id = s.int64(c);
+    slot.role = required_int(s, c + 1);
+  }
+  return cols;
+}
 
 // A key of `table` as a reader of the damage report thinks of it.
 std::string key_text(const std::string& table, std::int64_t key) {
@@ -86,28 +106,45 @@ std::string key_text(const std::string& table, std::int64_t key) {
   return "row " + std::to_string(key);
 }
 
+bool playing(TeamColor team) {
+  return team == TeamColor::Blue || team == TeamColor::Yellow;
+}
+
 }  // namespace
 
 struct MatchLogReader::Impl {
+  // The encoded rows that decoded at open(), kept in one buffer: every later answer comes from
+  // them, so it agrees with what open() found (on a damaged page SQLite's answers depend on what
+  // was read before) and costs no query.
+  struct FrameRef {
+    std::int64_t number;
+    detail::FrameColumns cols;
+    std::size_t offset, size;
+  };
+  struct TickRef {
+    std::int64_t frame;
+    detail::TickColumns cols;
+    std::size_t offset, size;
+  };
+
   std::string path;
-  detail::Database db;
+  detail::Database db;  // open during open() only
   MatchMetadata meta;
   std::map<std::string, std::string> finals;
   std::map<std::uint64_t, std::string> strings;
   std::vector<std::pair<std::int64_t, RefereeCommand>> referee;
   std::vector<MatchEvent> events;
-  std::vector<std::int64_t> frames_ok;     // readable frames, ascending
-  std::vector<std::int64_t> traces_ok[2];  // readable traces per team, ascending
+  std::vector<LatencySample> latency[2];
+  bool traced[2] = {false, false};  // the team recorded traces: meta says so, or rows exist
+  std::string arena;
+  std::vector<FrameRef> frames;   // ascending
+  std::vector<TickRef> ticks[2];  // per team, ascending
   std::int64_t first = 0, last = -1, count = 0;
+  std::vector<std::string> damage;
+  std::set<std::string> damage_seen;
+  std::size_t damage_dropped = 0;
 
-  mutable std::recursive_mutex mutex;
-  mutable Statement get_frame, get_tick;
-  mutable std::vector<std::string> damage;
-  mutable std::set<std::string> damage_seen;
-  mutable std::size_t damage_dropped = 0;
-
-  void note(const std::string& what) const {
-    std::lock_guard lock(mutex);
+  void note(const std::string& what) {
     if (!damage_seen.insert(what).second) return;
     if (damage.size() < kMaxDamageReports)
       damage.push_back(what);
@@ -117,35 +154,40 @@ struct MatchLogReader::Impl {
 
   // Whether a seek to the first row at or after `from` works, and which row it finds.
   enum class Probe { Row, End, Error };
-  Probe probe(const std::string& table, std::int64_t from, std::int64_t to,
-              std::int64_t& found) const;
+  Probe probe(const std::string& table, std::int64_t from, std::int64_t to, std::int64_t& found);
 
-  // Every row of a rowid table with from <= rowid <= to, in order, skipping what cannot be
-  // read; `row` gets the statement (column 0 is the rowid, then `columns`).
+  // Every row of a rowid table, in key order, skipping what cannot be read; `row` gets the
+  // statement (column 0 is the rowid, then `columns`).
   template <class F>
-  void scan(const std::string& table, const std::string& columns, std::int64_t from,
-            std::int64_t to, F&& row) const;
+  void scan(const std::string& table, const std::string& columns, F&& row);
 
   const std::string* lookup_string(std::uint64_t id) const {
     auto it = strings.find(id);
     return it == strings.end() ? nullptr : &it->second;
   }
-  // Columns as in kTickColumns, from column `c0`.
-  TickRow read_tick_row(const Statement& s, int c0) const;
-
-  std::optional<Frame> lookup_frame(std::int64_t number) const;
-  std::optional<TickTrace> lookup_trace(TeamColor team, std::int64_t frame) const;
+  std::string_view bytes(std::size_t offset, std::size_t size) const {
+    return std::string_view(arena).substr(offset, size);
+  }
+  Frame decode(const FrameRef& r) const {
+    return detail::decode_frame(r.number, r.cols, bytes(r.offset, r.size));
+  }
+  TickTrace decode(const TickRef& r, int& missing_strings) const {
+    return detail::decode_trace(
+        r.frame, r.cols, bytes(r.offset, r.size), meta.match_seed,
+        [this](std::uint64_t sid) { return lookup_string(sid); }, missing_strings);
+  }
+  const FrameRef* find_frame(std::int64_t number) const;
+  const TickRef* find_tick(TeamColor team, std::int64_t frame) const;
 
   void load_meta();
   void load_teams();
   void load_small_tables();
-  void scan_frames_and_ticks();
+  void load_frames_and_ticks();
   void find_complete_range();
 };
 
 MatchLogReader::Impl::Probe MatchLogReader::Impl::probe(const std::string& table, std::int64_t from,
-                                                        std::int64_t to,
-                                                        std::int64_t& found) const {
+                                                        std::int64_t to, std::int64_t& found) {
   try {
     Statement s(db, ("SELECT rowid FROM " + table +
                      " WHERE rowid >= ?1 AND rowid <= ?2 ORDER BY rowid LIMIT 1")
@@ -163,8 +205,8 @@ MatchLogReader::Impl::Probe MatchLogReader::Impl::probe(const std::string& table
 }
 
 template <class F>
-void MatchLogReader::Impl::scan(const std::string& table, const std::string& columns,
-                                std::int64_t from, std::int64_t to, F&& row) const {
+void MatchLogReader::Impl::scan(const std::string& table, const std::string& columns, F&& row) {
+  const std::int64_t from = -kMaxKey, to = kMaxKey;
   Statement s;
   try {
     s = Statement(db, ("SELECT rowid, " + columns + " FROM " + table +
@@ -250,35 +292,6 @@ void MatchLogReader::Impl::scan(const std::string& table, const std::string& col
   }
 }
 
-TickRow MatchLogReader::Impl::read_tick_row(const Statement& s, int c0) const {
-  detail::TickColumns cols;
-  const std::int64_t id = required_int(s, c0);
-  const std::int64_t frame = required_int(s, c0 + 1);
-  const auto team = detail::team_from_code(required_int(s, c0 + 2));
-  if (!team || *team == TeamColor::None || detail::team_frame_id(frame, *team) != id)
-    throw DecodeError("the row's key does not match its frame and team");
-  cols.time_s = real_or_flag(s, c0 + 3, cols.time_null);
-  cols.world_ns = required_int(s, c0 + 4);
-  cols.coach_ns = required_int(s, c0 + 5);
-  cols.total_ns = required_int(s, c0 + 6);
-  for (int i = 0; i < detail::kRobotColumnSlots; ++i) {
-    auto& slot = cols.slots[i];
-    const int c = c0 + 7 + 2 * i;
-    slot.present = !s.is_null(c);
-    if (!slot.present) continue;
-    slot.robot_id = s.int64(c);
-    slot.role = required_int(s, c + 1);
-  }
-  int missing = 0;
-  TickRow r{*team, detail::decode_trace(
-                       frame, cols, s.blob(c0 + 13), meta.match_seed,
-                       [this](std::uint64_t sid) { return lookup_string(sid); }, missing)};
-  if (missing)
-    note("strings: " + std::to_string(missing) + " RRT purpose(s) of frame " +
-         std::to_string(frame) + " refer to a missing string");
-  return r;
-}
-
 void MatchLogReader::Impl::load_meta() {
   std::map<std::string, std::string> kv;
   // The meta table decides whether this is a log at all, so its errors are open()'s errors.
@@ -331,6 +344,10 @@ void MatchLogReader::Impl::load_meta() {
       meta.extra[k.substr(6)] = v;
     } else if (k.rfind("final.", 0) == 0) {
       finals[k.substr(6)] = v;
+    } else if (k == "traced.blue") {
+      traced[0] = true;
+    } else if (k == "traced.yellow") {
+      traced[1] = true;
     } else if (k == "writer.dropped_items") {
       note("writer: " + v + " item(s) beyond the format's limits were not recorded");
     }
@@ -339,7 +356,7 @@ void MatchLogReader::Impl::load_meta() {
 
 void MatchLogReader::Impl::load_teams() {
   std::map<std::int64_t, TeamInfo> teams;
-  scan("teams", "team, name, kind", -kMaxKey, kMaxKey, [&](const Statement& s) {
+  scan("teams", "team, name, kind", [&](const Statement& s) {
     const auto color = detail::team_from_code(s.int64(1));
     if (!color) return note("teams: bad team code " + std::to_string(s.int64(1)));
     TeamInfo& t = teams[s.int64(1)];
@@ -347,7 +364,7 @@ void MatchLogReader::Impl::load_teams() {
     t.name = s.text(2);
     t.kind = s.text(3);
   });
-  scan("config_files", "team, name, text", -kMaxKey, kMaxKey, [&](const Statement& s) {
+  scan("config_files", "team, name, text", [&](const Statement& s) {
     const auto color = detail::team_from_code(s.int64(1));
     if (!color) return note("config_files: bad team code " + std::to_string(s.int64(1)));
     TeamInfo& t = teams[s.int64(1)];
@@ -358,124 +375,120 @@ void MatchLogReader::Impl::load_teams() {
 }
 
 void MatchLogReader::Impl::load_small_tables() {
-  scan("strings", "id, text", -kMaxKey, kMaxKey,
+  scan("strings", "id, text",
        [&](const Statement& s) { strings[static_cast<std::uint64_t>(s.int64(1))] = s.text(2); });
 
-  scan("referee", "frame, foul, team, quadrant, timestamp_s, half", -kMaxKey, kMaxKey,
-       [&](const Statement& s) {
-         RefereeCommand c;
-         const auto foul = foul_from_string(s.text(2));
-         const auto team = detail::team_from_code(s.int64(3));
-         const auto half = detail::half_from_name(s.text(6));
-         const std::int64_t quadrant = s.int64(4);
-         if (!foul || !team || !half || quadrant < 0 || quadrant > 4)
-           return note("referee: row " + std::to_string(s.int64(0)) + " has bad values");
-         c.foul = *foul;
-         c.team = *team;
-         c.quadrant = static_cast<Quadrant>(quadrant);
-         bool null_time = false;
-         c.timestamp_s = real_or_flag(s, 5, null_time);
-         c.half = *half;
-         referee.emplace_back(s.int64(1), c);
-       });
+  scan("referee", "frame, foul, team, quadrant, timestamp_s, half", [&](const Statement& s) {
+    RefereeCommand c;
+    const auto foul = foul_from_string(s.text(2));
+    const auto team = detail::team_from_code(s.int64(3));
+    const auto half = detail::half_from_name(s.text(6));
+    const std::int64_t quadrant = s.int64(4);
+    if (!foul || !team || !half || quadrant < 0 || quadrant > 4)
+      return note("referee: row " + std::to_string(s.int64(0)) + " has bad values");
+    c.foul = *foul;
+    c.team = *team;
+    c.quadrant = static_cast<Quadrant>(quadrant);
+    bool null_time = false;
+    c.timestamp_s = real_or_flag(s, 5, null_time);
+    c.half = *half;
+    referee.emplace_back(s.int64(1), c);
+  });
   std::stable_sort(referee.begin(), referee.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
 
-  scan("events", "frame, time_s, kind, team, robot, detail", -kMaxKey, kMaxKey,
-       [&](const Statement& s) {
-         MatchEvent e;
-         const auto team = detail::team_from_code(s.int64(4));
-         const std::int64_t robot = s.int64(5);
-         if (!team || robot < std::numeric_limits<int>::min() ||
-             robot > std::numeric_limits<int>::max())
-           return note("events: row " + std::to_string(s.int64(0)) + " has bad values");
-         e.frame = s.int64(1);
-         bool null_time = false;
-         e.time_s = real_or_flag(s, 2, null_time);
-         e.kind = s.text(3);
-         e.team = *team;
-         e.robot_id = static_cast<int>(robot);
-         e.detail = s.text(6);
-         events.push_back(std::move(e));
-       });
+  scan("events", "frame, time_s, kind, team, robot, detail", [&](const Statement& s) {
+    MatchEvent e;
+    const auto team = detail::team_from_code(s.int64(4));
+    const std::int64_t robot = s.int64(5);
+    if (!team || robot < std::numeric_limits<int>::min() || robot > std::numeric_limits<int>::max())
+      return note("events: row " + std::to_string(s.int64(0)) + " has bad values");
+    e.frame = s.int64(1);
+    bool null_time = false;
+    e.time_s = real_or_flag(s, 2, null_time);
+    e.kind = s.text(3);
+    e.team = *team;
+    e.robot_id = static_cast<int>(robot);
+    e.detail = s.text(6);
+    events.push_back(std::move(e));
+  });
+
+  scan("latency", "frame, team, arrival_to_command_ns, frames_skipped", [&](const Statement& s) {
+    const auto team = detail::team_from_code(s.int64(2));
+    if (!team || !playing(*team) || detail::team_frame_id(s.int64(1), *team) != s.int64(0))
+      return note("latency: " + key_text("latency", s.int64(0)) + " has bad values");
+    const std::int64_t skipped =
+        std::clamp<std::int64_t>(s.int64(4), 0, std::numeric_limits<int>::max());
+    latency[static_cast<int>(*team)].push_back(
+        {*team, s.int64(1), s.int64(3), static_cast<int>(skipped)});
+  });
 }
 
-void MatchLogReader::Impl::scan_frames_and_ticks() {
-  scan("frames", kFrameColumns, -kMaxKey, kMaxKey, [&](const Statement& s) {
+void MatchLogReader::Impl::load_frames_and_ticks() {
+  scan("frames", kFrameColumns, [&](const Statement& s) {
+    const std::int64_t number = s.int64(0);
     try {
-      read_frame_row(s, 1);
-      frames_ok.push_back(s.int64(0));
+      const detail::FrameColumns cols = read_frame_columns(s, 1);
+      const std::string_view blob = s.blob(9);
+      detail::decode_frame(number, cols, blob);  // only what decodes is kept
+      frames.push_back({number, cols, arena.size(), blob.size()});
+      arena.append(blob);
     } catch (const DecodeError& e) {
-      note("frames: frame " + std::to_string(s.int64(0)) + " damaged (" + e.what() + ")");
+      note("frames: frame " + std::to_string(number) + " damaged (" + e.what() + ")");
     }
   });
-  scan("ticks", kTickColumns, -kMaxKey, kMaxKey, [&](const Statement& s) {
+  int missing_strings = 0;
+  scan("ticks", kTickColumns, [&](const Statement& s) {
     try {
-      const TickRow r = read_tick_row(s, 1);
-      traces_ok[static_cast<int>(r.team)].push_back(r.trace.frame_number);
+      std::int64_t frame = 0;
+      TeamColor team = TeamColor::None;
+      const detail::TickColumns cols = read_tick_columns(s, 1, frame, team);
+      const std::string_view blob = s.blob(14);
+      TickRef ref{frame, cols, arena.size(), blob.size()};
+      arena.append(blob);
+      try {
+        decode(ref, missing_strings);
+      } catch (const DecodeError&) {
+        arena.resize(ref.offset);
+        throw;
+      }
+      ticks[static_cast<int>(team)].push_back(ref);
+      traced[static_cast<int>(team)] = true;
     } catch (const DecodeError& e) {
       note("ticks: " + key_text("ticks", s.int64(0)) + " damaged (" + e.what() + ")");
     }
   });
+  if (missing_strings)
+    note("strings: " + std::to_string(missing_strings) +
+         " RRT purposes refer to a missing string (they read \"?\")");
 }
 
 void MatchLogReader::Impl::find_complete_range() {
-  std::vector<TeamColor> traced;
-  for (int t = 0; t < 2; ++t)
-    if (!traces_ok[t].empty()) traced.push_back(static_cast<TeamColor>(t));
-  for (auto it = frames_ok.rbegin(); it != frames_ok.rend(); ++it) {
-    const bool complete = std::all_of(traced.begin(), traced.end(), [&](TeamColor t) {
-      const auto& ok = traces_ok[static_cast<int>(t)];
-      return std::binary_search(ok.begin(), ok.end(), *it);
-    });
-    // On a partly overwritten page a key lookup (a binary search among the page's cells) can
-    // miss a row that the scan read: confirm the frame the way frame() and trace() will see it.
-    if (!complete || !lookup_frame(*it)) continue;
-    if (!std::all_of(traced.begin(), traced.end(),
-                     [&](TeamColor t) { return lookup_trace(t, *it).has_value(); }))
-      continue;
-    last = *it;
-    first = frames_ok.front();
-    count = static_cast<std::int64_t>(frames_ok.rend() - it);
+  for (auto it = frames.rbegin(); it != frames.rend(); ++it) {
+    bool complete = true;
+    for (auto team : {TeamColor::Blue, TeamColor::Yellow})
+      if (traced[static_cast<int>(team)] && !find_tick(team, it->number)) complete = false;
+    if (!complete) continue;
+    last = it->number;
+    first = frames.front().number;
+    count = static_cast<std::int64_t>(frames.rend() - it);
     return;
   }
 }
 
-std::optional<Frame> MatchLogReader::Impl::lookup_frame(std::int64_t number) const {
-  std::lock_guard lock(mutex);
-  if (!get_frame.valid()) return std::nullopt;
-  try {
-    get_frame.reset();
-    get_frame.bind(1, number);
-    if (!get_frame.step()) return std::nullopt;
-    Frame f = read_frame_row(get_frame, 0);
-    get_frame.reset();
-    return f;
-  } catch (const std::exception& e) {
-    get_frame.reset();
-    note("frames: frame " + std::to_string(number) + " unreadable (" + e.what() + ")");
-    return std::nullopt;
-  }
+const MatchLogReader::Impl::FrameRef* MatchLogReader::Impl::find_frame(std::int64_t number) const {
+  auto it = std::lower_bound(frames.begin(), frames.end(), number,
+                             [](const FrameRef& r, std::int64_t n) { return r.number < n; });
+  return it != frames.end() && it->number == number ? &*it : nullptr;
 }
 
-std::optional<TickTrace> MatchLogReader::Impl::lookup_trace(TeamColor team,
-                                                            std::int64_t frame) const {
-  if (team != TeamColor::Blue && team != TeamColor::Yellow) return std::nullopt;
-  std::lock_guard lock(mutex);
-  if (!get_tick.valid()) return std::nullopt;
-  try {
-    get_tick.reset();
-    get_tick.bind(1, detail::team_frame_id(frame, team));
-    if (!get_tick.step()) return std::nullopt;
-    TickRow r = read_tick_row(get_tick, 0);
-    get_tick.reset();
-    return std::move(r.trace);
-  } catch (const std::exception& e) {
-    get_tick.reset();
-    note("ticks: " + key_text("ticks", detail::team_frame_id(frame, team)) + " unreadable (" +
-         e.what() + ")");
-    return std::nullopt;
-  }
+const MatchLogReader::Impl::TickRef* MatchLogReader::Impl::find_tick(TeamColor team,
+                                                                     std::int64_t frame) const {
+  if (!playing(team)) return nullptr;
+  const auto& v = ticks[static_cast<int>(team)];
+  auto it = std::lower_bound(v.begin(), v.end(), frame,
+                             [](const TickRef& r, std::int64_t f) { return r.frame < f; });
+  return it != v.end() && it->frame == frame ? &*it : nullptr;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -496,17 +509,10 @@ MatchLogReader MatchLogReader::open(const std::string& path) {
   d->load_meta();
   d->load_teams();
   d->load_small_tables();
-  d->scan_frames_and_ticks();
-  try {
-    d->get_frame = Statement(
-        d->db, (std::string("SELECT ") + kFrameColumns + " FROM frames WHERE frame = ?1").c_str());
-    d->get_tick = Statement(
-        d->db, (std::string("SELECT ") + kTickColumns + " FROM ticks WHERE id = ?1").c_str());
-  } catch (const SqliteError& e) {
-    // Lookups then find nothing; the scan above already said why.
-    d->note(std::string("lookups unavailable (") + e.what() + ")");
-  }
+  d->load_frames_and_ticks();
   d->find_complete_range();
+  // Everything is in memory now: letting the file go keeps a live writer's checkpoints free.
+  d->db.close();
   return MatchLogReader(std::move(d));
 }
 
@@ -536,11 +542,16 @@ std::int64_t MatchLogReader::last_frame() const {
 }
 
 std::optional<Frame> MatchLogReader::frame(std::int64_t number) const {
-  return impl_->lookup_frame(number);
+  const Impl::FrameRef* r = impl_->find_frame(number);
+  if (!r) return std::nullopt;
+  return impl_->decode(*r);
 }
 
 std::optional<TickTrace> MatchLogReader::trace(TeamColor team, std::int64_t frame) const {
-  return impl_->lookup_trace(team, frame);
+  const Impl::TickRef* r = impl_->find_tick(team, frame);
+  if (!r) return std::nullopt;
+  int missing = 0;
+  return impl_->decode(*r, missing);
 }
 
 std::vector<std::pair<std::int64_t, RefereeCommand>> MatchLogReader::referee_commands() const {
@@ -561,61 +572,34 @@ std::vector<MatchEvent> MatchLogReader::events() const {
 }
 
 std::vector<LatencySample> MatchLogReader::latency(TeamColor team) const {
-  const Impl& d = *impl_;
-  std::vector<LatencySample> out;
-  if (team != TeamColor::Blue && team != TeamColor::Yellow) return out;
-  std::lock_guard lock(d.mutex);
-  d.scan("latency", "frame, team, arrival_to_command_ns, frames_skipped", -kMaxKey, kMaxKey,
-         [&](const Statement& s) {
-           if (s.int64(2) != static_cast<std::int64_t>(team)) return;
-           const std::int64_t skipped = s.int64(4);
-           out.push_back({team, s.int64(1), s.int64(3),
-                          static_cast<int>(std::clamp<std::int64_t>(
-                              skipped, 0, std::numeric_limits<int>::max()))});
-         });
-  return out;
+  if (!playing(team)) return {};
+  return impl_->latency[static_cast<int>(team)];
 }
 
 void MatchLogReader::for_each_frame(const std::function<void(const Frame&)>& f) const {
   const Impl& d = *impl_;
-  if (d.last < d.first) return;
-  std::lock_guard lock(d.mutex);
-  d.scan("frames", kFrameColumns, d.first, d.last, [&](const Statement& s) {
-    std::optional<Frame> frame;
-    try {
-      frame = read_frame_row(s, 1);
-    } catch (const DecodeError& e) {
-      d.note("frames: frame " + std::to_string(s.int64(0)) + " damaged (" + e.what() + ")");
-    }
-    // Outside the try: the caller's exceptions are the caller's.
-    if (frame) f(*frame);
-  });
+  for (const auto& r : d.frames) {
+    if (r.number > d.last) break;
+    f(d.decode(r));
+  }
 }
 
 void MatchLogReader::for_each_trace(TeamColor team,
                                     const std::function<void(const TickTrace&)>& f) const {
   const Impl& d = *impl_;
-  if (d.last < d.first || (team != TeamColor::Blue && team != TeamColor::Yellow)) return;
-  std::lock_guard lock(d.mutex);
-  d.scan("ticks", kTickColumns, detail::team_frame_id(d.first, team),
-         detail::team_frame_id(d.last, team), [&](const Statement& s) {
-           if (s.is_null(3) || s.int64(3) != static_cast<std::int64_t>(team)) return;
-           std::optional<TickRow> row;
-           try {
-             row = d.read_tick_row(s, 1);
-           } catch (const DecodeError& e) {
-             d.note("ticks: " + key_text("ticks", s.int64(0)) + " damaged (" + e.what() + ")");
-           }
-           if (row) f(row->trace);
-         });
+  if (!playing(team)) return;
+  int missing = 0;
+  for (const auto& r : d.ticks[static_cast<int>(team)]) {
+    if (r.frame < d.first) continue;
+    if (r.frame > d.last) break;
+    f(d.decode(r, missing));
+  }
 }
 
 std::vector<std::string> MatchLogReader::damage() const {
-  const Impl& d = *impl_;
-  std::lock_guard lock(d.mutex);
-  auto out = d.damage;
-  if (d.damage_dropped)
-    out.push_back("... and " + std::to_string(d.damage_dropped) + " more damage reports");
+  auto out = impl_->damage;
+  if (impl_->damage_dropped)
+    out.push_back("... and " + std::to_string(impl_->damage_dropped) + " more damage reports");
   return out;
 }
 

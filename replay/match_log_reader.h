@@ -1,9 +1,12 @@
 // Reads a .vsslog file (replay/match_log.h): metadata, frames, traces, referee commands, events
 // and latency, by frame or in bulk. A damaged file (cut short, a page overwritten) never makes
 // a call throw or crash once open() has succeeded: what can be read is read, unreadable rows
-// are skipped and damage() says what was lost. open() reads the whole file once to find that.
-// The reader opens the file read-only, so a log is never changed by looking at it; opened during
-// a live recording it sees what had been committed by then.
+// are skipped and damage() says what was lost.
+// open() reads the whole file, read-only, and keeps the rows that decode in memory in their
+// encoded form (about the file's size, 40 MB for a full match); every later call answers from
+// there, consistently with what open() found, and the file is closed again. Opened during a
+// live recording, a reader sees what had been committed by then. A reader is immutable after
+// open(): its const methods may be called from several threads.
 #pragma once
 #include <cstdint>
 #include <functional>

@@ -5,6 +5,7 @@
 #include <condition_variable>
 #include <ctime>
 #include <filesystem>
+#include <limits>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -50,6 +51,7 @@ constexpr auto kPollPeriod = std::chrono::milliseconds(20);
 constexpr int kCommitFrames = 30;
 constexpr double kCommitMatchSeconds = 0.5;
 constexpr auto kCommitWallTime = std::chrono::milliseconds(250);
+constexpr std::int64_t kNoFrame = std::numeric_limits<std::int64_t>::min();
 
 std::string utc_now() {
   const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
@@ -97,7 +99,7 @@ struct MatchLogWriter::Impl {
   detail::FrameColumns frame_cols;
   detail::TickColumns tick_cols;
   std::unordered_map<std::string, std::uint64_t> strings;
-  std::int64_t last_tick_frame[3] = {INT64_MIN, INT64_MIN, INT64_MIN};
+  std::int64_t last_tick_frame[3] = {kNoFrame, kNoFrame, kNoFrame};
   bool in_txn = false;
   int frames_in_txn = 0;
   std::optional<double> txn_first_time_s;
@@ -365,6 +367,13 @@ void MatchLogWriter::Impl::write_trace(TeamColor team, const TickTrace& t) {
     delete_switches.bind(1, t.frame_number);
     delete_switches.bind(2, team_code(team));
     delete_switches.run();
+  }
+  if (last == kNoFrame) {
+    // Says that this team is traced, so that a reader of a damaged log knows that its frames
+    // are incomplete without this team's ticks.
+    put_meta.bind(1, std::string("traced.") + to_string(team));
+    put_meta.bind(2, std::string_view("1"));
+    put_meta.run();
   }
   last = std::max(last, t.frame_number);
   for (const auto& sw : t.switches) {

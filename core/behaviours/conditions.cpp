@@ -32,6 +32,12 @@ double shot_clearance_m(const WorldState& w, Vec2 ball, Vec2 target) {
 
 Vec2 aim_direction(const WorldState& w, Aim aim) {
   const Vec2 ball = w.ball.position_m;
+  // A ball against a side wall cannot be got behind on a line to the goal (that point is in
+  // the wall): push it along the wall instead, forward in both aims.
+  constexpr double kAgainstWall_m = 0.06;  // ball centre to the wall line
+  if (w.field.half_width_m() - std::abs(ball.y) < kAgainstWall_m &&
+      std::abs(ball.x) < w.field.half_length_m() - w.field.corner_triangle_m)
+    return {1.0, 0.0};
   Vec2 d;
   if (aim == Aim::EnemyGoal) {
     // Aim at the centre of the goal unless an opponent (the goalkeeper, say) stands on that

@@ -419,5 +419,17 @@ TEST(Aim, EnemyGoalAimAvoidsAnOpponentOnTheCentreLine) {
   EXPECT_EQ(aim_direction(w, Aim::EnemyGoal), (Vec2{1.0, 0.0}));
 }
 
+// A ball against a side wall is pushed along the wall: the point behind it on a line to the
+// goal would be inside the wall.
+TEST(Aim, BallAgainstASideWallIsPushedAlongIt) {
+  WorldState w;
+  w.ball = {true, {0.0, 0.63}, {}, 0};
+  EXPECT_EQ(aim_direction(w, Aim::EnemyGoal), (Vec2{1.0, 0.0}));
+  EXPECT_EQ(aim_direction(w, Aim::FarFromAllyGoal), (Vec2{1.0, 0.0}));
+  w.ball.position_m = {0.0, 0.55};  // off the wall: aimed at the goal again
+  const Vec2 to_goal = (Vec2{0.75, 0.0} - w.ball.position_m).normalized();
+  EXPECT_EQ(aim_direction(w, Aim::EnemyGoal), to_goal);
+}
+
 }  // namespace
 }  // namespace vsss

@@ -1,0 +1,210 @@
+#include "replay/reexecution.h"
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+
+namespace vsss::replay {
+
+namespace {
+
+// Thrown from inside the reader's scans to end them early: the reader lets callers' exceptions
+// through, and a scan has no other way to stop.
+struct StopScan {};
+
+std::string color_name(TeamColor c) {
+  return to_string(c);
+}
+
+bool same_roles(const TickTrace& a, const TickTrace& b) {
+  if (a.switches != b.switches || a.robots.size() != b.robots.size()) return false;
+  for (std::size_t i = 0; i < a.robots.size(); ++i)
+    if (a.robots[i].robot_id != b.robots[i].robot_id || a.robots[i].role != b.robots[i].role)
+      return false;
+  return true;
+}
+
+// Durations aside: which nodes ran, in which order, with which result.
+bool same_nodes(const TickTrace& a, const TickTrace& b) {
+  if (a.robots.size() != b.robots.size()) return false;
+  for (std::size_t i = 0; i < a.robots.size(); ++i) {
+    const auto& x = a.robots[i].nodes;
+    const auto& y = b.robots[i].nodes;
+    if (x.size() != y.size() || a.robots[i].halted != b.robots[i].halted) return false;
+    for (std::size_t k = 0; k < x.size(); ++k)
+      if (x[k].node_id != y[k].node_id || x[k].status != y[k].status) return false;
+  }
+  return true;
+}
+
+bool same_commands(const TickTrace& a, const TickTrace& b) {
+  if (a.robots.size() != b.robots.size()) return false;
+  for (std::size_t i = 0; i < a.robots.size(); ++i)
+    if (!(a.robots[i].command == b.robots[i].command)) return false;
+  return true;
+}
+
+// Walks the recorded traces of `team` in frame order, ticking `rx` on every loaded frame up to
+// each one (frames without a trace are still ticked: the team ticked them when it played), and
+// calls `compare(recorded, reexecuted)`; compare returns false to stop. Returns the frames
+// ticked.
+template <typename Compare>
+std::int64_t run_against_recorded(const MatchLogReader& log, const RecordedInputs& inputs,
+                                  TeamColor team, Reexecution& rx, std::int64_t& missing,
+                                  Compare&& compare) {
+  const auto& frames = inputs.frames();
+  std::size_t i = 0;
+  try {
+    log.for_each_trace(team, [&](const TickTrace& recorded) {
+      for (; i < frames.size() && frames[i].number < recorded.frame_number; ++i) {
+        rx.tick(frames[i], inputs.referee_at(frames[i].number));
+        ++missing;
+      }
+      if (i == frames.size() || frames[i].number != recorded.frame_number) return;
+      const TickTrace& actual = rx.tick(frames[i], inputs.referee_at(frames[i].number));
+      ++i;
+      if (!compare(recorded, actual)) throw StopScan{};
+    });
+  } catch (const StopScan&) {
+  }
+  return static_cast<std::int64_t>(i);
+}
+
+}  // namespace
+
+const TeamInfo* find_team(const MatchMetadata& meta, TeamColor color) {
+  for (const TeamInfo& t : meta.teams)
+    if (t.color == color) return &t;
+  return nullptr;
+}
+
+std::vector<TeamColor> strategy_teams(const MatchMetadata& meta) {
+  std::vector<TeamColor> out;
+  for (TeamColor c : {TeamColor::Yellow, TeamColor::Blue})
+    if (const TeamInfo* t = find_team(meta, c); t && t->kind == "vsss" && !t->config_files.empty())
+      out.push_back(c);
+  return out;
+}
+
+bool recorded_defends_positive_x(const MatchMetadata& meta, TeamColor color) {
+  // The referee's default (sim/referee.h) is blue on the left; a log without the key is one.
+  auto it = meta.extra.find("blue_on_left");
+  const bool blue_on_left = it == meta.extra.end() || it->second != "false";
+  return color == TeamColor::Yellow ? blue_on_left : !blue_on_left;
+}
+
+std::shared_ptr<const TeamConfig> recorded_config(const MatchMetadata& meta, TeamColor color) {
+  const TeamInfo* t = find_team(meta, color);
+  if (!t || t->kind != "vsss" || t->config_files.empty())
+    throw std::runtime_error("the log has no strategy (vsss) team playing " + color_name(color));
+  return std::make_shared<const TeamConfig>(team_config_from_files(
+      t->config_files, "the log's " + color_name(color) + " team", meta.field));
+}
+
+RecordedInputs RecordedInputs::load(const MatchLogReader& log, std::int64_t last_frame) {
+  RecordedInputs in;
+  in.referee_ = log.referee_commands();
+  const std::int64_t last = last_frame < 0 ? log.last_frame() : last_frame;
+  if (log.frame_count() > 0)
+    in.frames_.reserve(
+        static_cast<std::size_t>(std::min(last, log.last_frame()) - log.first_frame() + 1));
+  try {
+    log.for_each_frame([&](const Frame& f) {
+      if (f.number > last) throw StopScan{};
+      if (!in.frames_.empty()) in.missing_ += f.number - in.frames_.back().number - 1;
+      in.frames_.push_back(f);
+    });
+  } catch (const StopScan&) {
+  }
+  return in;
+}
+
+RefereeCommand RecordedInputs::referee_at(std::int64_t frame) const {
+  // The last command sent at or before `frame`.
+  auto it = std::upper_bound(referee_.begin(), referee_.end(), frame,
+                             [](std::int64_t f, const auto& entry) { return f < entry.first; });
+  return it == referee_.begin() ? RefereeCommand{} : std::prev(it)->second;
+}
+
+Reexecution::Reexecution(const MatchMetadata& meta, TeamColor color,
+                         std::shared_ptr<const TeamConfig> config, bool keep_rrt_trees,
+                         const Clock& clock)
+    : team_(config ? std::move(config) : recorded_config(meta, color),
+            TeamSetup{color, recorded_defends_positive_x(meta, color), meta.match_seed,
+                      keep_rrt_trees},
+            clock) {}
+
+VerifyResult verify(const MatchLogReader& log, const RecordedInputs& inputs, const Clock& clock) {
+  VerifyResult r;
+  const auto t0 = std::chrono::steady_clock::now();
+  r.teams = strategy_teams(log.metadata());
+  for (TeamColor team : r.teams) {
+    Reexecution rx(log.metadata(), team, nullptr, false, clock);
+    const std::int64_t ticked =
+        run_against_recorded(log, inputs, team, rx, r.traces_missing,
+                             [&](const TickTrace& recorded, const TickTrace& actual) {
+                               ++r.frames_checked;
+                               auto d = first_difference(recorded, actual);
+                               if (!d) return true;
+                               if (!r.first || recorded.frame_number < r.first->frame)
+                                 r.first = Divergence{recorded.frame_number, team, *d};
+                               return false;
+                             });
+    r.frames_replayed = std::max(r.frames_replayed, ticked);
+  }
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+DiffResult diff(const MatchLogReader& log, const RecordedInputs& inputs, TeamColor team,
+                std::shared_ptr<const TeamConfig> config, const Clock& clock) {
+  DiffResult r;
+  r.team = team;
+  Reexecution rx(log.metadata(), team, std::move(config), false, clock);
+  std::int64_t missing = 0;
+  run_against_recorded(log, inputs, team, rx, missing,
+                       [&](const TickTrace& recorded, const TickTrace& actual) {
+                         ++r.frames_compared;
+                         auto d = first_difference(recorded, actual);
+                         if (!d) return true;
+                         ++r.frames_different;
+                         if (!same_roles(recorded, actual)) ++r.role_changes;
+                         if (!same_nodes(recorded, actual)) ++r.node_status_changes;
+                         if (!same_commands(recorded, actual)) ++r.command_changes;
+                         const std::int64_t n = recorded.frame_number;
+                         if (!r.ranges.empty() && r.ranges.back().last_frame == n - 1)
+                           r.ranges.back().last_frame = n;
+                         else
+                           r.ranges.push_back({n, n, *d});
+                         return true;
+                       });
+  return r;
+}
+
+std::optional<TickTrace> regenerate(const MatchLogReader& log, TeamColor team, std::int64_t frame,
+                                    const Clock& clock) {
+  if (frame < log.first_frame() || frame > log.last_frame()) return std::nullopt;
+  // Frames are streamed rather than loaded: inspect needs each only once.
+  const auto referee = log.referee_commands();
+  Reexecution rx(log.metadata(), team, nullptr, true, clock);
+  std::optional<TickTrace> out;
+  std::size_t next_command = 0;
+  RefereeCommand command;
+  try {
+    log.for_each_frame([&](const Frame& f) {
+      if (f.number > frame) throw StopScan{};
+      for (; next_command < referee.size() && referee[next_command].first <= f.number;
+           ++next_command)
+        command = referee[next_command].second;
+      const TickTrace& t = rx.tick(f, command);
+      if (f.number == frame) {
+        out = t;
+        throw StopScan{};
+      }
+    });
+  } catch (const StopScan&) {
+  }
+  return out;
+}
+
+}  // namespace vsss::replay

@@ -1,0 +1,113 @@
+// Re-execution: the strategy core run again over the frames and referee commands of a match log
+// (architecture.md, contracts 1 and 4). Because the core is deterministic, a team rebuilt from
+// the log's configuration files, match seed and side decides exactly what it recorded; verify
+// checks that, diff runs another configuration over the same inputs, and inspect regenerates
+// what the log does not store (the vertices of every RRT tree).
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/team/team.h"
+#include "core/trace/clock.h"
+#include "core/trace/trace_diff.h"
+#include "replay/match_log_reader.h"
+
+namespace vsss::replay {
+
+// The team of `color` in the metadata, or nullptr.
+const TeamInfo* find_team(const MatchMetadata& meta, TeamColor color);
+// The colours of the teams that ran the strategy core ("vsss" with configuration files), yellow
+// first.
+std::vector<TeamColor> strategy_teams(const MatchMetadata& meta);
+// The side a team defended, as sim/match_runner.cpp chose it: yellow defends +x when blue is on
+// the left.
+bool recorded_defends_positive_x(const MatchMetadata& meta, TeamColor color);
+// The configuration a team ran with, rebuilt from the log's copy of its files. Throws
+// std::runtime_error when the log has no strategy team of that colour, ConfigError when the
+// files do not load.
+std::shared_ptr<const TeamConfig> recorded_config(const MatchMetadata& meta, TeamColor color);
+
+// The inputs of a match as recorded: every readable frame from the first up to a last one, and
+// the referee commands. Loaded once and shared by the re-execution of each team.
+class RecordedInputs {
+ public:
+  // `last_frame` < 0: up to the log's last complete frame.
+  static RecordedInputs load(const MatchLogReader& log, std::int64_t last_frame = -1);
+
+  const std::vector<Frame>& frames() const { return frames_; }
+  // The command in force at `frame` (the last one sent at or before it; HALT before the first).
+  RefereeCommand referee_at(std::int64_t frame) const;
+  // Frame numbers missing between the first and the last frame loaded (damage).
+  std::int64_t missing_frames() const { return missing_; }
+
+ private:
+  std::vector<Frame> frames_;
+  std::vector<std::pair<std::int64_t, RefereeCommand>> referee_;
+  std::int64_t missing_ = 0;
+};
+
+// One team of a log re-executed: a fresh Team (so its world model and coach start as they did at
+// frame 0), fed one recorded frame after the other.
+class Reexecution {
+ public:
+  // `config` null: the recorded configuration.
+  Reexecution(const MatchMetadata& meta, TeamColor color, std::shared_ptr<const TeamConfig> config,
+              bool keep_rrt_trees, const Clock& clock);
+
+  const TickTrace& tick(const Frame& frame, const RefereeCommand& referee) {
+    return team_.tick(frame, referee);
+  }
+  const Team& team() const { return team_; }
+
+ private:
+  Team team_;
+};
+
+// verify: every decision of every strategy team re-executed and compared with the recorded one.
+struct Divergence {
+  std::int64_t frame = 0;
+  TeamColor team = TeamColor::None;
+  TraceDifference difference;
+};
+
+struct VerifyResult {
+  std::vector<TeamColor> teams;      // the strategy teams checked
+  std::int64_t frames_checked = 0;   // recorded ticks compared, all teams together
+  std::int64_t frames_replayed = 0;  // frames the slowest team ticked
+  std::int64_t traces_missing = 0;   // frames ticked without a recorded trace to compare (damage)
+  std::optional<Divergence> first;   // the earliest divergence over all teams
+  double wall_s = 0.0;
+};
+
+VerifyResult verify(const MatchLogReader& log, const RecordedInputs& inputs, const Clock& clock);
+
+// diff: a team re-executed with another configuration over the same frames. The world is the
+// recorded one whatever the team decides, so each frame's difference stands on its own.
+struct DiffRange {
+  std::int64_t first_frame = 0, last_frame = 0;  // inclusive
+  TraceDifference first;                         // at first_frame
+};
+
+struct DiffResult {
+  TeamColor team = TeamColor::None;
+  std::int64_t frames_compared = 0;
+  std::int64_t frames_different = 0;
+  std::int64_t role_changes = 0;         // frames where the roles or the switches differ
+  std::int64_t node_status_changes = 0;  // frames where some robot ticked other nodes/statuses
+  std::int64_t command_changes = 0;      // frames where some wheel command differs
+  std::vector<DiffRange> ranges;         // contiguous frames with differences, in frame order
+};
+
+DiffResult diff(const MatchLogReader& log, const RecordedInputs& inputs, TeamColor team,
+                std::shared_ptr<const TeamConfig> config, const Clock& clock);
+
+// inspect: the team re-executed from the first frame up to `frame` with every RRT tree kept.
+// Nullopt when the log does not hold that frame.
+std::optional<TickTrace> regenerate(const MatchLogReader& log, TeamColor team, std::int64_t frame,
+                                    const Clock& clock);
+
+}  // namespace vsss::replay

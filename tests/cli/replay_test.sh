@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# `vsss replay` end to end on a short simulated match: info shows the log's contents, verify
+# passes and then names the frame of a tampered referee command, diff finds nothing with the
+# recorded configuration and frames with a changed tree parameter or tree file, inspect
+# regenerates RRT trees of the recorded sizes.
+set -u
+vsss=$1
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+log=$dir/m.vsslog
+"$vsss" simulate --seed 3 --duration 20 --yellow vsss --blue chaser --json --out "$log" >/dev/null || fail "simulate"
+
+info=$("$vsss" replay info "$log" --json) || fail "info"
+for key in '"frames":1200' '"kind":"vsss"' '"kind":"chaser"' '"score":{"yellow":' '"traces":{' '"referee_commands":' '"match_seed":3'; do
+  echo "$info" | grep -qF "$key" || fail "info --json lacks $key: $info"
+done
+"$vsss" replay info "$log" | grep -q "yellow traces: 1200" || fail "info text"
+
+out=$("$vsss" replay verify "$log" 2>&1) || fail "verify of an untouched log: $out"
+echo "$out" | grep -q "ok: 1200 frames checked" || fail "verify output: $out"
+echo "$out" | grep -q "times real time" || fail "verify speed: $out"
+
+diffout=$("$vsss" replay diff "$log" --set coach.switch_margin_s=0.25) || fail "diff, same config: $diffout"
+echo "$diffout" | grep -q "no differences" || fail "diff same config: $diffout"
+diffout=$("$vsss" replay diff "$log" --config config) || fail "diff --config config: $diffout"
+echo "$diffout" | grep -q "no differences" || fail "diff --config config: $diffout"
+"$vsss" replay diff "$log" --set nodes.BallFar.distance_m=1.5 > "$dir/d.txt"
+[ $? = 1 ] || fail "diff with a changed parameter should exit 1"
+grep -qE "^  frames [0-9]+\.\.[0-9]+" "$dir/d.txt" || fail "diff ranges: $(cat "$dir/d.txt")"
+# A modified tree file in a config directory.
+cp -r config "$dir/cfg"
+sed -i 's|<BallFar/>|<BallFar distance_m="1.5"/>|' "$dir/cfg/trees/goalkeeper.xml"
+grep -q 'distance_m="1.5"' "$dir/cfg/trees/goalkeeper.xml" || fail "could not modify the tree file"
+"$vsss" replay diff "$log" --config "$dir/cfg" --json > "$dir/d.json"
+[ $? = 1 ] || fail "diff with a modified tree file should exit 1"
+grep -q '"frames_different":[1-9]' "$dir/d.json" || fail "diff tree file: $(head -c 400 "$dir/d.json")"
+
+# The last frame where the strategy grew an RRT tree, as info reports it.
+frame=$(echo "$info" | sed -E 's/.*"yellow":\{"calls":[0-9]+,"trees":[0-9]+,"last_tree_frame":(-?[0-9]+).*/\1/')
+[ "$frame" -gt 0 ] 2>/dev/null || fail "info reports no RRT tree: $info"
+j=$("$vsss" replay inspect "$log" --frame "$frame" --team yellow --json) || fail "inspect --json at $frame"
+echo "$j" | grep -qE '"tree_vertices":[1-9][0-9]*' || fail "no grown tree at frame $frame"
+echo "$j" | grep -qE '"regenerated_tree":\{"vertices":[1-9]' || fail "no regenerated tree at $frame"
+echo "$j" | grep -q '"matches_recorded":false' && fail "regenerated tree differs at frame $frame"
+echo "$j" | grep -q '"trees_match":true' || fail "inspect --json at $frame"
+txt=$("$vsss" replay inspect "$log" --frame $frame --team yellow) || fail "inspect text"
+echo "$txt" | grep -q "equals the recorded size" || fail "inspect text lacks the tree check"
+echo "$txt" | grep -q "not ticked" || fail "inspect text lacks the tree drawing"
+echo "$txt" | grep -q "of 10 ms" || fail "inspect text lacks the budget"
+
+if command -v sqlite3 >/dev/null; then
+  bad=$dir/bad.vsslog
+  cp "$log" "$bad"
+  gf=$(sqlite3 "$bad" "select frame from referee where foul='GAME_ON' and frame > 0 order by frame limit 1")
+  sqlite3 "$bad" "update referee set foul='HALT' where frame=$gf"
+  out=$("$vsss" replay verify "$bad" 2>&1)
+  [ $? = 1 ] || fail "verify of a tampered log should exit 1: $out"
+  echo "$out" | grep -q "DIVERGES at frame $gf: team yellow" || fail "verify should name frame $gf: $out"
+fi
+"$vsss" replay verify "$dir/none.vsslog" 2>/dev/null && fail "verify of a missing file"
+echo ok

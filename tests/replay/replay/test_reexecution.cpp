@@ -1,0 +1,247 @@
+// Re-execution over a simulated match's log: verify passes on the log as written and names the
+// frame of a tampered row; diff finds nothing with the recorded configuration and frames with a
+// changed one; regenerated RRT trees have the recorded sizes.
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "replay/match_log_writer.h"
+#include "replay/replay.h"
+#include "sim/match_runner.h"
+
+namespace vsss::replay {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Recorder final : public sim::MatchObserver {
+ public:
+  explicit Recorder(MatchLogWriter& log) : log_(log) {}
+  void on_frame(const Frame& f) override { log_.add_frame(f); }
+  void on_referee(std::int64_t frame, const RefereeCommand& c) override {
+    log_.add_referee(frame, c);
+  }
+  void on_trace(TeamColor team, const TickTrace& t) override { log_.add_trace(team, t); }
+  void on_event(const sim::RefereeEvent& e) override {
+    log_.add_event({e.frame, e.time_s, e.kind, e.team, -1, e.detail});
+  }
+
+ private:
+  MatchLogWriter& log_;
+};
+
+// Both teams play the strategy so that both sides (defends +x and -x) are re-executed.
+constexpr double kDurationS = 20.0;
+
+class ReexecutionTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new fs::path(fs::temp_directory_path() /
+                        ("vsss-replay-test-" + std::to_string(::getpid())));
+    fs::create_directories(*dir_);
+    sim::MatchSettings s;
+    s.seed = 7;
+    s.duration_s = kDurationS;
+    s.yellow = s.blue = "vsss";
+    s.yellow_config = std::make_shared<const TeamConfig>(load_team_config("config", s.field));
+    s.blue_config = s.yellow_config;
+    MatchMetadata meta;
+    meta.match_seed = s.seed;
+    meta.source = "simulate";
+    meta.field = s.field;
+    meta.extra["blue_on_left"] = s.referee.blue_on_left ? "true" : "false";
+    for (TeamColor c : {TeamColor::Yellow, TeamColor::Blue})
+      meta.teams.push_back({c, "vsss (config)", "vsss", s.yellow_config->files});
+    MatchLogWriter log(path(), meta);
+    Recorder recorder(log);
+    SteadyClock clock;
+    frames_ = sim::run_match(s, &recorder, clock).frames;
+    log.close();
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*dir_);
+    delete dir_;
+  }
+  static std::string path() { return (*dir_ / "match.vsslog").string(); }
+  // A copy of the log to tamper with.
+  static std::string copy(const std::string& name) {
+    const auto p = *dir_ / name;
+    fs::copy_file(path(), p, fs::copy_options::overwrite_existing);
+    return p.string();
+  }
+  static void sql(const std::string& file, const std::string& statement) {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
+    char* error = nullptr;
+    const int rc = sqlite3_exec(db, statement.c_str(), nullptr, nullptr, &error);
+    EXPECT_EQ(rc, SQLITE_OK) << (error ? error : "");
+    sqlite3_free(error);
+    EXPECT_EQ(sqlite3_changes(db), 1) << statement;
+    sqlite3_close(db);
+  }
+
+  static fs::path* dir_;
+  static std::int64_t frames_;
+  SteppingClock clock_;
+};
+
+fs::path* ReexecutionTest::dir_ = nullptr;
+std::int64_t ReexecutionTest::frames_ = 0;
+
+TEST_F(ReexecutionTest, TheSimulatedMatchIsRecorded) {
+  const auto log = MatchLogReader::open(path());
+  EXPECT_EQ(frames_, static_cast<std::int64_t>(kDurationS * 60));
+  EXPECT_EQ(log.frame_count(), frames_);
+  EXPECT_EQ(strategy_teams(log.metadata()), (std::vector{TeamColor::Yellow, TeamColor::Blue}));
+  EXPECT_TRUE(recorded_defends_positive_x(log.metadata(), TeamColor::Yellow));
+  EXPECT_FALSE(recorded_defends_positive_x(log.metadata(), TeamColor::Blue));
+}
+
+TEST_F(ReexecutionTest, RefereeAtIsTheLastCommandSentAtOrBefore) {
+  const auto log = MatchLogReader::open(path());
+  const auto inputs = RecordedInputs::load(log);
+  EXPECT_EQ(static_cast<std::int64_t>(inputs.frames().size()), frames_);
+  EXPECT_EQ(inputs.missing_frames(), 0);
+  const auto commands = log.referee_commands();
+  ASSERT_GE(commands.size(), 2u);
+  EXPECT_EQ(inputs.referee_at(-1), RefereeCommand{});  // HALT before the first
+  for (std::size_t i = 0; i + 1 < commands.size(); ++i) {
+    EXPECT_EQ(inputs.referee_at(commands[i].first), commands[i].second);
+    EXPECT_EQ(inputs.referee_at(commands[i + 1].first - 1), commands[i].second);
+    EXPECT_EQ(inputs.referee_at(commands[i].first), log.referee_at(commands[i].first));
+  }
+}
+
+TEST_F(ReexecutionTest, VerifyPassesOnTheLogAsWritten) {
+  const auto log = MatchLogReader::open(path());
+  const auto r = verify(log, RecordedInputs::load(log), clock_);
+  EXPECT_FALSE(r.first) << "frame " << r.first->frame << ": " << r.first->difference.what;
+  EXPECT_EQ(r.frames_checked, 2 * frames_);
+  EXPECT_EQ(r.frames_replayed, frames_);
+  EXPECT_EQ(r.traces_missing, 0);
+}
+
+TEST_F(ReexecutionTest, VerifyNamesTheFrameOfAChangedRefereeCommand) {
+  const std::string file = copy("referee.vsslog");
+  std::int64_t frame = -1;
+  {
+    const auto log = MatchLogReader::open(file);
+    for (const auto& [f, c] : log.referee_commands())
+      if (c.foul == Foul::GameOn && f > 0) {
+        frame = f;
+        break;
+      }
+  }
+  ASSERT_GT(frame, 0) << "the match has no GAME_ON";
+  // HALT instead of GAME_ON: every robot stops, so the very first re-executed tick differs.
+  sql(file, "UPDATE referee SET foul = 'HALT' WHERE frame = " + std::to_string(frame));
+  const auto log = MatchLogReader::open(file);
+  EXPECT_TRUE(log.damage().empty());
+  EXPECT_EQ(log.referee_at(frame).foul, Foul::Halt);
+  const auto r = verify(log, RecordedInputs::load(log), clock_);
+  ASSERT_TRUE(r.first);
+  EXPECT_EQ(r.first->frame, frame);
+  EXPECT_FALSE(r.first->difference.what.empty());
+}
+
+TEST_F(ReexecutionTest, VerifyNamesTheFrameAndRobotOfAChangedRole) {
+  const std::string file = copy("role.vsslog");
+  const std::int64_t frame = 300;
+  const std::int64_t id = frame * 2 + static_cast<int>(TeamColor::Blue);
+  std::int64_t robot = -1;
+  {
+    const auto log = MatchLogReader::open(file);
+    const auto t = log.trace(TeamColor::Blue, frame);
+    ASSERT_TRUE(t);
+    robot = t->robots.at(0).robot_id;
+  }
+  sql(file, "UPDATE ticks SET role0 = (role0 + 1) % 3 WHERE id = " + std::to_string(id));
+  const auto log = MatchLogReader::open(file);
+  EXPECT_TRUE(log.damage().empty());
+  const auto r = verify(log, RecordedInputs::load(log), clock_);
+  ASSERT_TRUE(r.first);
+  EXPECT_EQ(r.first->frame, frame);
+  EXPECT_EQ(r.first->team, TeamColor::Blue);
+  EXPECT_EQ(r.first->difference.robot_id, robot);
+}
+
+TEST_F(ReexecutionTest, DiffWithTheRecordedConfigurationFindsNothing) {
+  const auto log = MatchLogReader::open(path());
+  const auto inputs = RecordedInputs::load(log);
+  for (TeamColor team : {TeamColor::Yellow, TeamColor::Blue}) {
+    const auto d = diff(log, inputs, team, recorded_config(log.metadata(), team), clock_);
+    EXPECT_EQ(d.frames_compared, frames_);
+    EXPECT_EQ(d.frames_different, 0);
+    EXPECT_TRUE(d.ranges.empty());
+  }
+}
+
+TEST_F(ReexecutionTest, DiffWithAChangedTreeParameterReportsFrames) {
+  const auto log = MatchLogReader::open(path());
+  const auto inputs = RecordedInputs::load(log);
+  ConfigFiles files = find_team(log.metadata(), TeamColor::Yellow)->config_files;
+  apply_override(files, "nodes.BallFar.distance_m=0.2");
+  const auto config = std::make_shared<const TeamConfig>(
+      team_config_from_files(files, "test", log.metadata().field));
+  const auto d = diff(log, inputs, TeamColor::Yellow, config, clock_);
+  EXPECT_EQ(d.frames_compared, frames_);
+  EXPECT_GT(d.frames_different, 0);
+  ASSERT_FALSE(d.ranges.empty());
+  std::int64_t in_ranges = 0;
+  for (std::size_t i = 0; i < d.ranges.size(); ++i) {
+    EXPECT_LE(d.ranges[i].first_frame, d.ranges[i].last_frame);
+    if (i > 0) {
+      EXPECT_GT(d.ranges[i].first_frame, d.ranges[i - 1].last_frame + 1);
+    }
+    EXPECT_FALSE(d.ranges[i].first.what.empty());
+    in_ranges += d.ranges[i].last_frame - d.ranges[i].first_frame + 1;
+  }
+  EXPECT_EQ(in_ranges, d.frames_different);
+  EXPECT_LE(d.node_status_changes, d.frames_different);
+  EXPECT_GT(d.node_status_changes + d.command_changes + d.role_changes, 0);
+}
+
+TEST_F(ReexecutionTest, RegeneratedRrtTreesHaveTheRecordedSize) {
+  const auto log = MatchLogReader::open(path());
+  // The first frame with an RRT call that grew a tree (a call whose start sees its goal grows
+  // none), and one later on (world model and coach have state).
+  std::vector<std::pair<TeamColor, std::int64_t>> wanted;
+  for (TeamColor team : {TeamColor::Yellow, TeamColor::Blue}) {
+    std::vector<std::int64_t> with_calls;
+    log.for_each_trace(team, [&](const TickTrace& t) {
+      bool grown = false;
+      for (const RobotTrace& r : t.robots)
+        for (const RrtCall& c : r.rrt_calls) grown = grown || c.tree_vertices > 0;
+      if (grown) with_calls.push_back(t.frame_number);
+    });
+    ASSERT_FALSE(with_calls.empty()) << to_string(team) << " grew no RRT tree";
+    wanted.emplace_back(team, with_calls.front());
+    wanted.emplace_back(team, with_calls[with_calls.size() * 3 / 4]);
+  }
+  for (const auto& [team, frame] : wanted) {
+    SCOPED_TRACE(std::string(to_string(team)) + " frame " + std::to_string(frame));
+    const auto recorded = log.trace(team, frame);
+    const auto regenerated = regenerate(log, team, frame, clock_);
+    ASSERT_TRUE(recorded && regenerated);
+    EXPECT_FALSE(first_difference(*recorded, *regenerated));
+    int trees = 0;
+    for (std::size_t i = 0; i < recorded->robots.size(); ++i) {
+      const auto& rec = recorded->robots[i].rrt_calls;
+      const auto& reg = regenerated->robots[i].rrt_calls;
+      ASSERT_EQ(rec.size(), reg.size());
+      for (std::size_t c = 0; c < rec.size(); ++c) {
+        EXPECT_TRUE(rec[c].tree_vertex_m.empty());  // the log does not store them
+        if (rec[c].tree_vertices > 0) ++trees;
+        EXPECT_EQ(static_cast<std::int32_t>(reg[c].tree_vertex_m.size()), rec[c].tree_vertices);
+        EXPECT_EQ(static_cast<std::int32_t>(reg[c].tree_edge.size()), rec[c].tree_edges);
+      }
+    }
+    EXPECT_GT(trees, 0);
+  }
+  EXPECT_FALSE(regenerate(log, TeamColor::Yellow, frames_ + 5, clock_));
+}
+
+}  // namespace
+}  // namespace vsss::replay
