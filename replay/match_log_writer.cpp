@@ -99,6 +99,10 @@ struct MatchLogWriter::Impl {
   detail::FrameColumns frame_cols;
   detail::TickColumns tick_cols;
   std::unordered_map<std::string, std::uint64_t> strings;
+  // The traces of the frame being written, inserted in key order (blue's id before yellow's)
+  // whatever order they came in: rows appended at the end of a table fill its pages, rows put
+  // before the last one split them (12 % more file for traces handed yellow first).
+  std::vector<TraceItem> pending_ticks;
   std::int64_t last_tick_frame[3] = {kNoFrame, kNoFrame, kNoFrame};
   bool in_txn = false;
   int frames_in_txn = 0;
@@ -124,6 +128,7 @@ struct MatchLogWriter::Impl {
   void write(Item& item);
   void write_frame(const Frame& f);
   void write_trace(TeamColor team, const TickTrace& t);
+  void flush_ticks();
   void write_referee(const RefereeItem& r);
   void write_event(const MatchEvent& e);
   void write_latency(const LatencySample& s);
@@ -255,6 +260,7 @@ void MatchLogWriter::Impl::run() {
     batch.clear();
     if (in_txn && error.empty() && Clock::now() - txn_begin >= kCommitWallTime) {
       try {
+        flush_ticks();
         commit();
       } catch (const std::exception& e) {
         error = e.what();
@@ -272,7 +278,12 @@ void MatchLogWriter::Impl::write(Item& item) {
         [this](auto& v) {
           using T = std::decay_t<decltype(v)>;
           if constexpr (std::is_same_v<T, Frame>) write_frame(v);
-          if constexpr (std::is_same_v<T, TraceItem>) write_trace(v.team, v.trace);
+          if constexpr (std::is_same_v<T, TraceItem>) {
+            if (!pending_ticks.empty() &&
+                pending_ticks.front().trace.frame_number != v.trace.frame_number)
+              flush_ticks();
+            pending_ticks.push_back(std::move(v));
+          }
           if constexpr (std::is_same_v<T, RefereeItem>) write_referee(v);
           if constexpr (std::is_same_v<T, MatchEvent>) write_event(v);
           if constexpr (std::is_same_v<T, LatencyItem>) write_latency(v.sample);
@@ -304,7 +315,17 @@ void MatchLogWriter::Impl::commit() {
   db.exec("COMMIT");
 }
 
+void MatchLogWriter::Impl::flush_ticks() {
+  std::stable_sort(pending_ticks.begin(), pending_ticks.end(),
+                   [](const TraceItem& a, const TraceItem& b) { return a.team < b.team; });
+  // Cleared first: an insert that throws must not leave the rest to be written twice.
+  std::vector<TraceItem> ticks = std::move(pending_ticks);
+  pending_ticks.clear();
+  for (const auto& t : ticks) write_trace(t.team, t.trace);
+}
+
 void MatchLogWriter::Impl::write_frame(const Frame& f) {
+  flush_ticks();  // the previous frame's
   // Committing before a new frame, never after one, ends each transaction after the traces of
   // its last frame: what survives a kill is whole frames.
   if (in_txn && (frames_in_txn >= kCommitFrames ||
@@ -449,6 +470,7 @@ void MatchLogWriter::Impl::finish() {
       put_meta.run();
     });
   }
+  attempt([this] { flush_ticks(); });
   attempt([this] { commit(); });
   // Statements hold the schema; they go before the journal mode changes.
   for (auto* s : {&insert_frame, &insert_tick, &insert_switch, &delete_switches, &insert_referee,

@@ -14,20 +14,6 @@ namespace {
 using bt::Status;
 constexpr double kPi = std::numbers::pi;
 
-struct Side {
-  TeamColor color;
-  bool defends_positive_x;
-};
-const Side kSides[] = {{TeamColor::Yellow, false},
-                       {TeamColor::Yellow, true},
-                       {TeamColor::Blue, false},
-                       {TeamColor::Blue, true}};
-
-std::string name(const Side& s) {
-  return std::string(to_string(s.color)) +
-         (s.defends_positive_x ? " defending +x" : " defending -x");
-}
-
 using Script = std::function<void(Scenario&)>;  // sets up, then ticks
 
 struct Outcome {

@@ -113,4 +113,19 @@ double leaf_param(const Team& team, Role role, std::string_view leaf, const std:
 // A one-node tree file (BehaviorTree.CPP v4) holding `leaf_xml`, e.g. "<BallFar/>".
 std::string one_leaf_tree(const std::string& id, const std::string& leaf_xml);
 
+// Every colour and side a team can play: the same scenario must hold for each.
+struct Side {
+  TeamColor color;
+  bool defends_positive_x;
+};
+inline constexpr Side kSides[] = {{TeamColor::Yellow, false},
+                                  {TeamColor::Yellow, true},
+                                  {TeamColor::Blue, false},
+                                  {TeamColor::Blue, true}};
+
+inline std::string name(const Side& s) {
+  return std::string(to_string(s.color)) +
+         (s.defends_positive_x ? " defending +x" : " defending -x");
+}
+
 }  // namespace vsss::testing

@@ -66,20 +66,6 @@ TEST(SetPieces, NoTreeRunsWhileASetPieceIsBeingPlaced) {
 
 // --- placement ------------------------------------------------------------------------------
 
-struct Side {
-  TeamColor color;
-  bool defends_positive_x;
-};
-const Side kSides[] = {{TeamColor::Yellow, false},
-                       {TeamColor::Yellow, true},
-                       {TeamColor::Blue, false},
-                       {TeamColor::Blue, true}};
-
-std::string name(const Side& s) {
-  return std::string(to_string(s.color)) +
-         (s.defends_positive_x ? " defending +x" : " defending -x");
-}
-
 RobotObservation robot(int id, Vec2 p, double heading) {
   RobotObservation o;
   o.id = id;
