@@ -2,6 +2,7 @@
 // blocks the tick): how long add_trace takes to hand one realistic team tick's trace over,
 // median and tail; and what the background thread spends encoding and decoding one.
 #include <benchmark/benchmark.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -52,8 +53,9 @@ double percentile(std::vector<double>& v, double q) {
 // core builds it anyway), and the match's frames go in between, as in a real recording.
 void BM_AddTrace(benchmark::State& state) {
   const Pool& p = pool();
-  const std::string path =
-      (std::filesystem::temp_directory_path() / "vsss-log-writer-bench.vsslog").string();
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("vsss-log-writer-bench-" + std::to_string(getpid()) + ".vsslog"))
+                               .string();
   std::vector<double> us;
   us.reserve(static_cast<std::size_t>(state.max_iterations));
   {

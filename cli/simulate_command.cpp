@@ -79,7 +79,10 @@ class Recorder final : public sim::MatchObserver {
     if (log_) log_->add_trace(team, t);
   }
   void on_event(const sim::RefereeEvent& e) override {
-    if (log_) log_->add_event({e.frame, e.time_s, e.kind, e.team, -1, e.detail});
+    // The log keeps why a foul was called after its name: "PENALTY_KICK: 2 defenders in ...".
+    if (log_)
+      log_->add_event({e.frame, e.time_s, e.kind, e.team, -1,
+                       e.reason.empty() ? e.detail : e.detail + ": " + e.reason});
   }
   void on_progress(double fraction) override {
     if (!progress_) return;

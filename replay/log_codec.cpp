@@ -2,6 +2,7 @@
 
 #include <bit>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace vsss::replay::detail {
@@ -230,8 +231,12 @@ u64 BitReader::peek(int n) const {
   const std::size_t byte = pos_ >> 3;
   const std::size_t size_bytes = size_bits_ / 8;
   u64 word = 0;
-  for (std::size_t i = 0; i < 8 && byte + i < size_bytes; ++i)
-    word |= static_cast<u64>(data_[byte + i]) << (8 * i);
+  if (std::endian::native == std::endian::little && byte + 8 <= size_bytes) {
+    std::memcpy(&word, data_ + byte, 8);  // the common case, away from the blob's end
+  } else {
+    for (std::size_t i = 0; i < 8 && byte + i < size_bytes; ++i)
+      word |= static_cast<u64>(data_[byte + i]) << (8 * i);
+  }
   return (word >> (pos_ & 7)) & low_mask(n);
 }
 

@@ -301,14 +301,17 @@ void MatchLogReader::Impl::load_meta() {
   } catch (const SqliteError& e) {
     const std::string what = e.what();
     if (what.find("no such table") != std::string::npos)
-      throw std::runtime_error(path + ": not a match log (no meta table)");
+      throw std::runtime_error(path +
+                               ": not a match log, or cut short before its metadata (no meta "
+                               "table)");
     if (kv.find("format_major") == kv.end())
       throw std::runtime_error(path + ": not a match log, or too damaged to read (" + what + ")");
     note("meta: partly unreadable (" + what + ")");
   }
   const auto major_it = kv.find("format_major");
   if (major_it == kv.end())
-    throw std::runtime_error(path + ": not a match log (no format version in meta)");
+    throw std::runtime_error(path +
+                             ": not a match log, or its metadata is damaged (no format version)");
   const auto major = parse_int<int>(major_it->second);
   const auto minor = parse_int<int>(kv.count("format_minor") ? kv["format_minor"] : "0");
   if (!major || *major < 1)

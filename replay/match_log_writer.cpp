@@ -258,7 +258,10 @@ void MatchLogWriter::Impl::run() {
     }
     // Destroying the items here keeps their deallocation off the tick's thread.
     batch.clear();
-    if (in_txn && error.empty() && Clock::now() - txn_begin >= kCommitWallTime) {
+    // Frames stopped coming (a live stream paused): commit what is there, the traces held
+    // back for ordering included.
+    if ((in_txn || !pending_ticks.empty()) && error.empty() &&
+        Clock::now() - txn_begin >= kCommitWallTime) {
       try {
         flush_ticks();
         commit();
@@ -321,7 +324,13 @@ void MatchLogWriter::Impl::flush_ticks() {
   // Cleared first: an insert that throws must not leave the rest to be written twice.
   std::vector<TraceItem> ticks = std::move(pending_ticks);
   pending_ticks.clear();
-  for (const auto& t : ticks) write_trace(t.team, t.trace);
+  for (const auto& t : ticks) {
+    try {
+      write_trace(t.team, t.trace);
+    } catch (const std::length_error&) {
+      ++dropped;  // as in write(): one absurd trace is left out, the others still go in
+    }
+  }
 }
 
 void MatchLogWriter::Impl::write_frame(const Frame& f) {
@@ -462,6 +471,7 @@ void MatchLogWriter::Impl::finish() {
       if (error.empty()) error = e.what();
     }
   };
+  attempt([this] { flush_ticks(); });
   if (dropped > 0) {
     attempt([this] {
       begin();
@@ -470,7 +480,6 @@ void MatchLogWriter::Impl::finish() {
       put_meta.run();
     });
   }
-  attempt([this] { flush_ticks(); });
   attempt([this] { commit(); });
   // Statements hold the schema; they go before the journal mode changes.
   for (auto* s : {&insert_frame, &insert_tick, &insert_switch, &delete_switches, &insert_referee,

@@ -9,6 +9,36 @@
 
 namespace vsss {
 
+namespace {
+
+// A second defender inside the own goal area with the ball there is a penalty (vsss-rules.md):
+// whatever its tree asked, a robot that is not the goalkeeper never aims into the area (grown
+// by its half size), and one that finds itself inside leaves by the nearest side.
+void keep_out_of_own_goal_area(const FieldGeometry& f, const Pose& pose, MotionRequest& m) {
+  constexpr double kHalfRobot_m = 0.06;  // half the robot diagonal, and a margin
+  auto inside = [&](Vec2 p) { return f.in_own_goal_area(p, kHalfRobot_m); };
+  // The referee counts a robot whose centre is in the area.
+  auto counted_inside = [&](Vec2 p) { return f.in_own_goal_area(p, 0.0); };
+  auto outside_point = [&](Vec2 p) {
+    const double front_x = -f.half_length_m() + f.goal_area_depth_m + kHalfRobot_m + 0.005;
+    const double side_y = f.goal_area_width_m / 2 + kHalfRobot_m + 0.005;
+    const Vec2 front{front_x, p.y}, side{p.x, p.y >= 0 ? side_y : -side_y};
+    return distance(p, front) <= distance(p, side) ? front : side;
+  };
+  if (counted_inside(pose.position_m)) {
+    MotionRequest out = MotionRequest::go_to(outside_point(pose.position_m));
+    m = out;
+    return;
+  }
+  if (m.kind == MotionRequest::Kind::GoTo && inside(m.target_m))
+    m.target_m = outside_point(m.target_m);
+  if (m.kind == MotionRequest::Kind::FollowPath && !m.path_m.empty() && inside(m.path_m.back())) {
+    m = MotionRequest::go_to(outside_point(m.path_m.back()), m.speed_mps);
+  }
+}
+
+}  // namespace
+
 struct Team::Robot {
   int id = 0;
   RobotContext ctx;
@@ -106,6 +136,8 @@ const TickTrace& Team::tick(const Frame& frame, const RefereeCommand& referee) {
     slot.role = roles[i];
     const std::int64_t t_control = clock_.now_ns();
     rt.tree_ns = t_control - t_tree;
+    if (me.present && roles[i] != Role::Goalkeeper)
+      keep_out_of_own_goal_area(w.field, me.pose, ctx.motion);
     rt.command =
         me.present ? follow(me.pose, ctx.motion, config_->control, &rt.target_m) : WheelCommand{};
     rt.control_ns = clock_.now_ns() - t_control;

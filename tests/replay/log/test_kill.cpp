@@ -1,5 +1,6 @@
 // A recording killed mid-match (SIGKILL, or an exit that never closes the writer) opens
-// afterwards with every frame up to about half a second before the kill, exactly as written.
+// afterwards with every frame up to about half a second before the kill, exactly as written;
+// and a reader may open a recording in progress.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -85,6 +86,31 @@ TEST(MatchLogKilled, SigkillKeepsAllButTheLastHalfSecond) {
 
 TEST(MatchLogKilled, ExitWithoutCloseKeepsAllButTheLastHalfSecond) {
   check_killed_recording(Death::ExitWithoutClose);
+}
+
+// A reader opening the file during a live recording (WAL mode) sees every frame committed so
+// far: after a pause in the stream, all of them, the last frame's traces included.
+TEST(MatchLogLive, ReaderDuringRecordingSeesCommittedFrames) {
+  TempDir dir;
+  const std::string path = dir.file("live.vsslog");
+  SyntheticMatch match({.seed = 8});
+  MatchLogWriter writer(path, match.metadata());
+  for (int i = 0; i < 100; ++i) {
+    writer.add_frame(match.next_frame());
+    writer.add_trace(TeamColor::Yellow, match.trace(TeamColor::Yellow));
+    writer.add_trace(TeamColor::Blue, match.trace(TeamColor::Blue));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(800));
+  {
+    const auto reader = MatchLogReader::open(path);
+    EXPECT_EQ(reader.last_frame(), 99);
+    EXPECT_EQ(reader.frame_count(), 100);
+    EXPECT_TRUE(reader.damage().empty());
+  }
+  writer.add_frame(match.next_frame());
+  writer.close();  // the reader has let the file go: the WAL folds back into it
+  EXPECT_FALSE(std::filesystem::exists(path + "-wal"));
+  EXPECT_TRUE(MatchLogReader::open(path).frame(100));
 }
 
 }  // namespace

@@ -182,7 +182,8 @@ TEST_F(ReexecutionTest, DiffWithAChangedTreeParameterReportsFrames) {
   const auto log = MatchLogReader::open(path());
   const auto inputs = RecordedInputs::load(log);
   ConfigFiles files = find_team(log.metadata(), TeamColor::Yellow)->config_files;
-  apply_override(files, "nodes.BallFar.distance_m=0.2");
+  // No ball is ever that far from the own goal: the goalkeeper stops centring itself.
+  apply_override(files, "nodes.BallFar.distance_m=1.5");
   const auto config = std::make_shared<const TeamConfig>(
       team_config_from_files(files, "test", log.metadata().field));
   const auto d = diff(log, inputs, TeamColor::Yellow, config, clock_);

@@ -40,8 +40,11 @@ TEST(MatchRunner, SameSettingsGiveTheSameMatchBitForBit) {
   EXPECT_EQ(a.final_state_hash, b.final_state_hash);
   EXPECT_EQ(a.frames, 1200);
   EXPECT_EQ(a.score.yellow, b.score.yellow);
-  const MatchSummary c = run_match(settings("vsss", "chaser", 20.0, 4), nullptr, clock);
-  EXPECT_NE(a.final_state_hash, c.final_state_hash);  // the seed matters (RRT, and so play)
+  // The hash sees a change: the same match through a noisy camera ends elsewhere.
+  MatchSettings noisy = settings("vsss", "chaser", 20.0);
+  noisy.noise.position_sigma_m = 0.002;
+  const MatchSummary c = run_match(noisy, nullptr, clock);
+  EXPECT_NE(a.final_state_hash, c.final_state_hash);
 }
 
 TEST(MatchRunner, ReportsEveryFrameTraceAndRefereeChange) {
