@@ -62,12 +62,14 @@ Quadrant FieldGeometry::quadrant_of(Vec2 p) {
 
 namespace {
 
-#define VSSS_FIELD_MEMBERS(X)                                                                 \
-  X(length_m)                                                                                 \
-  X(width_m)                                                                                  \
-  X(wall_thickness_m) X(corner_triangle_m) X(centre_radius_m) X(goal_width_m) X(goal_depth_m) \
-      X(goal_area_width_m) X(goal_area_depth_m) X(penalty_mark_x_m) X(free_ball_mark_x_m)     \
-          X(free_ball_mark_y_m) X(free_ball_robot_distance_m) X(robot_size_m) X(ball_radius_m)
+// clang-format 14 does not settle on one layout for this list.
+// clang-format off
+#define VSSS_FIELD_MEMBERS(X)                                                         \
+  X(length_m) X(width_m) X(wall_thickness_m) X(corner_triangle_m) X(centre_radius_m)  \
+  X(goal_width_m) X(goal_depth_m) X(goal_area_width_m) X(goal_area_depth_m)           \
+  X(penalty_mark_x_m) X(free_ball_mark_x_m) X(free_ball_mark_y_m)                     \
+  X(free_ball_robot_distance_m) X(robot_size_m) X(ball_radius_m)
+// clang-format on
 
 }  // namespace
 
