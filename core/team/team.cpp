@@ -15,7 +15,7 @@ namespace {
 // whatever its tree asked, a robot that is not the goalkeeper never aims into the area (grown
 // by its half size), and one that finds itself inside leaves by the nearest side.
 void keep_out_of_own_goal_area(const FieldGeometry& f, const Pose& pose, MotionRequest& m) {
-  constexpr double kHalfRobot_m = 0.06;  // half the robot diagonal, and a margin
+  constexpr double kHalfRobot_m = 0.08;  // half the robot diagonal, and a margin
   auto inside = [&](Vec2 p) { return f.in_own_goal_area(p, kHalfRobot_m); };
   // The referee counts a robot whose centre is in the area.
   auto counted_inside = [&](Vec2 p) { return f.in_own_goal_area(p, 0.0); };
