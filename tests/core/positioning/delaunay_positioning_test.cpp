@@ -1,6 +1,8 @@
 // The blend itself on staged sample sets whose answers are worked out by hand.
 #include <gtest/gtest.h>
 
+#include "tests/core/positioning/positioning_test_support.h"
+
 #include <cmath>
 #include <numbers>
 #include <thread>
@@ -91,14 +93,7 @@ TEST(DelaunayPositioning, WeightsAreNonNegativeAndSumToOneInside) {
     for (int j = 0; j <= 30; ++j) {
       const Vec2 q{0.01 * i, 0.01 * j};
       if (q.x / 0.4 + q.y / 0.3 > 1.0 - 1e-9) continue;  // outside, or on the hypotenuse
-      const auto loc = p.locate(q);
-      ASSERT_TRUE(loc.inside_hull) << q.x << ", " << q.y;
-      double sum = 0.0;
-      for (double w : loc.weight) {
-        EXPECT_GE(w, 0.0);
-        sum += w;
-      }
-      EXPECT_NEAR(sum, 1.0, 1e-12);
+      positioning_test::expect_barycentric(p, q);
     }
   }
 }

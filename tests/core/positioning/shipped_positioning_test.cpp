@@ -2,6 +2,8 @@
 // stays out of its goal area; the assistant stays out of the goalkeeper's way).
 #include <gtest/gtest.h>
 
+#include "tests/core/positioning/positioning_test_support.h"
+
 #include <cmath>
 #include <numbers>
 
@@ -41,14 +43,7 @@ TEST_P(ShippedPositioning, LoadsAndCoversTheWholeField) {
   const auto grid = field_grid();
   ASSERT_GT(grid.size(), 4000u);
   for (const Vec2 q : grid) {
-    const auto loc = p.locate(q);
-    ASSERT_TRUE(loc.inside_hull) << q.x << ", " << q.y;
-    double sum = 0.0;
-    for (double w : loc.weight) {
-      EXPECT_GE(w, 0.0);
-      sum += w;
-    }
-    EXPECT_NEAR(sum, 1.0, 1e-12);
+    positioning_test::expect_barycentric(p, q);
     const Pose pose = p.query(q);
     ASSERT_TRUE(kField.contains(pose.position_m, kRobotHalf_m))
         << "ball " << q.x << ", " << q.y << " -> " << pose.position_m.x << ", "
