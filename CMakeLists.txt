@@ -30,10 +30,14 @@ enable_testing()
 
 add_subdirectory(core)
 add_subdirectory(sim)
-# The match log lands in its own step; until then a checkout may not have it.
-if(EXISTS ${CMAKE_SOURCE_DIR}/replay/CMakeLists.txt)
-  add_subdirectory(replay)
-endif()
+add_subdirectory(replay)
+# Modules that land one at a time: each is built once its folder has a CMakeLists.txt, and the
+# `vsss` command picks up its subcommands when its library target exists (cli/CMakeLists.txt).
+foreach(module analysis reports live)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
 add_subdirectory(cli)
 add_subdirectory(tests)
 add_subdirectory(bench)

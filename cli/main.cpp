@@ -17,7 +17,14 @@ int main(int argc, char** argv) {
   vsss::cli::add_tree_command(app, run);
   vsss::cli::add_bench_command(app, run);
   vsss::cli::add_simulate_command(app, run);
-  vsss::cli::add_replay_command(app, run);
+  [[maybe_unused]] CLI::App& replay = vsss::cli::add_replay_command(app, run);
+#ifdef VSSS_HAVE_REPORTS
+  vsss::cli::add_report_command(app, run);
+  vsss::cli::add_render_commands(replay, run);
+#endif
+#ifdef VSSS_HAVE_LIVE
+  vsss::cli::add_live_command(app, run);
+#endif
   CLI11_PARSE(app, argc, argv);
   try {
     return run ? run() : 0;

@@ -535,7 +535,7 @@ int run_diff(const DiffOptions& o) {
 
 }  // namespace
 
-void add_replay_command(CLI::App& app, Runner& run) {
+CLI::App& add_replay_command(CLI::App& app, Runner& run) {
   CLI::App* cmd = app.add_subcommand(
       "replay", "Read a match log and re-execute the strategy over its recorded frames");
   cmd->require_subcommand(1);
@@ -570,6 +570,7 @@ void add_replay_command(CLI::App& app, Runner& run) {
   c->add_option("--team", dif->team, "yellow | blue (default: every strategy team)");
   c->add_flag("--json", dif->json, "Print one JSON object");
   c->callback([dif, &run] { run = [dif] { return run_diff(*dif); }; });
+  return *cmd;
 }
 
 }  // namespace vsss::cli

@@ -183,24 +183,35 @@ DiffResult diff(const MatchLogReader& log, const RecordedInputs& inputs, TeamCol
 
 std::optional<TickTrace> regenerate(const MatchLogReader& log, TeamColor team, std::int64_t frame,
                                     const Clock& clock) {
-  if (frame < log.first_frame() || frame > log.last_frame()) return std::nullopt;
-  // Frames are streamed rather than loaded: inspect needs each only once.
+  auto traces = regenerate(log, team, std::vector<std::int64_t>{frame}, clock);
+  if (traces.empty()) return std::nullopt;
+  return std::move(traces.begin()->second);
+}
+
+std::map<std::int64_t, TickTrace> regenerate(const MatchLogReader& log, TeamColor team,
+                                             const std::vector<std::int64_t>& frames,
+                                             const Clock& clock) {
+  std::map<std::int64_t, TickTrace> out;
+  std::vector<std::int64_t> wanted;
+  for (std::int64_t f : frames)
+    if (f >= log.first_frame() && f <= log.last_frame()) wanted.push_back(f);
+  std::sort(wanted.begin(), wanted.end());
+  wanted.erase(std::unique(wanted.begin(), wanted.end()), wanted.end());
+  if (wanted.empty()) return out;
+  // Frames are streamed rather than loaded: each is needed only once.
   const auto referee = log.referee_commands();
   Reexecution rx(log.metadata(), team, nullptr, true, clock);
-  std::optional<TickTrace> out;
-  std::size_t next_command = 0;
+  std::size_t next_command = 0, next_wanted = 0;
   RefereeCommand command;
   try {
     log.for_each_frame([&](const Frame& f) {
-      if (f.number > frame) throw StopScan{};
+      while (next_wanted < wanted.size() && wanted[next_wanted] < f.number) ++next_wanted;
+      if (next_wanted == wanted.size()) throw StopScan{};
       for (; next_command < referee.size() && referee[next_command].first <= f.number;
            ++next_command)
         command = referee[next_command].second;
       const TickTrace& t = rx.tick(f, command);
-      if (f.number == frame) {
-        out = t;
-        throw StopScan{};
-      }
+      if (f.number == wanted[next_wanted]) out.emplace(f.number, t);
     });
   } catch (const StopScan&) {
   }

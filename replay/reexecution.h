@@ -5,6 +5,7 @@
 // what the log does not store (the vertices of every RRT tree).
 #pragma once
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -109,5 +110,10 @@ DiffResult diff(const MatchLogReader& log, const RecordedInputs& inputs, TeamCol
 // Nullopt when the log does not hold that frame.
 std::optional<TickTrace> regenerate(const MatchLogReader& log, TeamColor team, std::int64_t frame,
                                     const Clock& clock);
+// The same for several frames at once (one re-execution up to the last of them): the traces of
+// the frames the log holds, by frame number, RRT trees included.
+std::map<std::int64_t, TickTrace> regenerate(const MatchLogReader& log, TeamColor team,
+                                             const std::vector<std::int64_t>& frames,
+                                             const Clock& clock);
 
 }  // namespace vsss::replay

@@ -12,6 +12,8 @@ packages=(
   libbox2d-dev
   libsqlite3-dev sqlite3
   libpugixml-dev libcli11-dev nlohmann-json3-dev libfmt-dev
+  libopencv-dev libgraphviz-dev graphviz
+  libprotobuf-dev protobuf-compiler
 )
 
 missing=()
