@@ -33,8 +33,10 @@ add_subdirectory(sim)
 add_subdirectory(replay)
 # Modules that land one at a time: each is built once its folder has a CMakeLists.txt, and the
 # `vsss` command picks up its subcommands when its library target exists (cli/CMakeLists.txt).
+# VSSS_SKIP_MODULES (a list) leaves some out, for working beside one that is half-written.
+set(VSSS_SKIP_MODULES "" CACHE STRING "Modules not to build (a ;-list of analysis, reports, live)")
 foreach(module analysis reports live)
-  if(EXISTS ${CMAKE_SOURCE_DIR}/${module}/CMakeLists.txt)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/${module}/CMakeLists.txt AND NOT module IN_LIST VSSS_SKIP_MODULES)
     add_subdirectory(${module})
   endif()
 endforeach()

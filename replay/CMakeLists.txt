@@ -7,7 +7,8 @@ add_library(vsss_replay STATIC
   match_log_reader.cpp
   match_log_synthetic.cpp
   match_log_writer.cpp
-  reexecution.cpp)
+  reexecution.cpp
+  step_session.cpp)
 target_link_libraries(vsss_replay
   PUBLIC vsss_core SQLite::SQLite3 Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json fmt::fmt)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <set>
@@ -159,7 +160,8 @@ struct MatchLogReader::Impl {
   // Every row of a rowid table, in key order, skipping what cannot be read; `row` gets the
   // statement (column 0 is the rowid, then `columns`).
   template <class F>
-  void scan(const std::string& table, const std::string& columns, F&& row);
+  void scan(const std::string& table, const std::string& columns, F&& row,
+            std::int64_t from = -kMaxKey, std::int64_t to = kMaxKey);
 
   const std::string* lookup_string(std::uint64_t id) const {
     auto it = strings.find(id);
@@ -182,7 +184,7 @@ struct MatchLogReader::Impl {
   void load_meta();
   void load_teams();
   void load_small_tables();
-  void load_frames_and_ticks();
+  void load_frames_and_ticks(const ReadWindow& window);
   void find_complete_range();
 };
 
@@ -205,8 +207,8 @@ MatchLogReader::Impl::Probe MatchLogReader::Impl::probe(const std::string& table
 }
 
 template <class F>
-void MatchLogReader::Impl::scan(const std::string& table, const std::string& columns, F&& row) {
-  const std::int64_t from = -kMaxKey, to = kMaxKey;
+void MatchLogReader::Impl::scan(const std::string& table, const std::string& columns, F&& row,
+                                std::int64_t from, std::int64_t to) {
   Statement s;
   try {
     s = Statement(db, ("SELECT rowid, " + columns + " FROM " + table +
@@ -427,40 +429,49 @@ void MatchLogReader::Impl::load_small_tables() {
   });
 }
 
-void MatchLogReader::Impl::load_frames_and_ticks() {
-  scan("frames", kFrameColumns, [&](const Statement& s) {
-    const std::int64_t number = s.int64(0);
-    try {
-      const detail::FrameColumns cols = read_frame_columns(s, 1);
-      const std::string_view blob = s.blob(9);
-      detail::decode_frame(number, cols, blob);  // only what decodes is kept
-      frames.push_back({number, cols, arena.size(), blob.size()});
-      arena.append(blob);
-    } catch (const DecodeError& e) {
-      note("frames: frame " + std::to_string(number) + " damaged (" + e.what() + ")");
-    }
-  });
+void MatchLogReader::Impl::load_frames_and_ticks(const ReadWindow& window) {
+  const std::int64_t from = std::clamp(window.first_frame, -kMaxKey / 4, kMaxKey / 4);
+  const std::int64_t to = std::clamp(window.last_frame, -kMaxKey / 4, kMaxKey / 4);
+  if (from > to) return;
+  scan(
+      "frames", kFrameColumns,
+      [&](const Statement& s) {
+        const std::int64_t number = s.int64(0);
+        try {
+          const detail::FrameColumns cols = read_frame_columns(s, 1);
+          const std::string_view blob = s.blob(9);
+          detail::decode_frame(number, cols, blob);  // only what decodes is kept
+          frames.push_back({number, cols, arena.size(), blob.size()});
+          arena.append(blob);
+        } catch (const DecodeError& e) {
+          note("frames: frame " + std::to_string(number) + " damaged (" + e.what() + ")");
+        }
+      },
+      from, to);
   int missing_strings = 0;
-  scan("ticks", kTickColumns, [&](const Statement& s) {
-    try {
-      std::int64_t frame = 0;
-      TeamColor team = TeamColor::None;
-      const detail::TickColumns cols = read_tick_columns(s, 1, frame, team);
-      const std::string_view blob = s.blob(14);
-      TickRef ref{frame, cols, arena.size(), blob.size()};
-      arena.append(blob);
-      try {
-        decode(ref, missing_strings);
-      } catch (const DecodeError&) {
-        arena.resize(ref.offset);
-        throw;
-      }
-      ticks[static_cast<int>(team)].push_back(ref);
-      traced[static_cast<int>(team)] = true;
-    } catch (const DecodeError& e) {
-      note("ticks: " + key_text("ticks", s.int64(0)) + " damaged (" + e.what() + ")");
-    }
-  });
+  scan(
+      "ticks", kTickColumns,
+      [&](const Statement& s) {
+        try {
+          std::int64_t frame = 0;
+          TeamColor team = TeamColor::None;
+          const detail::TickColumns cols = read_tick_columns(s, 1, frame, team);
+          const std::string_view blob = s.blob(14);
+          TickRef ref{frame, cols, arena.size(), blob.size()};
+          arena.append(blob);
+          try {
+            decode(ref, missing_strings);
+          } catch (const DecodeError&) {
+            arena.resize(ref.offset);
+            throw;
+          }
+          ticks[static_cast<int>(team)].push_back(ref);
+          traced[static_cast<int>(team)] = true;
+        } catch (const DecodeError& e) {
+          note("ticks: " + key_text("ticks", s.int64(0)) + " damaged (" + e.what() + ")");
+        }
+      },
+      detail::team_frame_id(from, TeamColor::Blue), detail::team_frame_id(to, TeamColor::Yellow));
   if (missing_strings)
     note("strings: " + std::to_string(missing_strings) +
          " RRT purposes refer to a missing string (they read \"?\")");
@@ -496,7 +507,7 @@ const MatchLogReader::Impl::TickRef* MatchLogReader::Impl::find_tick(TeamColor t
 
 // ---------------------------------------------------------------------------------------------
 
-MatchLogReader MatchLogReader::open(const std::string& path) {
+MatchLogReader MatchLogReader::open(const std::string& path, const ReadWindow& window) {
   auto d = std::make_unique<Impl>();
   d->path = path;
   try {
@@ -512,7 +523,12 @@ MatchLogReader MatchLogReader::open(const std::string& path) {
   d->load_meta();
   d->load_teams();
   d->load_small_tables();
-  d->load_frames_and_ticks();
+  // The blobs of a whole match make most of the file: reserve for them once.
+  std::error_code size_error;
+  const auto file_bytes = std::filesystem::file_size(path, size_error);
+  if (!size_error && window.first_frame <= kMaxKey / 4 && window.last_frame >= -kMaxKey / 4)
+    d->arena.reserve(static_cast<std::size_t>(std::min<std::uintmax_t>(file_bytes, 1u << 30)));
+  d->load_frames_and_ticks(window);
   d->find_complete_range();
   // Everything is in memory now: letting the file go keeps a live writer's checkpoints free.
   d->db.close();

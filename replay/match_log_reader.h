@@ -2,14 +2,15 @@
 // and latency, by frame or in bulk. A damaged file (cut short, a page overwritten) never makes
 // a call throw or crash once open() has succeeded: what can be read is read, unreadable rows
 // are skipped and damage() says what was lost.
-// open() reads the whole file, read-only, and keeps the rows that decode in memory in their
-// encoded form (about the file's size, 40 MB for a full match); every later call answers from
-// there, consistently with what open() found, and the file is closed again. Opened during a
-// live recording, a reader sees what had been committed by then. A reader is immutable after
-// open(): its const methods may be called from several threads.
+// open() reads the whole file (or the window of frames asked for), read-only, and keeps the rows
+// that decode in memory in their encoded form (about the file's size, 40 MB for a full match);
+// every later call answers from there, consistently with what open() found, and the file is closed
+// again. Opened during a live recording, a reader sees what had been committed by then. A reader is
+// immutable after open(): its const methods may be called from several threads.
 #pragma once
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -23,12 +24,21 @@
 
 namespace vsss::replay {
 
+// The frames a reader loads, inclusive: every frame by default. A reader opened on a window
+// behaves as if the log held only the frames and traces in it (first_frame(), last_frame() and
+// the bulk iterations stay inside it); metadata, referee commands, events and latency are
+// always read whole. inspect opens a few seconds of a match this way instead of all of it.
+struct ReadWindow {
+  std::int64_t first_frame = std::numeric_limits<std::int64_t>::min();
+  std::int64_t last_frame = std::numeric_limits<std::int64_t>::max();
+};
+
 class MatchLogReader {
  public:
   // Throws std::runtime_error naming the path when the file cannot be read, is not a match log
   // or too damaged to be a database, or has a newer major format version ("log format 3.x is
   // newer than this program reads (1.x)").
-  static MatchLogReader open(const std::string& path);
+  static MatchLogReader open(const std::string& path, const ReadWindow& window = {});
 
   MatchLogReader(MatchLogReader&&) noexcept;
   MatchLogReader& operator=(MatchLogReader&&) noexcept;

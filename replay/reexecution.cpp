@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace vsss::replay {
@@ -216,6 +218,119 @@ std::map<std::int64_t, TickTrace> regenerate(const MatchLogReader& log, TeamColo
   } catch (const StopScan&) {
   }
   return out;
+}
+
+std::int64_t warm_start_frame(const std::vector<std::pair<std::int64_t, RefereeCommand>>& referee,
+                              std::int64_t frame, std::int64_t settle_frames) {
+  std::int64_t start = frame - settle_frames;
+  std::optional<RefereeCommand> previous;
+  std::int64_t run_start = 0;  // where the run of repeats of the current command began
+  std::optional<std::int64_t> set_piece_start;  // the same for the last set piece
+  for (const auto& [at, command] : referee) {
+    if (at > frame) break;
+    if (!previous || !same_command(*previous, command)) run_start = at;
+    previous = command;
+    if (is_set_piece(command.foul)) set_piece_start = run_start;
+  }
+  if (previous) start = std::min(start, run_start);
+  if (set_piece_start) start = std::min(start, *set_piece_start);
+  return start;
+}
+
+namespace {
+
+// The coach's state just before `from`, from the recorded traces of `log` (which must reach back
+// min_role_time_s before it): each robot's role at from - 1 and when it took it. Nullopt when the
+// record does not reach back far enough or lacks the trace.
+std::optional<std::vector<RoleSince>> recorded_roles(const MatchLogReader& log, TeamColor team,
+                                                     std::int64_t from, double min_role_time_s) {
+  const auto before = log.trace(team, from - 1);
+  if (!before) return std::nullopt;
+  std::vector<RoleSince> roles;
+  for (const RobotTrace& r : before->robots)
+    roles.push_back({r.robot_id, r.role, -std::numeric_limits<double>::infinity()});
+  // Only a switch within min_role_time_s still restrains the coach; an older one is as good as
+  // none.
+  const double horizon_s = before->time_s - min_role_time_s;
+  std::vector<bool> found(roles.size(), false);
+  for (std::int64_t f = from - 1;; --f) {
+    const auto t = f == from - 1 ? before : log.trace(team, f);
+    if (!t) return std::nullopt;  // a gap: the last switch cannot be known
+    for (auto it = t->switches.rbegin(); it != t->switches.rend(); ++it)
+      for (std::size_t i = 0; i < roles.size(); ++i)
+        if (!found[i] && roles[i].robot_id == it->robot_id) {
+          found[i] = true;
+          roles[i].since_s = t->time_s;
+        }
+    if (t->time_s < horizon_s) break;
+    if (f <= log.first_frame()) return std::nullopt;
+  }
+  return roles;
+}
+
+// Ticks `rx` over the frames of `log` from `from` to `frame`; the trace of `frame`.
+std::optional<TickTrace> tick_through(const MatchLogReader& log, Reexecution& rx, std::int64_t from,
+                                      std::int64_t frame, std::int64_t& ticked) {
+  std::optional<TickTrace> out;
+  try {
+    log.for_each_frame([&](const Frame& f) {
+      if (f.number < from) return;
+      if (f.number > frame) throw StopScan{};
+      const TickTrace& t = rx.tick(f, log.referee_at(f.number));
+      ++ticked;
+      if (f.number == frame) {
+        out = t;
+        throw StopScan{};
+      }
+    });
+  } catch (const StopScan&) {
+  }
+  return out;
+}
+
+}  // namespace
+
+std::optional<Regeneration> regenerate_at(const std::string& path, TeamColor team,
+                                          std::int64_t frame, const Clock& clock) {
+  // What was recorded at the frame, and the referee commands (always read whole).
+  const MatchLogReader head = MatchLogReader::open(path, ReadWindow{frame, frame});
+  const auto recorded = head.trace(team, frame);
+  if (!recorded || !head.frame(frame) || head.last_frame() != frame) return std::nullopt;
+  const auto config = recorded_config(head.metadata(), team);
+  const double min_role_time_s = config->coach.min_role_time_s;
+
+  const std::int64_t from = warm_start_frame(head.referee_commands(), frame);
+  // A second of frames at 60 Hz before the start, for the coach's last switches; more is read
+  // when the log's frames come slower.
+  const std::int64_t lookback =
+      static_cast<std::int64_t>(std::ceil(min_role_time_s * 60.0 * 2.0)) + 2;
+  if (from > 0) {
+    const MatchLogReader window = MatchLogReader::open(path, ReadWindow{from - lookback, frame});
+    if (from - 1 >= window.first_frame()) {
+      if (const auto roles = recorded_roles(window, team, from, min_role_time_s)) {
+        Reexecution rx(window.metadata(), team, config, true, clock);
+        rx.team().resume_roles(*roles);
+        Regeneration r;
+        r.from_frame = from;
+        r.warm = true;
+        auto t = tick_through(window, rx, from, frame, r.frames_ticked);
+        if (t && !first_difference(*recorded, *t)) {
+          r.trace = std::move(*t);
+          return r;
+        }
+      }
+    }
+  }
+  // The warm start did not reproduce the record (or could not be made): the whole match.
+  const MatchLogReader whole =
+      MatchLogReader::open(path, ReadWindow{std::numeric_limits<std::int64_t>::min(), frame});
+  Reexecution rx(whole.metadata(), team, config, true, clock);
+  Regeneration r;
+  r.from_frame = whole.first_frame();
+  auto t = tick_through(whole, rx, r.from_frame, frame, r.frames_ticked);
+  if (!t) return std::nullopt;
+  r.trace = std::move(*t);
+  return r;
 }
 
 }  // namespace vsss::replay

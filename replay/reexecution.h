@@ -63,6 +63,7 @@ class Reexecution {
     return team_.tick(frame, referee);
   }
   const Team& team() const { return team_; }
+  Team& team() { return team_; }
 
  private:
   Team team_;
@@ -115,5 +116,28 @@ std::optional<TickTrace> regenerate(const MatchLogReader& log, TeamColor team, s
 std::map<std::int64_t, TickTrace> regenerate(const MatchLogReader& log, TeamColor team,
                                              const std::vector<std::int64_t>& frames,
                                              const Clock& clock);
+
+// inspect's fast path. Re-executing from the first frame costs about a second at the end of a
+// full match; most of the team's memory is short (the world model forgets in a second, the coach's
+// whole state is in the record), so a fresh team resumed a few seconds before the frame usually
+// decides exactly what was recorded. The warm start begins no later than `settle_frames` before
+// the frame, and no later than the referee command in force and the last set piece (the world
+// model times commands and remembers which set piece GAME_ON restarts).
+std::int64_t warm_start_frame(const std::vector<std::pair<std::int64_t, RefereeCommand>>& referee,
+                              std::int64_t frame, std::int64_t settle_frames = 120);
+
+struct Regeneration {
+  TickTrace trace;              // the frame's trace, RRT trees included
+  std::int64_t from_frame = 0;  // the first frame re-executed
+  bool warm = false;            // resumed from the record rather than started at the first frame
+  std::int64_t frames_ticked = 0;
+};
+
+// The trace of `frame` re-executed with every RRT tree, from a warm start when its decisions at
+// `frame` equal the recorded ones (checked with first_difference), from the log's first frame
+// otherwise. Opens the log at `path` itself, reading only the frames it needs. Nullopt when the
+// log holds no complete frame `frame` or no strategy team of that colour.
+std::optional<Regeneration> regenerate_at(const std::string& path, TeamColor team,
+                                          std::int64_t frame, const Clock& clock);
 
 }  // namespace vsss::replay

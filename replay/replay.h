@@ -4,3 +4,4 @@
 #pragma once
 #include "replay/match_log_reader.h"
 #include "replay/reexecution.h"
+#include "replay/step_session.h"

@@ -32,6 +32,15 @@ RoleCosts Coach::costs_of(const WorldState& w, const RobotState& r) const {
   return c;
 }
 
+void Coach::resume(const std::vector<RoleSince>& roles) {
+  role_.clear();
+  changed_at_.clear();
+  for (const RoleSince& r : roles) {
+    role_[r.robot_id] = r.role;
+    changed_at_[r.robot_id] = r.since_s;
+  }
+}
+
 bool Coach::may_switch(int robot_id, double now_s) const {
   const auto it = changed_at_.find(robot_id);
   return it == changed_at_.end() || now_s - it->second >= settings_.min_role_time_s;

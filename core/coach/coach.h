@@ -12,6 +12,13 @@
 
 namespace vsss {
 
+// A robot's role and since when it has held it, match time.
+struct RoleSince {
+  int robot_id = 0;
+  Role role = Role::Assistant;
+  double since_s = 0.0;
+};
+
 class Coach {
  public:
   explicit Coach(CoachSettings settings) : settings_(std::move(settings)) {}
@@ -20,6 +27,9 @@ class Coach {
   // switches made this tick are appended to `switches`.
   std::vector<Role> assign(const WorldState& world, std::vector<RoleSwitch>& switches);
 
+  // Continue a match begun by another coach: the roles it had given and when each robot last
+  // changed role (its whole state). Replay's warm start calls it before the first assign().
+  void resume(const std::vector<RoleSince>& roles);
   // The costs this coach weighs for one robot.
   RoleCosts costs_of(const WorldState& world, const RobotState& robot) const;
 

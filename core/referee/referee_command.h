@@ -39,6 +39,17 @@ struct RefereeCommand {
   bool operator==(const RefereeCommand&) const = default;
 };
 
+// Whether `next` is another command than `previous` or the same one sent again: the referee may
+// stamp every packet of a command anew, so the timestamp does not count.
+inline bool same_command(const RefereeCommand& previous, const RefereeCommand& next) {
+  return previous.foul == next.foul && previous.team == next.team &&
+         previous.quadrant == next.quadrant && previous.half == next.half;
+}
+// A set piece: a command that restarts play after a foul (not GAME_ON, STOP or HALT).
+inline bool is_set_piece(Foul f) {
+  return f != Foul::GameOn && f != Foul::Stop && f != Foul::Halt;
+}
+
 std::string_view to_string(Foul f);
 std::string_view to_string(Half h);
 std::optional<Foul> foul_from_string(std::string_view s);

@@ -43,6 +43,13 @@ class Team {
   // the referee), for the robots of `frame`, in field coordinates.
   std::vector<PlacedRobot> placement(const RefereeCommand& command, const Frame& frame) const;
 
+  // Replay's warm start (replay/reexecution.h): a fresh team that joins a recorded match at
+  // some frame rather than at its first, with the roles the record shows and when each robot
+  // took its own. Call before the first tick. The world model needs no such help: its memory
+  // (velocity smoothing, lost-robot prediction) fades within a second of frames, and the warm
+  // start begins before the referee command in force.
+  void resume_roles(const std::vector<RoleSince>& roles) { coach_.resume(roles); }
+
   const TeamSetup& setup() const { return setup_; }
   const TeamConfig& config() const { return *config_; }
   const WorldModel& world_model() const { return world_; }

@@ -105,18 +105,15 @@ void WorldModel::update_game(const RefereeCommand& referee, double time_s) {
   GameState& g = state_.game;
   // A new command is a new foul, team or quadrant: the referee may stamp every packet of the
   // same command anew, and the time since the command must not restart with each packet.
-  const bool same =
-      has_command_ && referee.foul == last_command_.foul && referee.team == last_command_.team &&
-      referee.quadrant == last_command_.quadrant && referee.half == last_command_.half;
+  const bool same = has_command_ && same_command(last_command_, referee);
   if (!same) {
     if (has_command_ && referee.foul == Foul::GameOn && last_command_.foul != Foul::GameOn) {
       // Remember which set piece this GAME_ON restarts (STOP sits between a foul and GAME_ON).
-      if (last_command_.foul != Foul::Stop && last_command_.foul != Foul::Halt) {
+      if (is_set_piece(last_command_.foul)) {
         g.last_set_piece = last_command_.foul;
         g.last_set_piece_ours = last_command_.team == color_;
       }
-    } else if (referee.foul != Foul::GameOn && referee.foul != Foul::Stop &&
-               referee.foul != Foul::Halt) {
+    } else if (is_set_piece(referee.foul)) {
       g.last_set_piece = referee.foul;
       g.last_set_piece_ours = referee.team == color_;
     }

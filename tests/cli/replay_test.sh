@@ -49,6 +49,16 @@ echo "$txt" | grep -q "equals the recorded size" || fail "inspect text lacks the
 echo "$txt" | grep -q "not ticked" || fail "inspect text lacks the tree drawing"
 echo "$txt" | grep -q "of 10 ms" || fail "inspect text lacks the budget"
 
+# step from a pipe: the commands run in order and the answers name the frames reached.
+sw=$(echo "$info" | sed -E 's/.*"role_switches":\{[^}]*"yellow":([0-9]+).*/\1/')
+steps=$(printf 'n\nn 9\np 4\ng 600\nt 12.5\ns\ne\ntree 0\nq\n' | "$vsss" replay step "$log") || fail "step: $steps"
+for want in "frame 1 (t" "frame 10 (t" "frame 6 (t" "frame 600 (t" "frame 750 (t" "root "; do
+  echo "$steps" | grep -qF "$want" || fail "step output lacks '$want': $(echo "$steps" | head -40)"
+done
+[ "$sw" -gt 0 ] || fail "info reports no yellow role switch: $info"
+echo "$steps" | grep -q "switch: robot" || fail "step 's' shows no switch"
+printf 'bogus\nq\n' | "$vsss" replay step "$log" >/dev/null && fail "step should exit 1 on a bad scripted command"
+
 if command -v sqlite3 >/dev/null; then
   bad=$dir/bad.vsslog
   cp "$log" "$bad"

@@ -1,6 +1,7 @@
 // Re-execution over a simulated match's log: verify passes on the log as written and names the
 // frame of a tampered row; diff finds nothing with the recorded configuration and frames with a
-// changed one; regenerated RRT trees have the recorded sizes.
+// changed one; regenerated RRT trees have the recorded sizes, and a warm start a few seconds
+// before a frame regenerates the same trees as a re-execution from the first frame.
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 #include <unistd.h>
@@ -242,6 +243,114 @@ TEST_F(ReexecutionTest, RegeneratedRrtTreesHaveTheRecordedSize) {
     EXPECT_GT(trees, 0);
   }
   EXPECT_FALSE(regenerate(log, TeamColor::Yellow, frames_ + 5, clock_));
+}
+
+TEST(WarmStartFrame, BeginsBeforeTheCommandInForceAndTheLastSetPiece) {
+  auto command = [](Foul foul, double timestamp_s = 0.0) {
+    RefereeCommand c;
+    c.foul = foul;
+    c.timestamp_s = timestamp_s;
+    return c;
+  };
+  const std::vector<std::pair<std::int64_t, RefereeCommand>> referee = {
+      {0, command(Foul::Kickoff)},     {30, command(Foul::GameOn)},
+      {1000, command(Foul::FreeBall)}, {1030, command(Foul::Stop)},
+      {1060, command(Foul::GameOn)},   {1100, command(Foul::GameOn, 7.0)},  // sent again
+      {9000, command(Foul::Stop)}};
+  // Long after the last set piece: the settling time decides.
+  EXPECT_EQ(warm_start_frame(referee, 5000, 120), 1000);
+  EXPECT_EQ(warm_start_frame(referee, 900, 120), 0);     // the kickoff is the last set piece
+  EXPECT_EQ(warm_start_frame(referee, 1045, 120), 925);  // settling reaches further back
+  EXPECT_EQ(warm_start_frame(referee, 1100, 20), 1000);  // a repeat is not a new command
+  EXPECT_EQ(warm_start_frame(referee, 9100, 50), 1000);  // STOP in force, FREE_BALL before
+  EXPECT_EQ(warm_start_frame({}, 500, 120), 380);
+}
+
+// Frames late in the match whose robots grew RRT trees, for the warm start to begin after the
+// first frame.
+std::vector<std::int64_t> late_frames_with_trees(const MatchLogReader& log, TeamColor team) {
+  std::vector<std::int64_t> out;
+  log.for_each_trace(team, [&](const TickTrace& t) {
+    if (warm_start_frame(log.referee_commands(), t.frame_number) <= 60) return;
+    for (const RobotTrace& r : t.robots)
+      for (const RrtCall& c : r.rrt_calls)
+        if (c.tree_vertices > 0 && (out.empty() || out.back() != t.frame_number))
+          out.push_back(t.frame_number);
+  });
+  return out;
+}
+
+TEST_F(ReexecutionTest, AWarmStartRegeneratesTheTreesOfTheWholeReexecution) {
+  const auto log = MatchLogReader::open(path());
+  int warm = 0;
+  for (TeamColor team : {TeamColor::Yellow, TeamColor::Blue}) {
+    const auto frames = late_frames_with_trees(log, team);
+    ASSERT_GE(frames.size(), 3u) << to_string(team);
+    for (std::int64_t frame : {frames.front(), frames[frames.size() / 2], frames.back()}) {
+      SCOPED_TRACE(std::string(to_string(team)) + " frame " + std::to_string(frame));
+      const auto fast = regenerate_at(path(), team, frame, clock_);
+      const auto full = regenerate(log, team, frame, clock_);
+      ASSERT_TRUE(fast && full);
+      EXPECT_EQ(fast->from_frame, warm_start_frame(log.referee_commands(), frame));
+      EXPECT_TRUE(fast->warm);
+      EXPECT_EQ(fast->frames_ticked, frame - fast->from_frame + 1);
+      warm += fast->warm;
+      EXPECT_FALSE(first_difference(*full, fast->trace));
+      ASSERT_EQ(fast->trace.robots.size(), full->robots.size());
+      for (std::size_t i = 0; i < full->robots.size(); ++i) {
+        const auto& a = full->robots[i].rrt_calls;
+        const auto& b = fast->trace.robots[i].rrt_calls;
+        ASSERT_EQ(a.size(), b.size());
+        for (std::size_t c = 0; c < a.size(); ++c) {
+          EXPECT_EQ(a[c].tree_vertex_m, b[c].tree_vertex_m);
+          EXPECT_EQ(a[c].tree_edge, b[c].tree_edge);
+        }
+      }
+    }
+  }
+  EXPECT_EQ(warm, 6);
+  EXPECT_FALSE(regenerate_at(path(), TeamColor::Yellow, frames_ + 5, clock_));
+}
+
+TEST_F(ReexecutionTest, WithoutTheTraceBeforeTheWarmStartItReexecutesFromTheFirstFrame) {
+  const std::string file = copy("gap.vsslog");
+  std::int64_t frame = -1, from = -1;
+  {
+    const auto log = MatchLogReader::open(file);
+    const auto frames = late_frames_with_trees(log, TeamColor::Yellow);
+    ASSERT_FALSE(frames.empty());
+    frame = frames.back();
+    from = warm_start_frame(log.referee_commands(), frame);
+  }
+  // The coach's roles before the warm start are unknown without that trace.
+  sql(file, "DELETE FROM ticks WHERE id = " +
+                std::to_string((from - 1) * 2 + static_cast<int>(TeamColor::Yellow)));
+  const auto r = regenerate_at(file, TeamColor::Yellow, frame, clock_);
+  ASSERT_TRUE(r);
+  EXPECT_FALSE(r->warm);
+  EXPECT_EQ(r->from_frame, 0);
+  EXPECT_EQ(r->frames_ticked, frame + 1);
+  const auto log = MatchLogReader::open(file);
+  EXPECT_FALSE(first_difference(*log.trace(TeamColor::Yellow, frame), r->trace));
+}
+
+TEST_F(ReexecutionTest, AReaderOnAWindowHoldsOnlyItsFrames) {
+  const auto log = MatchLogReader::open(path(), ReadWindow{100, 199});
+  EXPECT_EQ(log.first_frame(), 100);
+  EXPECT_EQ(log.last_frame(), 199);
+  EXPECT_EQ(log.frame_count(), 100);
+  EXPECT_FALSE(log.frame(99));
+  EXPECT_FALSE(log.trace(TeamColor::Blue, 200));
+  const auto whole = MatchLogReader::open(path());
+  const auto part = log.trace(TeamColor::Blue, 150), all = whole.trace(TeamColor::Blue, 150);
+  ASSERT_TRUE(part && all);
+  EXPECT_FALSE(first_difference(*all, *part));
+  EXPECT_EQ(part->total_ns, all->total_ns);
+  EXPECT_EQ(log.referee_commands(), whole.referee_commands());
+  int n = 0;
+  log.for_each_trace(TeamColor::Yellow, [&](const TickTrace&) { ++n; });
+  EXPECT_EQ(n, 100);
+  EXPECT_TRUE(log.damage().empty());
 }
 
 }  // namespace

@@ -1,0 +1,261 @@
+#include "replay/step_session.h"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <istream>
+#include <ostream>
+#include <sstream>
+
+#include "core/bt/tree_printer.h"
+#include "replay/reexecution.h"
+
+namespace vsss::replay {
+
+namespace {
+
+constexpr const char* kHelp =
+    "commands:\n"
+    "  n [K]          next frame (K frames on)        p [K]   previous frame (K back)\n"
+    "  g FRAME        go to a frame                   t SECONDS  go to a match time\n"
+    "  s              next role switch                e       next goal or foul\n"
+    "  b              next tick over the budget       f       the current frame again\n"
+    "  tree ROBOT [yellow|blue]   a robot's behaviour tree with this frame's statuses\n"
+    "  h              this help                       q       quit\n";
+
+std::optional<std::int64_t> parse_int(const std::string& s) {
+  std::int64_t v = 0;
+  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || p != s.data() + s.size()) return std::nullopt;
+  return v;
+}
+
+std::optional<double> parse_double(const std::string& s) {
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(s, &used);
+    if (used != s.size() || !std::isfinite(v)) return std::nullopt;
+    return v;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+std::string referee_line(const RefereeCommand& c) {
+  std::string s(to_string(c.foul));
+  if (c.team != TeamColor::None) s += fmt::format(" for {}", to_string(c.team));
+  if (c.quadrant != Quadrant::None) s += fmt::format(" quadrant {}", static_cast<int>(c.quadrant));
+  return s;
+}
+
+// The leaf whose behaviour moved the robot: the last action ticked that did not fail.
+const bt::NodeDefinition* acting_leaf(const bt::TreeDefinition* tree, const RobotTrace& r) {
+  if (!tree) return nullptr;
+  for (auto it = r.nodes.rbegin(); it != r.nodes.rend(); ++it)
+    if (it->node_id < tree->size() && tree->nodes[it->node_id].kind == bt::NodeKind::Action &&
+        it->status != bt::Status::Failure)
+      return &tree->nodes[it->node_id];
+  return nullptr;
+}
+
+}  // namespace
+
+StepSession::StepSession(const MatchLogReader& log, std::int64_t budget_ns)
+    : log_(log), budget_ns_(budget_ns) {
+  for (TeamColor c : {TeamColor::Yellow, TeamColor::Blue})
+    if (log.trace(c, log.last_frame())) teams_.push_back(c);
+  for (TeamColor c : strategy_teams(log.metadata())) {
+    try {
+      configs_[c] = recorded_config(log.metadata(), c);
+    } catch (const std::exception&) {
+      // A configuration that no longer loads: its nodes are shown without names.
+    }
+  }
+  log.for_each_frame([&](const Frame& f) { frames_.push_back(f.number); });
+  for (TeamColor c : teams_)
+    log.for_each_trace(c, [&](const TickTrace& t) {
+      if (!t.switches.empty()) switches_.push_back(t.frame_number);
+      if (t.total_ns > budget_ns_) over_.push_back(t.frame_number);
+    });
+  for (const MatchEvent& e : log.events())
+    if (e.kind == "goal" || e.kind == "foul") events_.push_back(e.frame);
+  for (auto* v : {&switches_, &over_, &events_}) {
+    std::sort(v->begin(), v->end());
+    v->erase(std::unique(v->begin(), v->end()), v->end());
+  }
+  if (!frames_.empty()) frame_ = frames_.front();
+}
+
+int StepSession::run(std::istream& in, std::ostream& out, const std::string& prompt) {
+  out << fmt::format(
+      "{} frames ({} to {}), {} role switches, {} goals and fouls, {} ticks over "
+      "the {:.0f} ms budget; h for help\n",
+      frames_.size(), log_.first_frame(), log_.last_frame(), switches_.size(), events_.size(),
+      over_.size(), static_cast<double>(budget_ns_) / 1e6);
+  if (frame_ >= 0) show(out);
+  std::string line;
+  for (;;) {
+    out << prompt << std::flush;
+    if (!std::getline(in, line)) break;
+    if (!execute(line, out)) break;
+  }
+  return errors_;
+}
+
+bool StepSession::execute(const std::string& line, std::ostream& out) {
+  std::istringstream words(line);
+  std::string cmd, a, b, extra;
+  words >> cmd >> a >> b >> extra;
+  auto fail = [&](const std::string& what) {
+    ++errors_;
+    out << "error: " << what << " (h for help)\n";
+    return true;
+  };
+  if (cmd.empty()) return true;
+  if (cmd == "q" || cmd == "quit" || cmd == "exit") return false;
+  if (cmd == "h" || cmd == "help" || cmd == "?") {
+    out << kHelp;
+    return true;
+  }
+  if (frames_.empty()) return fail("the log holds no complete frame");
+  if (cmd == "n" || cmd == "p") {
+    std::int64_t k = 1;
+    if (!a.empty()) {
+      const auto v = parse_int(a);
+      if (!v || *v < 1) return fail("'" + a + "' is not a positive count");
+      k = *v;
+    }
+    // Steps are over the frames the log holds, so a gap left by damage is stepped over.
+    const auto it = std::lower_bound(frames_.begin(), frames_.end(), frame_);
+    const auto at = static_cast<std::int64_t>(it - frames_.begin());
+    const auto last = static_cast<std::int64_t>(frames_.size()) - 1;
+    const std::int64_t to = cmd == "n" ? std::min(at + k, last) : std::max(at - k, std::int64_t{0});
+    if (to == at) out << (cmd == "n" ? "(the last frame)\n" : "(the first frame)\n");
+    move_to(frames_[static_cast<std::size_t>(to)], out);
+    return true;
+  }
+  if (cmd == "g") {
+    const auto v = parse_int(a);
+    if (!v) return fail("g needs a frame number");
+    if (*v < frames_.front() || *v > frames_.back())
+      return fail(fmt::format("frame {} is outside {} to {}", *v, frames_.front(), frames_.back()));
+    move_to(*v, out);
+    return true;
+  }
+  if (cmd == "t") {
+    const auto v = parse_double(a);
+    if (!v) return fail("t needs a time in seconds");
+    // The first frame at or after that time, by the frames' own times (live play is not exactly
+    // 60 Hz), which grow with the frame number.
+    const auto it = std::partition_point(frames_.begin(), frames_.end(), [&](std::int64_t f) {
+      const auto fr = log_.frame(f);
+      return fr && fr->time_s < *v;
+    });
+    move_to(it == frames_.end() ? frames_.back() : *it, out);
+    return true;
+  }
+  if (cmd == "s") return next_in(switches_, "role switch", out), true;
+  if (cmd == "e") return next_in(events_, "goal or foul", out), true;
+  if (cmd == "b") return next_in(over_, "tick over the budget", out), true;
+  if (cmd == "f") return show(out), true;
+  if (cmd == "tree") {
+    const auto robot = parse_int(a);
+    if (!robot) return fail("tree needs a robot id");
+    if (teams_.empty()) return fail("the log holds no traces");
+    TeamColor team = teams_.front();
+    if (b == "yellow") {
+      team = TeamColor::Yellow;
+    } else if (b == "blue") {
+      team = TeamColor::Blue;
+    } else if (!b.empty()) {
+      return fail("'" + b + "' is not yellow or blue");
+    }
+    show_tree(out, team, static_cast<int>(*robot));
+    return true;
+  }
+  return fail("unknown command '" + cmd + "'");
+}
+
+void StepSession::move_to(std::int64_t frame, std::ostream& out) {
+  // A frame the log lacks (damage): the nearest one after it.
+  const auto it = std::lower_bound(frames_.begin(), frames_.end(), frame);
+  frame_ = it == frames_.end() ? frames_.back() : *it;
+  show(out);
+}
+
+void StepSession::next_in(const std::vector<std::int64_t>& frames, const char* what,
+                          std::ostream& out) {
+  const auto it = std::upper_bound(frames.begin(), frames.end(), frame_);
+  if (it == frames.end()) {
+    out << fmt::format("(no {} after frame {})\n", what, frame_);
+    return;
+  }
+  move_to(*it, out);
+}
+
+void StepSession::show(std::ostream& out) const {
+  const auto f = log_.frame(frame_);
+  if (!f) {
+    out << fmt::format("frame {}: unreadable\n", frame_);
+    return;
+  }
+  out << fmt::format("frame {} (t = {:.3f} s), referee {}\n", frame_, f->time_s,
+                     referee_line(log_.referee_at(frame_)));
+  out << fmt::format(
+      "  ball {}\n",
+      f->ball.seen ? fmt::format("({:.3f}, {:.3f}) m", f->ball.position_m.x, f->ball.position_m.y)
+                   : std::string("not seen"));
+  for (const MatchEvent& e : log_.events())
+    if (e.frame == frame_)
+      out << fmt::format("  event: {} {} {}\n", e.kind, to_string(e.team), e.detail);
+  for (TeamColor team : teams_) {
+    const auto t = log_.trace(team, frame_);
+    if (!t) {
+      out << fmt::format("  {}: no trace\n", to_string(team));
+      continue;
+    }
+    const auto c = configs_.find(team);
+    const TeamConfig* config = c == configs_.end() ? nullptr : c->second.get();
+    out << fmt::format("  {}: tick {:.3f} ms{}\n", to_string(team),
+                       static_cast<double>(t->total_ns) / 1e6,
+                       t->total_ns > budget_ns_ ? "  OVER BUDGET" : "");
+    for (const RoleSwitch& s : t->switches)
+      out << fmt::format("    switch: robot {} {} -> {}: {}\n", s.robot_id, to_string(s.from),
+                         to_string(s.to), s.reason);
+    for (const RobotTrace& r : t->robots) {
+      const bt::TreeDefinition* tree =
+          config ? config->trees[static_cast<int>(r.role)].get() : nullptr;
+      const bt::NodeDefinition* leaf = acting_leaf(tree, r);
+      out << fmt::format(
+          "    robot {} {:<10} {:<8} {:<28} wheels {:7.2f} {:7.2f} rad/s{}\n", r.robot_id,
+          to_string(r.role), r.present ? bt::to_string(r.root_status) : "absent",
+          leaf ? leaf->name : "-", r.command.left_radps, r.command.right_radps,
+          r.rrt_calls.empty() ? "" : fmt::format(", {} RRT call(s)", r.rrt_calls.size()));
+    }
+  }
+}
+
+void StepSession::show_tree(std::ostream& out, TeamColor team, int robot) const {
+  const auto t = log_.trace(team, frame_);
+  if (!t) {
+    out << fmt::format("{} has no trace at frame {}\n", to_string(team), frame_);
+    return;
+  }
+  for (const RobotTrace& r : t->robots) {
+    if (r.robot_id != robot) continue;
+    const auto config = configs_.find(team);
+    if (config == configs_.end()) {
+      out << fmt::format("{} ran no behaviour tree the log can rebuild\n", to_string(team));
+      return;
+    }
+    out << fmt::format("{} robot {} ({}) at frame {}, root {}:\n", to_string(team), robot,
+                       to_string(r.role), frame_, bt::to_string(r.root_status));
+    out << bt::to_text(*config->second->trees[static_cast<int>(r.role)], &r.nodes);
+    return;
+  }
+  out << fmt::format("{} has no robot {} at frame {}\n", to_string(team), robot, frame_);
+}
+
+}  // namespace vsss::replay
