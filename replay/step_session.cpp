@@ -9,6 +9,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "core/bt/executing_leaf.h"
 #include "core/bt/tree_printer.h"
 #include "replay/reexecution.h"
 
@@ -48,16 +49,6 @@ std::string referee_line(const RefereeCommand& c) {
   if (c.team != TeamColor::None) s += fmt::format(" for {}", to_string(c.team));
   if (c.quadrant != Quadrant::None) s += fmt::format(" quadrant {}", static_cast<int>(c.quadrant));
   return s;
-}
-
-// The leaf whose behaviour moved the robot: the last action ticked that did not fail.
-const bt::NodeDefinition* acting_leaf(const bt::TreeDefinition* tree, const RobotTrace& r) {
-  if (!tree) return nullptr;
-  for (auto it = r.nodes.rbegin(); it != r.nodes.rend(); ++it)
-    if (it->node_id < tree->size() && tree->nodes[it->node_id].kind == bt::NodeKind::Action &&
-        it->status != bt::Status::Failure)
-      return &tree->nodes[it->node_id];
-  return nullptr;
 }
 
 }  // namespace
@@ -227,9 +218,11 @@ void StepSession::show(std::ostream& out) const {
     for (const RobotTrace& r : t->robots) {
       const bt::TreeDefinition* tree =
           config ? config->trees[static_cast<int>(r.role)].get() : nullptr;
-      const bt::NodeDefinition* leaf = acting_leaf(tree, r);
+      const bt::NodeDefinition* leaf = nullptr;
+      if (tree)
+        if (const auto id = bt::executing_leaf(*tree, r.nodes)) leaf = &tree->nodes[*id];
       out << fmt::format(
-          "    robot {} {:<10} {:<8} {:<28} wheels {:7.2f} {:7.2f} rad/s{}\n", r.robot_id,
+          "    robot {} {:<10} {:<8} {:<32} wheels {:7.2f} {:7.2f} rad/s{}\n", r.robot_id,
           to_string(r.role), r.present ? bt::to_string(r.root_status) : "absent",
           leaf ? leaf->name : "-", r.command.left_radps, r.command.right_radps,
           r.rrt_calls.empty() ? "" : fmt::format(", {} RRT call(s)", r.rrt_calls.size()));
