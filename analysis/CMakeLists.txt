@@ -1,0 +1,11 @@
+# Per-match metrics as tables (architecture.md): role swaps, timing budget, behaviour trees,
+# planning and play, from one pass over a match log.
+add_library(vsss_analysis STATIC
+  match_analysis.cpp
+  planning_analysis.cpp
+  play_analysis.cpp
+  role_analysis.cpp
+  table.cpp
+  timing_analysis.cpp
+  tree_analysis.cpp)
+target_link_libraries(vsss_analysis PUBLIC vsss_replay vsss_core PRIVATE fmt::fmt)

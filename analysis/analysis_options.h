@@ -1,0 +1,45 @@
+// What an analysis may be asked to vary: the budget, the windows and the distances behind the
+// definitions in docs/analysis.md. The defaults are the ones the report uses.
+#pragma once
+
+namespace vsss::analysis {
+
+struct AnalysisOptions {
+  // Timing budget of one team tick (architecture.md, "Budget"): a tick is over budget when its
+  // total is strictly more than this, as `vsss replay info` counts it.
+  double budget_ms = 10.0;
+  int worst_ticks = 10;  // the slowest ticks kept per team, worst first
+
+  // A role switch undone (the robot back in the role it left) within this time is a flicker.
+  double flicker_window_s = 0.5;
+
+  // Possession: a team has the ball when its robot nearest the ball is within this distance
+  // (robot centre to ball centre; a 7.5 cm robot touching the ball is 6 to 8 cm away) and
+  // nearer than the other team's nearest robot by more than contested_margin_m.
+  double control_distance_m = 0.10;
+  double contested_margin_m = 0.02;
+
+  // A robot "touches" the ball when its centre is within this distance of the ball's; the
+  // last touch names the scorer of a goal and the shooter of a shot.
+  double touch_distance_m = 0.10;
+  double scorer_window_s = 3.0;  // a goal's scorer touched the ball at most this long before
+
+  // Shots on goal: the ball at least this fast, toward a goal, and predicted (straight line) to
+  // cross that goal line between the posts within shot_horizon_s. Frames that qualify belong to
+  // one attempt unless more than shot_gap_s separates them.
+  double shot_min_speed_mps = 0.5;
+  double shot_horizon_s = 1.5;
+  double shot_gap_s = 0.1;
+  double shot_scored_window_s = 1.0;  // a goal this soon after an attempt's last frame is its own
+  // Ball velocity, when the frame gives none, is the displacement over the last 3 frames; a
+  // faster one is a teleport (ball placement) or a vision jump, never a shot.
+  double max_ball_speed_mps = 6.0;
+
+  // Distance travelled: a step between consecutive frames faster than this is a vision jump
+  // (noise, a lost robot found again, a robot placed by the referee), not travel: it is skipped.
+  double max_robot_speed_mps = 3.0;
+
+  double heatmap_cell_m = 0.05;  // side of a square cell of the ball heat map
+};
+
+}  // namespace vsss::analysis
