@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# `make demo`: simulates a full match (the strategy, yellow, against the chaser baseline) and
-# writes its match log under out/, printing where; also writes the DOT figures of the shipped
-# behaviour trees.
+# `make demo`: simulates a full match (the strategy, yellow, against the chaser baseline), writes
+# its match log and its report (figures, tables, index.html) under out/, printing where; also
+# writes the DOT figures of the shipped behaviour trees.
 set -euo pipefail
 build_dir=${1:-build}
 vsss="$build_dir/cli/vsss"
@@ -14,5 +14,8 @@ done
 echo
 "$vsss" simulate --seed 1 --duration 600 --yellow vsss --blue chaser --out out/demo.vsslog
 echo
+"$vsss" report out/demo.vsslog --out out/report
+echo
 echo "Behaviour trees (Graphviz DOT): $(ls out/trees/*.dot | tr '\n' ' ')"
 echo "Match log (SQLite, docs/log-format.md): out/demo.vsslog"
+echo "Report (open in a browser): $(pwd)/out/report/index.html"

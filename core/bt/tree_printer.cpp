@@ -78,9 +78,10 @@ std::string to_dot(const TreeDefinition& tree, const std::vector<NodeTick>* tick
     const char* fill = !tick          ? "#ffffff"
                        : status[n.id] ? status_fill_colour(status[n.id]->status)
                                       : kNotTickedFill;
-    std::string label = fmt::format("[{}] {}", n.id, label_of(n));
+    // Escaped before the line break is added: DOT's "\n" must reach Graphviz as it is.
+    std::string label = dot_escape(fmt::format("[{}] {}", n.id, label_of(n)));
     if (tick && status[n.id]) label += "\\n" + std::string(to_string(status[n.id]->status));
-    out += "  n" + std::to_string(n.id) + " [label=\"" + dot_escape(label) + "\", shape=" + shape +
+    out += "  n" + std::to_string(n.id) + " [label=\"" + label + "\", shape=" + shape +
            (n.kind == NodeKind::Action ? ", style=\"filled,rounded\"" : "") + ", fillcolor=\"" +
            fill + "\"];\n";
   }

@@ -95,6 +95,9 @@ TEST(TreePrinter, TextShowsIdsAndStatusesAndDotIsColoured) {
       std::string::npos)
       << dot;
   EXPECT_NE(dot.find(status_fill_colour(Status::Failure)), std::string::npos);
+  // A ticked node's status goes on a second line: DOT's own \n, one backslash.
+  EXPECT_NE(dot.find("n4 [label=\"[4] Scripted\\nRUNNING\""), std::string::npos) << dot;
+  EXPECT_EQ(dot.find("\\\\n"), std::string::npos) << dot;
 }
 
 }  // namespace

@@ -1,0 +1,46 @@
+// `vsss report LOG --out DIR`: the per-match report (docs/reports.md).
+#include <fmt/core.h>
+
+#include <memory>
+
+#include "cli/commands.h"
+#include "reports/reports.h"
+
+namespace vsss::cli {
+
+namespace {
+
+struct ReportCommandOptions {
+  std::string log;
+  std::string out;
+  double budget_ms = 10.0;
+};
+
+int run_report(const ReportCommandOptions& o) {
+  const auto log = replay::MatchLogReader::open(o.log);
+  reports::ReportOptions options;
+  options.budget_ms = o.budget_ms;
+  const reports::ReportSummary s = reports::write_report(log, o.out, options);
+  std::string phases;
+  for (const auto& [name, seconds] : s.phase_s)
+    phases += fmt::format("{}{} {:.2f} s", phases.empty() ? "" : ", ", name, seconds);
+  fmt::print("report: {} figures, {} tables in {:.2f} s ({})\n", s.figures.size(), s.tables.size(),
+             s.wall_s, phases);
+  fmt::print("{}\n", s.index_html);
+  return 0;
+}
+
+}  // namespace
+
+void add_report_command(CLI::App& app, Runner& run) {
+  auto o = std::make_shared<ReportCommandOptions>();
+  CLI::App* c = app.add_subcommand(
+      "report", "A match's report: CSV tables, PNG figures and index.html (docs/reports.md)");
+  c->add_option("log", o->log, "Match log (.vsslog)")->required();
+  c->add_option("--out", o->out, "Directory to write the report into")->required();
+  c->add_option("--budget-ms", o->budget_ms, "The team tick's budget, milliseconds (default 10)")
+      ->check(CLI::PositiveNumber);
+  c->callback([o, &run] { run = [o] { return run_report(*o); }; });
+}
+
+}  // namespace vsss::cli

@@ -1,0 +1,27 @@
+# Figures, CSV tables and the per-match report (docs/reports.md). OpenCV's headers appear only in
+# canvas.cpp and Graphviz's only in graphviz_renderer.cpp; the rest of the module draws through
+# their small interfaces.
+find_package(OpenCV REQUIRED core imgproc imgcodecs videoio)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)
+
+add_library(vsss_reports STATIC
+  ball_heat_map_figure.cpp
+  canvas.cpp
+  chart.cpp
+  field_renderer.cpp
+  field_scene_builder.cpp
+  frame_renderer.cpp
+  graphviz_renderer.cpp
+  html_index.cpp
+  match_video.cpp
+  palette.cpp
+  report.cpp
+  role_timeline_figure.cpp
+  tick_time_histogram_figure.cpp
+  timing_breakdown_figure.cpp
+  trajectories_figure.cpp
+  tree_figure.cpp)
+target_link_libraries(vsss_reports
+  PUBLIC vsss_analysis vsss_replay
+  PRIVATE fmt::fmt ${OpenCV_LIBS} PkgConfig::GVC)

@@ -1,0 +1,128 @@
+#include "reports/field_scene_builder.h"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/planning/ball_prediction.h"
+#include "replay/reexecution.h"
+
+namespace vsss::reports {
+
+namespace {
+
+char role_letter(Role r) {
+  switch (r) {
+    case Role::Goalkeeper: return 'G';
+    case Role::Main: return 'M';
+    case Role::Assistant: return 'A';
+  }
+  return '\0';
+}
+
+}  // namespace
+
+struct FieldSceneBuilder::Positioning {
+  std::shared_ptr<const DelaunayPositioning> samples;
+  bool mirrored = false;
+};
+
+FieldSceneBuilder::FieldSceneBuilder(const replay::MatchMetadata& meta) : field_(meta.field) {
+  for (TeamColor team : replay::strategy_teams(meta)) {
+    const auto config = replay::recorded_config(meta, team);
+    if (!config->assistant_positions) continue;
+    auto p = std::make_shared<Positioning>();
+    p->samples = config->assistant_positions;
+    p->mirrored = replay::recorded_defends_positive_x(meta, team);
+    TriangulationMark mark;
+    mark.team = team;
+    // The team's frame is the field rotated by pi when it defends +x (world_model.h).
+    for (const PositioningSample& s : p->samples->samples())
+      mark.vertex_m.push_back(p->mirrored ? -s.ball_m : s.ball_m);
+    mark.triangles = p->samples->triangles();
+    triangulations_.emplace(team, std::move(mark));
+    positioning_.emplace(team, std::move(p));
+  }
+}
+
+FieldScene FieldSceneBuilder::build(
+    const Frame& frame, const Frame* previous,
+    const std::vector<std::pair<TeamColor, const TickTrace*>>& traces, std::string caption) const {
+  FieldScene scene;
+  scene.field = field_;
+  scene.caption = std::move(caption);
+  if (frame.ball.seen) {
+    scene.ball_m = frame.ball.position_m;
+    std::optional<Vec2> velocity;
+    if (frame.ball.has_velocity) {
+      velocity = frame.ball.velocity_mps;
+    } else if (previous && previous->ball.seen && frame.time_s > previous->time_s) {
+      velocity =
+          (frame.ball.position_m - previous->ball.position_m) / (frame.time_s - previous->time_s);
+    }
+    if (velocity) {
+      // The strategy's own model: constant speed, straight, here with the wall bounces shown.
+      scene.ball_prediction_horizon_s = kBallPredictionHorizonS;
+      constexpr int kSamples = 48;
+      // A ball predicted into a goal rolls on undeflected: the course ends at the goal's back.
+      const double back_x_m = field_.half_length_m() + field_.goal_depth_m;
+      for (int i = 0; i <= kSamples; ++i) {
+        const Vec2 p = predict_ball(field_, frame.ball.position_m, *velocity,
+                                    kBallPredictionHorizonS * i / kSamples, 0.0, true)
+                           .position_m;
+        if (std::abs(p.x) > back_x_m) break;
+        scene.ball_prediction_m.push_back(p);
+      }
+    }
+  }
+
+  std::map<TeamColor, const TickTrace*> by_team(traces.begin(), traces.end());
+  for (TeamColor team : {TeamColor::Yellow, TeamColor::Blue}) {
+    const TickTrace* trace = by_team.count(team) ? by_team.at(team) : nullptr;
+    for (const RobotObservation& o : frame.team(team)) {
+      if (!o.seen) continue;
+      RobotMark mark{team, o.id, o.pose, 0};
+      if (trace)
+        for (const RobotTrace& r : trace->robots)
+          if (r.robot_id == o.id && r.present) mark.role = role_letter(r.role);
+      scene.robots.push_back(mark);
+    }
+    if (!trace) continue;
+    for (const RobotTrace& r : trace->robots) {
+      if (!r.present) continue;
+      for (std::size_t k = 0; k < r.rrt_calls.size(); ++k) {
+        const RrtCall& c = r.rrt_calls[k];
+        scene.plans.push_back({team, r.robot_id, c.path_m, k + 1 == r.rrt_calls.size(),
+                               c.tree_vertex_m, c.tree_edge});
+      }
+      scene.targets.push_back({team, r.robot_id, r.target_m});
+    }
+    const auto tri = triangulations_.find(team);
+    if (tri == triangulations_.end()) continue;
+    TriangulationMark mark = tri->second;
+    if (scene.ball_m) {
+      const Positioning& p = *positioning_.at(team);
+      const auto where = p.samples->locate(p.mirrored ? -*scene.ball_m : *scene.ball_m);
+      if (where.inside_hull) {
+        std::array<int, 3> corners = where.sample;
+        std::sort(corners.begin(), corners.end());
+        for (std::size_t k = 0; k < mark.triangles.size(); ++k) {
+          std::array<int, 3> t = mark.triangles[k];
+          std::sort(t.begin(), t.end());
+          if (t == corners) mark.ball_triangle = static_cast<int>(k);
+        }
+      }
+    }
+    scene.triangulations.push_back(std::move(mark));
+  }
+  return scene;
+}
+
+std::string frame_caption(const Frame& frame, const RefereeCommand& referee) {
+  return fmt::format("t = {:.2f} s   frame {}   {}{}{}", frame.time_s, frame.number,
+                     to_string(referee.foul), referee.team == TeamColor::None ? "" : " for ",
+                     referee.team == TeamColor::None ? "" : to_string(referee.team));
+}
+
+}  // namespace vsss::reports

@@ -1,0 +1,63 @@
+#include "reports/frame_renderer.h"
+
+#include <fmt/core.h>
+
+#include <stdexcept>
+
+#include "replay/reexecution.h"
+#include "reports/tree_figure.h"
+
+namespace vsss::reports {
+
+Canvas render_log_frame(const replay::MatchLogReader& log, std::int64_t frame, const Clock& clock,
+                        const FieldRenderSettings& settings) {
+  // Before the re-execution, which would run the whole match first.
+  if (!log.frame(frame))
+    throw std::runtime_error(fmt::format("{} holds no frame {}", log.path(), frame));
+  std::map<TeamColor, TickTrace> traces;
+  // A warm start a few seconds before the frame, checked against the record (replay's fast
+  // path for one frame), rather than the whole match up to it.
+  for (TeamColor team : replay::strategy_teams(log.metadata()))
+    if (auto r = replay::regenerate_at(log.path(), team, frame, clock))
+      traces.emplace(team, std::move(r->trace));
+  return render_log_frame(log, FieldSceneBuilder(log.metadata()), frame, traces, settings);
+}
+
+Canvas render_log_frame(const replay::MatchLogReader& log, const FieldSceneBuilder& builder,
+                        std::int64_t frame, const std::map<TeamColor, TickTrace>& traces,
+                        const FieldRenderSettings& settings) {
+  const auto f = log.frame(frame);
+  if (!f) throw std::runtime_error(fmt::format("{} holds no frame {}", log.path(), frame));
+  const auto previous = log.frame(frame - 1);
+  std::vector<std::pair<TeamColor, const TickTrace*>> ticks;
+  for (const auto& [team, trace] : traces) ticks.emplace_back(team, &trace);
+  return render_field(builder.build(*f, previous ? &*previous : nullptr, ticks,
+                                    frame_caption(*f, log.referee_at(frame))),
+                      settings);
+}
+
+void write_tree_at_frame(const replay::MatchLogReader& log, TeamColor team, int robot_id,
+                         std::int64_t frame, GraphvizRenderer& graphviz,
+                         const std::string& png_path) {
+  const auto trace = log.trace(team, frame);
+  if (!trace)
+    throw std::runtime_error(
+        fmt::format("{} holds no {} trace at frame {}", log.path(), to_string(team), frame));
+  const RobotTrace* robot = nullptr;
+  for (const RobotTrace& r : trace->robots)
+    if (r.robot_id == robot_id) robot = &r;
+  if (!robot || !robot->present)
+    throw std::runtime_error(
+        fmt::format("{} robot {} was not ticked at frame {}", to_string(team), robot_id, frame));
+  const auto config = replay::recorded_config(log.metadata(), team);
+  const auto& tree = config->trees[static_cast<int>(robot->role)];
+  if (!tree) throw std::runtime_error(fmt::format("no tree for role {}", to_string(robot->role)));
+  graphviz.render_png(
+      tree_at_frame_dot(*tree, *robot,
+                        fmt::format("{} robot {} ({}) at frame {}, t = {:.2f} s: root {}",
+                                    to_string(team), robot_id, to_string(robot->role), frame,
+                                    trace->time_s, to_string(robot->root_status))),
+      png_path);
+}
+
+}  // namespace vsss::reports

@@ -1,0 +1,12 @@
+# The reports: figures are valid PNGs of the expected size, index.html lists every file, single
+# frames and trees render, the video has the expected frame count. OpenCV decodes what the
+# module wrote (cv::imread, cv::VideoCapture), independently of how it was written.
+find_package(OpenCV REQUIRED core imgcodecs videoio)
+vsss_add_test(test_reports
+  SOURCES
+    test_charts.cpp
+    test_field_render.cpp
+    test_report.cpp
+    test_tree_figure.cpp
+    test_video.cpp
+  LIBS vsss_reports vsss_sim fmt::fmt ${OpenCV_LIBS})

@@ -1,0 +1,84 @@
+// A short simulated match recorded into a log once per test program: both teams play the
+// strategy (so both sides are drawn and re-executed), and one goal event is staged at a known
+// frame so that the report has a goal to snapshot.
+#pragma once
+#include <unistd.h>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "core/trace/clock.h"
+#include "replay/match_log_reader.h"
+#include "replay/match_log_writer.h"
+#include "sim/match_runner.h"
+
+namespace vsss::reports::testing {
+
+inline constexpr double kMatchS = 12.0;
+inline constexpr std::int64_t kStagedGoalFrame = 400;
+
+class Recorder final : public sim::MatchObserver {
+ public:
+  explicit Recorder(replay::MatchLogWriter& log) : log_(log) {}
+  void on_frame(const Frame& f) override {
+    log_.add_frame(f);
+    if (f.number == kStagedGoalFrame)
+      log_.add_event({f.number, f.time_s, "goal", TeamColor::Blue, -1, "0-1"});
+  }
+  void on_referee(std::int64_t frame, const RefereeCommand& c) override {
+    log_.add_referee(frame, c);
+  }
+  void on_trace(TeamColor team, const TickTrace& t) override { log_.add_trace(team, t); }
+  void on_event(const sim::RefereeEvent& e) override {
+    log_.add_event({e.frame, e.time_s, e.kind, e.team, -1, e.detail});
+  }
+
+ private:
+  replay::MatchLogWriter& log_;
+};
+
+// The directory of this process's files, removed at exit.
+inline const std::filesystem::path& test_dir() {
+  struct Dir {
+    std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                 ("vsss-reports-test-" + std::to_string(::getpid()));
+    Dir() { std::filesystem::create_directories(path); }
+    ~Dir() { std::filesystem::remove_all(path); }
+  };
+  static const Dir dir;
+  return dir.path;
+}
+
+inline const std::string& simulated_log_path() {
+  static const std::string path = [] {
+    const std::string p = (test_dir() / "match.vsslog").string();
+    sim::MatchSettings s;
+    s.seed = 3;
+    s.duration_s = kMatchS;
+    s.yellow = s.blue = "vsss";
+    s.yellow_config = std::make_shared<const TeamConfig>(load_team_config("config", s.field));
+    s.blue_config = s.yellow_config;
+    replay::MatchMetadata meta;
+    meta.match_seed = s.seed;
+    meta.source = "simulate";
+    meta.field = s.field;
+    meta.extra["blue_on_left"] = s.referee.blue_on_left ? "true" : "false";
+    for (TeamColor c : {TeamColor::Yellow, TeamColor::Blue})
+      meta.teams.push_back({c, "vsss (config)", "vsss", s.yellow_config->files});
+    replay::MatchLogWriter log(p, meta);
+    Recorder recorder(log);
+    const SteadyClock clock;
+    sim::run_match(s, &recorder, clock);
+    log.close();
+    return p;
+  }();
+  return path;
+}
+
+inline const replay::MatchLogReader& simulated_log() {
+  static const replay::MatchLogReader log = replay::MatchLogReader::open(simulated_log_path());
+  return log;
+}
+
+}  // namespace vsss::reports::testing
