@@ -1,0 +1,233 @@
+// `vsss live`: plays a real match (FIRASim or the real robots) with the strategy core, and
+// records it like a simulated one (docs/live.md).
+#include <arpa/inet.h>
+#include <fmt/core.h>
+
+#include <ctime>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "cli/commands.h"
+#include "core/trace/clock.h"
+#include "live/firasim_output.h"
+#include "live/live_loop.h"
+#include "live/live_metadata.h"
+#include "live/realtime_priority.h"
+#include "live/serial_radio_output.h"
+#include "live/signal_watch.h"
+#include "replay/match_log_writer.h"
+
+namespace vsss::cli {
+
+namespace {
+
+struct LiveOptions {
+  std::string team;
+  std::string vision = "224.0.0.1:10002";
+  std::string referee = "224.5.23.2:10003";
+  std::string placement = "224.5.23.2:10004";
+  std::string interface = "0.0.0.0";
+  std::string output;
+  std::string record;
+  bool no_record = false;
+  std::string config = "config";
+  double duration_s = 0.0;
+  std::int64_t frames = 0;
+  std::uint64_t seed = 1;
+  std::string side;
+  double vision_timeout_ms = 100.0;
+  bool json = false;
+  bool no_status = false;
+  int realtime_priority = 20;
+  double spin_ms = 1.5;
+};
+
+std::string utc_now(const char* format) {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, format, std::gmtime(&t));
+  return buf;
+}
+
+// "firasim", "firasim:HOST:PORT", "serial:DEVICE", "serial:DEVICE@BAUD".
+std::unique_ptr<live::CommandOutput> make_output(const std::string& text, TeamColor team,
+                                                 in_addr interface) {
+  if (text == "firasim")
+    return std::make_unique<live::FirasimOutput>(
+        team, live::parse_endpoint("127.0.0.1:20011", "--output"), interface);
+  if (text.rfind("firasim:", 0) == 0)
+    return std::make_unique<live::FirasimOutput>(
+        team, live::parse_endpoint(text.substr(8), "--output firasim:HOST:PORT"), interface);
+  if (text.rfind("serial:", 0) == 0) {
+    std::string device = text.substr(7);
+    int baud = 115200;
+    if (const auto at = device.rfind('@'); at != std::string::npos) {
+      const std::string b = device.substr(at + 1);
+      device = device.substr(0, at);
+      try {
+        std::size_t used = 0;
+        baud = std::stoi(b, &used);
+        if (used != b.size()) throw std::invalid_argument(b);
+      } catch (const std::exception&) {
+        throw std::invalid_argument(fmt::format("--output: baud rate '{}' is not a number", b));
+      }
+    }
+    if (device.empty()) throw std::invalid_argument("--output serial: needs a device path");
+    return std::make_unique<live::SerialRadioOutput>(device, baud);
+  }
+  throw std::invalid_argument(fmt::format(
+      "--output: expected firasim[:HOST:PORT] or serial:DEVICE[@BAUD], got '{}'", text));
+}
+
+nlohmann::ordered_json to_json(const live::LiveSummary& m, const std::string& log_path,
+                               const std::string& scheduling) {
+  nlohmann::ordered_json j;
+  j["stop_reason"] = m.stop_reason;
+  j["frames_ticked"] = m.frames_ticked;
+  j["frames_skipped"] = m.frames_skipped;
+  j["frames_stale"] = m.frames_stale;
+  j["datagrams"] = m.datagrams;
+  j["garbage_total"] = m.garbage_total;
+  j["garbage"] = nlohmann::ordered_json::object();
+  for (const auto& [k, v] : m.garbage) j["garbage"][k] = v;
+  j["referee_commands"] = m.referee_commands;
+  j["placements_sent"] = m.placements_sent;
+  j["safety_stops"] = m.safety_stops;
+  j["batches_sent"] = m.batches_sent;
+  j["batches_failed"] = m.batches_failed;
+  j["score"] = {{"yellow", m.score_yellow}, {"blue", m.score_blue}};
+  j["latency_ms"] = {{"p50", static_cast<double>(m.latency_p50_ns) / 1e6},
+                     {"p99", static_cast<double>(m.latency_p99_ns) / 1e6},
+                     {"max", static_cast<double>(m.latency_max_ns) / 1e6}};
+  j["output"] = nlohmann::ordered_json::object();
+  for (const auto& [k, v] : m.output_counters) j["output"][k] = v;
+  j["scheduling"] = scheduling;
+  j["log"] = log_path;
+  return j;
+}
+
+int run_live_command(const LiveOptions& o) {
+  live::LiveSettings s;
+  if (o.team != "yellow" && o.team != "blue") throw std::invalid_argument("--team: yellow or blue");
+  s.team = o.team == "yellow" ? TeamColor::Yellow : TeamColor::Blue;
+  // FIRASim's default: blue defends the left goal (-x), yellow the right one.
+  const std::string side = o.side.empty() ? (s.team == TeamColor::Blue ? "left" : "right") : o.side;
+  s.defends_positive_x = side == "right";
+  s.match_seed = o.seed;
+  s.interface = live::parse_address(o.interface, "--interface");
+  s.vision = live::parse_endpoint(o.vision, "--vision");
+  if (o.referee != "none") s.referee = live::parse_endpoint(o.referee, "--referee");
+  s.placement = live::parse_endpoint(o.placement, "--placement");
+  s.duration_s = o.duration_s;
+  s.max_frames = o.frames;
+  s.vision_timeout_s = o.vision_timeout_ms / 1000.0;
+  s.status_line = !o.no_status;
+  s.spin_window_s = o.spin_ms / 1000.0;
+  auto config = std::make_shared<const TeamConfig>(load_team_config(o.config));
+  std::unique_ptr<live::CommandOutput> output = make_output(o.output, s.team, s.interface);
+
+  // Before the log writer's thread starts, so that it inherits the blocked signals.
+  live::SignalWatch signals;
+  std::string log_path;
+  std::unique_ptr<replay::MatchLogWriter> log;
+  if (!o.no_record) {
+    log_path = o.record;
+    if (log_path.empty()) {
+      std::filesystem::create_directories("logs");
+      log_path = fmt::format("logs/live-{}-{}.vsslog", utc_now("%Y%m%dT%H%M%SZ"), o.team);
+    }
+    log = std::make_unique<replay::MatchLogWriter>(
+        log_path,
+        live::live_metadata(s, *config, output->description(), utc_now("%Y-%m-%dT%H:%M:%SZ")));
+  }
+  if (!o.json)
+    fmt::print(stderr, "vsss live: {} team, vision {}, referee {}, commands to {}, {}\n", o.team,
+               s.vision.to_string(), s.referee ? s.referee->to_string() : "none",
+               output->description(), log ? "recording " + log_path : "not recording");
+  // After the log writer's thread exists, so that only this (the loop's) thread is raised.
+  const std::string scheduling = live::request_realtime_priority(o.realtime_priority);
+  if (!o.json && scheduling.rfind("SCHED_FIFO", 0) != 0)
+    fmt::print(stderr, "vsss live: scheduling {}\n", scheduling);
+  TscClock clock;
+  const live::LiveSummary m = live::run_live(s, config, *output, log.get(), signals, clock, stderr);
+  if (log) {
+    log->set_final("frames", std::to_string(m.frames_ticked));
+    log->set_final("frames_skipped", std::to_string(m.frames_skipped));
+    log->set_final("frames_stale", std::to_string(m.frames_stale));
+    log->set_final("garbage_total", std::to_string(m.garbage_total));
+    for (const auto& [k, v] : m.garbage) log->set_final("garbage_" + k, std::to_string(v));
+    log->set_final("score_yellow", std::to_string(m.score_yellow));
+    log->set_final("score_blue", std::to_string(m.score_blue));
+    log->set_final("safety_stops", std::to_string(m.safety_stops));
+    log->set_final("stop_reason", m.stop_reason);
+    log->set_final("scheduling", scheduling);
+    log->close();
+  }
+  if (o.json) {
+    fmt::print("{}\n", to_json(m, log_path, scheduling).dump());
+    return 0;
+  }
+  fmt::print("stopped ({}): {} frames ticked, {} skipped, {} stale, {} garbage datagrams\n",
+             m.stop_reason, m.frames_ticked, m.frames_skipped, m.frames_stale, m.garbage_total);
+  fmt::print("latency arrival to command written: p50 {:.3f} ms, p99 {:.3f} ms, max {:.3f} ms\n",
+             static_cast<double>(m.latency_p50_ns) / 1e6,
+             static_cast<double>(m.latency_p99_ns) / 1e6,
+             static_cast<double>(m.latency_max_ns) / 1e6);
+  fmt::print("score (from the referee): yellow {} - {} blue\n", m.score_yellow, m.score_blue);
+  fmt::print("scheduling: {}\n", scheduling);
+  if (log) fmt::print("match log: {}\n", log_path);
+  return 0;
+}
+
+}  // namespace
+
+void add_live_command(CLI::App& app, Runner& run) {
+  auto o = std::make_shared<LiveOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "live", "Play live: FIRASim/VSSReferee in, FIRASim or the radio out, recorded");
+  cmd->add_option("--team", o->team, "yellow | blue")
+      ->required()
+      ->check(CLI::IsMember({"yellow", "blue"}));
+  cmd->add_option("--vision", o->vision, "FIRASim vision, multicast or unicast ADDR:PORT")
+      ->capture_default_str();
+  cmd->add_option("--referee", o->referee, "VSSReferee commands ADDR:PORT, or none (GAME_ON)")
+      ->capture_default_str();
+  cmd->add_option("--placement", o->placement, "Where set-piece placements go, ADDR:PORT")
+      ->capture_default_str();
+  cmd->add_option("--interface", o->interface,
+                  "Address of the interface that joins and sends multicast")
+      ->capture_default_str();
+  cmd->add_option("--output", o->output, "firasim[:HOST:PORT] | serial:DEVICE[@BAUD]")->required();
+  auto* record = cmd->add_option(
+      "--record", o->record, "Match log to write (default: logs/live-<UTC time>-<team>.vsslog)");
+  cmd->add_flag("--no-record", o->no_record, "Do not record")->excludes(record);
+  cmd->add_option("--config", o->config, "Configuration directory")->capture_default_str();
+  cmd->add_option("--duration", o->duration_s, "Stop after this many seconds (0: on SIGINT)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--frames", o->frames, "Stop after this many frames ticked (0: no limit)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", o->seed, "Match seed (planner)")->capture_default_str();
+  cmd->add_option("--side", o->side,
+                  "The goal the team defends: left (-x) or right (+x); default FIRASim's "
+                  "(blue left, yellow right)")
+      ->check(CLI::IsMember({"left", "right"}));
+  cmd->add_option("--vision-timeout-ms", o->vision_timeout_ms,
+                  "Vision silence after which every robot is stopped")
+      ->check(CLI::Range(1.0, 10000.0))
+      ->capture_default_str();
+  cmd->add_option("--realtime-priority", o->realtime_priority,
+                  "SCHED_FIFO priority of the loop (0: ordinary scheduling)")
+      ->check(CLI::Range(0, 99))
+      ->capture_default_str();
+  cmd->add_option("--spin-ms", o->spin_ms,
+                  "Busy-wait this long either side of a frame's expected arrival (0: never)")
+      ->check(CLI::Range(0.0, 8.0))
+      ->capture_default_str();
+  cmd->add_flag("--json", o->json, "Print the summary as one JSON object");
+  cmd->add_flag("--no-status", o->no_status, "No status line on stderr");
+  cmd->callback([o, &run] { run = [o] { return run_live_command(*o); }; });
+}
+
+}  // namespace vsss::cli
