@@ -10,7 +10,7 @@
 #include "cli/commands.h"
 #include "core/version.h"
 #include "replay/match_log_writer.h"
-#include "sim/match_runner.h"
+#include "sim/match_recording.h"
 
 namespace vsss::cli {
 
@@ -64,37 +64,15 @@ std::string utc_now() {
   return buf;
 }
 
-// Sends everything the match produces to the match log (the writer copies and returns at once;
-// its thread does the disk work) and draws a progress bar on a terminal.
-class Recorder final : public sim::MatchObserver {
+// A progress bar on a terminal.
+class Progress final : public sim::MatchObserver {
  public:
-  Recorder(replay::MatchLogWriter* log, bool progress) : log_(log), progress_(progress) {}
-  void on_frame(const Frame& f) override {
-    if (log_) log_->add_frame(f);
-  }
-  void on_referee(std::int64_t frame, const RefereeCommand& c) override {
-    if (log_) log_->add_referee(frame, c);
-  }
-  void on_trace(TeamColor team, const TickTrace& t) override {
-    if (log_) log_->add_trace(team, t);
-  }
-  void on_event(const sim::RefereeEvent& e) override {
-    // The log keeps why a foul was called after its name: "PENALTY_KICK: 2 defenders in ...".
-    if (log_)
-      log_->add_event({e.frame, e.time_s, e.kind, e.team, -1,
-                       e.reason.empty() ? e.detail : e.detail + ": " + e.reason});
-  }
   void on_progress(double fraction) override {
-    if (!progress_) return;
     const int width = 40, filled = static_cast<int>(fraction * width);
     fmt::print(stderr, "\r[{}{}] {:3.0f}%", std::string(filled, '#'),
                std::string(width - filled, ' '), fraction * 100);
     if (fraction >= 1.0) fmt::print(stderr, "\n");
   }
-
- private:
-  replay::MatchLogWriter* log_;
-  bool progress_;
 };
 
 }  // namespace
@@ -133,40 +111,16 @@ void add_simulate_command(CLI::App& app, Runner& run) {
         s.blue_config =
             std::make_shared<const TeamConfig>(load_team_config(o->blue_config, s.field));
 
-      replay::MatchMetadata meta;
+      replay::MatchMetadata meta = sim::match_metadata(s);
       meta.created_utc = utc_now();
-      meta.match_seed = o->seed;
-      meta.source = "simulate";
-      meta.field = s.field;
-      meta.extra["duration_s"] = fmt::format("{}", o->duration_s);
-      meta.extra["substeps"] = std::to_string(o->substeps);
       meta.extra["noise"] = o->noise;
-      meta.extra["blue_on_left"] = s.referee.blue_on_left ? "true" : "false";
-      for (const auto& [color, kind, config] :
-           {std::tuple{TeamColor::Yellow, o->yellow, s.yellow_config},
-            std::tuple{TeamColor::Blue, o->blue, s.blue_config}}) {
-        replay::TeamInfo info;
-        info.color = color;
-        info.kind = kind;
-        info.name =
-            kind == "vsss"
-                ? "vsss (" + (color == TeamColor::Yellow ? o->yellow_config : o->blue_config) + ")"
-                : kind;
-        if (config) info.config_files = config->files;
-        meta.teams.push_back(info);
-      }
-      replay::MatchLogWriter log(o->out, meta);
-      Recorder recorder(&log, !o->json && isatty(STDERR_FILENO));
+      Progress progress;
       TscClock clock;
       const auto t0 = std::chrono::steady_clock::now();
-      const sim::MatchSummary m = sim::run_match(s, &recorder, clock);
+      const sim::MatchSummary m = sim::record_match(
+          s, meta, o->out, clock, !o->json && isatty(STDERR_FILENO) ? &progress : nullptr);
       const double wall_s =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      log.set_final("score_yellow", std::to_string(m.score.yellow));
-      log.set_final("score_blue", std::to_string(m.score.blue));
-      log.set_final("frames", std::to_string(m.frames));
-      log.set_final("final_state_hash", std::to_string(m.final_state_hash));
-      log.close();
       const double rtf = wall_s > 0 ? m.match_s / wall_s : 0.0;
 
       nlohmann::ordered_json j;

@@ -8,4 +8,6 @@ add_library(vsss_sim STATIC
   vision_model.cpp
 )
 target_link_libraries(vsss_sim PUBLIC vsss_core PRIVATE box2d::box2d)
-target_sources(vsss_sim PRIVATE match_runner.cpp team_controller.cpp)
+target_sources(vsss_sim PRIVATE match_recording.cpp match_runner.cpp team_controller.cpp)
+# A simulated match is recorded in the match log's format (sim/match_recording.h).
+target_link_libraries(vsss_sim PUBLIC vsss_replay)

@@ -4,6 +4,7 @@
 // traces refer to the real trees; blue is a "chaser" without traces unless a test adds them.
 #pragma once
 #include <gtest/gtest.h>
+#include "tests/support/temp_dir.h"
 
 #include <cstdlib>
 #include <filesystem>
@@ -19,25 +20,9 @@
 
 namespace vsss::analysis::test {
 
+using vsss::test::TempDir;
+
 inline constexpr double kPeriodS = 1.0 / 60.0;
-
-class TempDir {
- public:
-  TempDir() {
-    std::string tmpl =
-        (std::filesystem::temp_directory_path() / "vsss-analysis-test-XXXXXX").string();
-    if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
-    path_ = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
 
 // Yellow: vsss with the shipped configuration; blue: a chaser. Blue defends x < 0.
 inline replay::MatchMetadata staged_metadata() {

@@ -11,27 +11,20 @@
 #include "core/trace/clock.h"
 #include "replay/match_log_reader.h"
 #include "replay/match_log_writer.h"
-#include "sim/match_runner.h"
+#include "sim/match_recording.h"
 
 namespace vsss::reports::testing {
 
 inline constexpr double kMatchS = 12.0;
 inline constexpr std::int64_t kStagedGoalFrame = 400;
 
-class Recorder final : public sim::MatchObserver {
+// Adds the staged goal to the log the match is recorded in.
+class StagedGoal final : public sim::MatchObserver {
  public:
-  explicit Recorder(replay::MatchLogWriter& log) : log_(log) {}
+  explicit StagedGoal(replay::MatchLogWriter& log) : log_(log) {}
   void on_frame(const Frame& f) override {
-    log_.add_frame(f);
     if (f.number == kStagedGoalFrame)
       log_.add_event({f.number, f.time_s, "goal", TeamColor::Blue, -1, "0-1"});
-  }
-  void on_referee(std::int64_t frame, const RefereeCommand& c) override {
-    log_.add_referee(frame, c);
-  }
-  void on_trace(TeamColor team, const TickTrace& t) override { log_.add_trace(team, t); }
-  void on_event(const sim::RefereeEvent& e) override {
-    log_.add_event({e.frame, e.time_s, e.kind, e.team, -1, e.detail});
   }
 
  private:
@@ -59,15 +52,9 @@ inline const std::string& simulated_log_path() {
     s.yellow = s.blue = "vsss";
     s.yellow_config = std::make_shared<const TeamConfig>(load_team_config("config", s.field));
     s.blue_config = s.yellow_config;
-    replay::MatchMetadata meta;
-    meta.match_seed = s.seed;
-    meta.source = "simulate";
-    meta.field = s.field;
-    meta.extra["blue_on_left"] = s.referee.blue_on_left ? "true" : "false";
-    for (TeamColor c : {TeamColor::Yellow, TeamColor::Blue})
-      meta.teams.push_back({c, "vsss (config)", "vsss", s.yellow_config->files});
-    replay::MatchLogWriter log(p, meta);
-    Recorder recorder(log);
+    replay::MatchLogWriter log(p, sim::match_metadata(s));
+    StagedGoal goal(log);
+    sim::MatchLogRecorder recorder(log, &goal);
     const SteadyClock clock;
     sim::run_match(s, &recorder, clock);
     log.close();

@@ -11,6 +11,7 @@
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include "tests/support/temp_dir.h"
 
 #include <chrono>
 #include <cstdlib>
@@ -34,6 +35,8 @@ extern char** environ;
 
 namespace vsss::live::test {
 
+using vsss::test::TempDir;
+
 inline in_addr loopback() {
   return parse_address("127.0.0.1", "test");
 }
@@ -55,20 +58,6 @@ inline std::uint16_t free_udp_port() {
 inline Endpoint endpoint(const std::string& host, std::uint16_t port) {
   return parse_endpoint(host + ":" + std::to_string(port), "test");
 }
-
-// A temporary directory removed at the end of the test.
-class TempDir {
- public:
-  TempDir() {
-    std::string t = (std::filesystem::temp_directory_path() / "vsss-live-XXXXXX").string();
-    path_ = mkdtemp(t.data());
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  std::string operator/(const std::string& name) const { return path_ + "/" + name; }
-
- private:
-  std::string path_;
-};
 
 // `vsss live ...` as a child, its stdout into a file.
 class VsssProcess {

@@ -2,6 +2,7 @@
 // to a file, and bit-exact comparisons of frames and traces.
 #pragma once
 #include <gtest/gtest.h>
+#include "tests/support/temp_dir.h"
 
 #include <bit>
 #include <cstdint>
@@ -16,22 +17,7 @@
 
 namespace vsss::replay::test {
 
-class TempDir {
- public:
-  TempDir() {
-    std::string tmpl = (std::filesystem::temp_directory_path() / "vsss-log-test-XXXXXX").string();
-    if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
-    path_ = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
+using vsss::test::TempDir;
 
 inline std::uint64_t bits(double v) {
   return std::bit_cast<std::uint64_t>(v);

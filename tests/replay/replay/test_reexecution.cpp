@@ -8,30 +8,13 @@
 
 #include <filesystem>
 
-#include "replay/match_log_writer.h"
 #include "replay/replay.h"
-#include "sim/match_runner.h"
+#include "sim/match_recording.h"
 
 namespace vsss::replay {
 namespace {
 
 namespace fs = std::filesystem;
-
-class Recorder final : public sim::MatchObserver {
- public:
-  explicit Recorder(MatchLogWriter& log) : log_(log) {}
-  void on_frame(const Frame& f) override { log_.add_frame(f); }
-  void on_referee(std::int64_t frame, const RefereeCommand& c) override {
-    log_.add_referee(frame, c);
-  }
-  void on_trace(TeamColor team, const TickTrace& t) override { log_.add_trace(team, t); }
-  void on_event(const sim::RefereeEvent& e) override {
-    log_.add_event({e.frame, e.time_s, e.kind, e.team, -1, e.detail});
-  }
-
- private:
-  MatchLogWriter& log_;
-};
 
 // Both teams play the strategy so that both sides (defends +x and -x) are re-executed.
 constexpr double kDurationS = 20.0;
@@ -48,18 +31,8 @@ class ReexecutionTest : public ::testing::Test {
     s.yellow = s.blue = "vsss";
     s.yellow_config = std::make_shared<const TeamConfig>(load_team_config("config", s.field));
     s.blue_config = s.yellow_config;
-    MatchMetadata meta;
-    meta.match_seed = s.seed;
-    meta.source = "simulate";
-    meta.field = s.field;
-    meta.extra["blue_on_left"] = s.referee.blue_on_left ? "true" : "false";
-    for (TeamColor c : {TeamColor::Yellow, TeamColor::Blue})
-      meta.teams.push_back({c, "vsss (config)", "vsss", s.yellow_config->files});
-    MatchLogWriter log(path(), meta);
-    Recorder recorder(log);
     SteadyClock clock;
-    frames_ = sim::run_match(s, &recorder, clock).frames;
-    log.close();
+    frames_ = sim::record_match(s, sim::match_metadata(s), path(), clock).frames;
   }
   static void TearDownTestSuite() {
     fs::remove_all(*dir_);
