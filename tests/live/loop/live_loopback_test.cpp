@@ -221,8 +221,33 @@ TEST(live_loopback, GarbageInTheVisionStreamChangesNoDecision) {
   ASSERT_EQ(dirty.exit_status, 0);
   ASSERT_EQ(clean.batches.size(), frames.size());
   ASSERT_EQ(dirty.batches.size(), frames.size());
+  // The core received exactly the frames of the clean run: no garbage reached it.
+  const auto clean_log = replay::MatchLogReader::open(clean.log);
+  const auto dirty_log = replay::MatchLogReader::open(dirty.log);
+  for (std::int64_t i = 0; i < static_cast<std::int64_t>(frames.size()); ++i) {
+    const auto a = clean_log.frame(i), b = dirty_log.frame(i);
+    ASSERT_TRUE(a && b) << "frame " << i;
+    ASSERT_EQ(*b, *a) << "frame " << i;
+  }
+  // Every command the dirty run sent is what the core decides on those frames.
+  const auto expected = test::reexecuted_commands(dirty.log, TeamColor::Blue);
+  ASSERT_EQ(expected.size(), frames.size());
   for (std::size_t i = 0; i < frames.size(); ++i)
+    ASSERT_EQ(dirty.batches[i], expected[i]) << "frame " << i;
+  // And the same as the clean run's. The referee's commands come on another socket than the
+  // frames, and two sockets keep no order between them: on a loaded machine a command can take
+  // effect a frame later in one run than in the other (the logs say at which frame). Those
+  // frames aside, every decision is the same; there may be one such frame per command.
+  int referee_timing = 0;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const auto f = static_cast<std::int64_t>(i);
+    if (!same_command(clean_log.referee_at(f), dirty_log.referee_at(f))) {
+      ++referee_timing;
+      continue;
+    }
     ASSERT_EQ(dirty.batches[i], clean.batches[i]) << "frame " << i;
+  }
+  EXPECT_LE(referee_timing, 4);
   EXPECT_TRUE(dirty.every_batch_for_our_team);
   EXPECT_EQ(dirty.summary["garbage_total"], dirty.garbage_sent) << dirty.summary.dump();
   EXPECT_EQ(dirty.summary["frames_stale"], dirty.stale_sent);
