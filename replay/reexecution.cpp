@@ -291,7 +291,8 @@ std::optional<TickTrace> tick_through(const MatchLogReader& log, Reexecution& rx
 }  // namespace
 
 std::optional<Regeneration> regenerate_at(const std::string& path, TeamColor team,
-                                          std::int64_t frame, const Clock& clock) {
+                                          std::int64_t frame, const Clock& clock,
+                                          const WarmStartSettings& warm) {
   // What was recorded at the frame, and the referee commands (always read whole).
   const MatchLogReader head = MatchLogReader::open(path, ReadWindow{frame, frame});
   const auto recorded = head.trace(team, frame);
@@ -299,25 +300,35 @@ std::optional<Regeneration> regenerate_at(const std::string& path, TeamColor tea
   const auto config = recorded_config(head.metadata(), team);
   const double min_role_time_s = config->coach.min_role_time_s;
 
-  const std::int64_t from = warm_start_frame(head.referee_commands(), frame);
+  // The start that sees the referee command in force and the last set piece begin, and, when
+  // that is far back, first a start only settle_frames before: the commands' timing matters
+  // to few decisions (the restart of a set piece), and the check below says whether it did here.
+  // (A failed quick try costs its frames again, so it is tried only when it saves many.)
+  const std::int64_t safe = warm_start_frame(head.referee_commands(), frame, warm.settle_frames);
+  std::vector<std::int64_t> starts;
+  if (safe < frame - warm.settle_frames - warm.quick_when_further_than)
+    starts.push_back(frame - warm.settle_frames);
+  starts.push_back(safe);
   // A second of frames at 60 Hz before the start, for the coach's last switches; more is read
   // when the log's frames come slower.
   const std::int64_t lookback =
       static_cast<std::int64_t>(std::ceil(min_role_time_s * 60.0 * 2.0)) + 2;
-  if (from > 0) {
-    const MatchLogReader window = MatchLogReader::open(path, ReadWindow{from - lookback, frame});
-    if (from - 1 >= window.first_frame()) {
-      if (const auto roles = recorded_roles(window, team, from, min_role_time_s)) {
-        Reexecution rx(window.metadata(), team, config, true, clock);
-        rx.team().resume_roles(*roles);
-        Regeneration r;
-        r.from_frame = from;
-        r.warm = true;
-        auto t = tick_through(window, rx, from, frame, r.frames_ticked);
-        if (t && !first_difference(*recorded, *t)) {
-          r.trace = std::move(*t);
-          return r;
-        }
+  if (starts.back() > 0) {
+    const MatchLogReader window =
+        MatchLogReader::open(path, ReadWindow{starts.back() - lookback, frame});
+    for (const std::int64_t from : starts) {
+      if (from - 1 < window.first_frame()) continue;
+      const auto roles = recorded_roles(window, team, from, min_role_time_s);
+      if (!roles) continue;
+      Reexecution rx(window.metadata(), team, config, true, clock);
+      rx.team().resume_roles(*roles);
+      Regeneration r;
+      r.from_frame = from;
+      r.warm = true;
+      auto t = tick_through(window, rx, from, frame, r.frames_ticked);
+      if (t && !first_difference(*recorded, *t)) {
+        r.trace = std::move(*t);
+        return r;
       }
     }
   }

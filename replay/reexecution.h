@@ -135,9 +135,16 @@ struct Regeneration {
 
 // The trace of `frame` re-executed with every RRT tree, from a warm start when its decisions at
 // `frame` equal the recorded ones (checked with first_difference), from the log's first frame
-// otherwise. Opens the log at `path` itself, reading only the frames it needs. Nullopt when the
-// log holds no complete frame `frame` or no strategy team of that colour.
+// otherwise. When warm_start_frame() is more than 12 s back (a long GAME_ON, a live friendly
+// without a referee), a start 2 s before the frame is tried first, under the same check.
+// Opens the log at `path` itself, reading only the frames it needs. Nullopt when the log holds
+// no complete frame `frame` or no strategy team of that colour.
+struct WarmStartSettings {
+  std::int64_t settle_frames = 120;            // the quick start, and the least any start settles
+  std::int64_t quick_when_further_than = 600;  // frames beyond settle_frames
+};
 std::optional<Regeneration> regenerate_at(const std::string& path, TeamColor team,
-                                          std::int64_t frame, const Clock& clock);
+                                          std::int64_t frame, const Clock& clock,
+                                          const WarmStartSettings& warm = {});
 
 }  // namespace vsss::replay

@@ -264,7 +264,10 @@ TEST_F(ReexecutionTest, AWarmStartRegeneratesTheTreesOfTheWholeReexecution) {
       const auto fast = regenerate_at(path(), team, frame, clock_);
       const auto full = regenerate(log, team, frame, clock_);
       ASSERT_TRUE(fast && full);
-      EXPECT_EQ(fast->from_frame, warm_start_frame(log.referee_commands(), frame));
+      const std::int64_t safe = warm_start_frame(log.referee_commands(), frame);
+      EXPECT_TRUE(fast->from_frame == safe ||
+                  (fast->from_frame == frame - 120 && safe < frame - 720))
+          << fast->from_frame;
       EXPECT_TRUE(fast->warm);
       EXPECT_EQ(fast->frames_ticked, frame - fast->from_frame + 1);
       warm += fast->warm;
@@ -283,6 +286,31 @@ TEST_F(ReexecutionTest, AWarmStartRegeneratesTheTreesOfTheWholeReexecution) {
   }
   EXPECT_EQ(warm, 6);
   EXPECT_FALSE(regenerate_at(path(), TeamColor::Yellow, frames_ + 5, clock_));
+}
+
+// A start two seconds before the frame, even when the referee's last command began earlier, if
+// its decisions check out against the record (here they do: the commands' timing matters only
+// to the restart of a set piece).
+TEST_F(ReexecutionTest, AQuickWarmStartIsTriedFirstAndChecked) {
+  const auto log = MatchLogReader::open(path());
+  int quick = 0;
+  for (TeamColor team : {TeamColor::Yellow, TeamColor::Blue}) {
+    const auto frames = late_frames_with_trees(log, team);
+    ASSERT_FALSE(frames.empty());
+    const std::int64_t frame = frames.back();
+    ASSERT_LT(warm_start_frame(log.referee_commands(), frame), frame - 120);
+    const auto r = regenerate_at(path(), team, frame, clock_, {120, 0});
+    const auto full = regenerate(log, team, frame, clock_);
+    ASSERT_TRUE(r && full);
+    EXPECT_TRUE(r->warm);
+    quick += r->from_frame == frame - 120;
+    EXPECT_FALSE(first_difference(*full, r->trace));
+    for (std::size_t i = 0; i < full->robots.size(); ++i)
+      for (std::size_t c = 0; c < full->robots[i].rrt_calls.size(); ++c)
+        EXPECT_EQ(full->robots[i].rrt_calls[c].tree_vertex_m,
+                  r->trace.robots[i].rrt_calls[c].tree_vertex_m);
+  }
+  EXPECT_EQ(quick, 2);
 }
 
 TEST_F(ReexecutionTest, WithoutTheTraceBeforeTheWarmStartItReexecutesFromTheFirstFrame) {
