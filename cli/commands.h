@@ -13,10 +13,16 @@ void add_bench_command(CLI::App& app, Runner& run);
 void add_simulate_command(CLI::App& app, Runner& run);
 // Adds `info`, `inspect`, ... to `vsss replay`; returns that subcommand for others to extend.
 CLI::App& add_replay_command(CLI::App& app, Runner& run);
-// cli/report_command.cpp: `vsss report`.
+// cli/report_command.cpp: `report` (in vsss-report).
 void add_report_command(CLI::App& app, Runner& run);
-// cli/render_command.cpp: `vsss replay render` and `vsss replay video`.
+// cli/render_command.cpp: `replay render` and `replay video` (in vsss-report).
 void add_render_commands(CLI::App& replay, Runner& run);
+// cli/drawing_commands.cpp: `vsss report`, `vsss replay render|video`, handed over to
+// vsss-report with the command line `argv`.
+void add_drawing_commands(CLI::App& app, CLI::App& replay, Runner& run, int argc, char** argv);
+// cli/run_app.cpp: parses the command line and runs the chosen command; its exit code (2 for a
+// command's error, which is printed).
+int run_app(CLI::App& app, Runner& run, int argc, char** argv);
 // cli/live_command.cpp: `vsss live`.
 void add_live_command(CLI::App& app, Runner& run);
 

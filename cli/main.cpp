@@ -2,8 +2,6 @@
 #include <fmt/core.h>
 #include <CLI/CLI.hpp>
 
-#include <exception>
-
 #include "cli/commands.h"
 #include "core/version.h"
 
@@ -19,17 +17,10 @@ int main(int argc, char** argv) {
   vsss::cli::add_simulate_command(app, run);
   [[maybe_unused]] CLI::App& replay = vsss::cli::add_replay_command(app, run);
 #ifdef VSSS_HAVE_REPORTS
-  vsss::cli::add_report_command(app, run);
-  vsss::cli::add_render_commands(replay, run);
+  vsss::cli::add_drawing_commands(app, replay, run, argc, argv);
 #endif
 #ifdef VSSS_HAVE_LIVE
   vsss::cli::add_live_command(app, run);
 #endif
-  CLI11_PARSE(app, argc, argv);
-  try {
-    return run ? run() : 0;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "vsss: {}\n", e.what());
-    return 2;
-  }
+  return vsss::cli::run_app(app, run, argc, argv);
 }

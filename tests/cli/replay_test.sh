@@ -59,6 +59,15 @@ done
 echo "$steps" | grep -q "switch: robot" || fail "step 's' shows no switch"
 printf 'bogus\nq\n' | "$vsss" replay step "$log" >/dev/null && fail "step should exit 1 on a bad scripted command"
 
+# The drawing commands, handed over to vsss-report.
+"$vsss" report "$log" --out "$dir/report" > "$dir/report.txt" || fail "report: $(cat "$dir/report.txt")"
+[ "$(tail -1 "$dir/report.txt")" = "$dir/report/index.html" ] || fail "report's last line: $(cat "$dir/report.txt")"
+grep -q 'role_timeline.png' "$dir/report/index.html" || fail "index.html lacks the role timeline"
+"$vsss" replay render "$log" --frame "$frame" --out "$dir/f.png" >/dev/null || fail "replay render"
+[ "$(head -c 8 "$dir/f.png" | od -An -tx1 | tr -d ' ')" = "89504e470d0a1a0a" ] || fail "render wrote no PNG"
+"$vsss" replay render --help | grep -q -- "--frame" || fail "replay render --help"
+"$vsss" replay render "$log" --frame 99999999 --out "$dir/g.png" 2>/dev/null && fail "render of a missing frame"
+
 if command -v sqlite3 >/dev/null; then
   bad=$dir/bad.vsslog
   cp "$log" "$bad"

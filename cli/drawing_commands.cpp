@@ -1,0 +1,53 @@
+// `vsss report`, `vsss replay render` and `vsss replay video` run in vsss-report, the program
+// beside this one that links OpenCV and Graphviz (cli/report_main.cpp says why). Here they are
+// listed for --help and handed over with the command line as it was typed.
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "cli/commands.h"
+
+namespace vsss::cli {
+
+namespace {
+
+int hand_over(int argc, char** argv) {
+  std::error_code ec;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) {
+    fmt::print(stderr, "vsss: cannot find this program's own path: {}\n", ec.message());
+    return 2;
+  }
+  const std::string program = (self.parent_path() / "vsss-report").string();
+  std::vector<char*> args(argv, argv + argc);
+  args[0] = const_cast<char*>(program.c_str());
+  args.push_back(nullptr);
+  ::execv(program.c_str(), args.data());
+  fmt::print(stderr, "vsss: cannot run {}: {}\n", program, std::strerror(errno));
+  return 2;
+}
+
+void add(CLI::App& parent, const char* name, const char* what, Runner& run, int argc, char** argv) {
+  CLI::App* c = parent.add_subcommand(name, what);
+  // Everything after the name goes to vsss-report, which checks it and answers --help.
+  c->prefix_command();
+  c->set_help_flag();
+  c->callback([&run, argc, argv] { run = [argc, argv] { return hand_over(argc, argv); }; });
+}
+
+}  // namespace
+
+void add_drawing_commands(CLI::App& app, CLI::App& replay, Runner& run, int argc, char** argv) {
+  add(app, "report", "A match's report: CSV tables, PNG figures and index.html (docs/reports.md)",
+      run, argc, argv);
+  add(replay, "render", "One frame as a PNG: the field with RRT trees and paths, or a robot's tree",
+      run, argc, argv);
+  add(replay, "video", "The match as an MJPEG AVI with the field overlays", run, argc, argv);
+}
+
+}  // namespace vsss::cli

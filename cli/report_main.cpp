@@ -1,0 +1,20 @@
+// `vsss-report`: the commands that draw (`report`, `replay render`, `replay video`), in a program
+// of their own because OpenCV's image and video I/O bring about 250 shared libraries, which the
+// dynamic loader takes 0.24 s to map on every start: `vsss` would pay that for every command.
+// `vsss` hands these commands over to this program (cli/drawing_commands.cpp), so users only ever
+// type `vsss`.
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.h"
+
+int main(int argc, char** argv) {
+  // Named vsss: its usage lines are the ones users type.
+  CLI::App app{"vsss-report: the drawing commands of vsss (run them as `vsss report ...`)", "vsss"};
+  app.require_subcommand(1);
+  vsss::cli::Runner run;
+  vsss::cli::add_report_command(app, run);
+  CLI::App* replay = app.add_subcommand("replay", "Draw from a match log");
+  replay->require_subcommand(1);
+  vsss::cli::add_render_commands(*replay, run);
+  return vsss::cli::run_app(app, run, argc, argv);
+}
