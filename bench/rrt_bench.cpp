@@ -11,11 +11,14 @@
 #include <vector>
 
 #include "core/planning/planning.h"
+#include "tests/support/planning_problems.h"
 
 namespace vsss {
 namespace {
 
 using Algorithm = PlannerSettings::Algorithm;
+using testing_planning::enclosed_goal;
+using testing_planning::five_robot_detour;
 
 PlannerSettings settings_for(Algorithm a) {
   PlannerSettings s;
@@ -37,34 +40,10 @@ PlanningProblem detour_five_robots() {
   return p;
 }
 
-// Three robots side by side across the way (they overlap once grown), two more behind.
-PlanningProblem wall_of_three_robots() {
-  PlanningProblem p;
-  p.start_m = {-0.55, -0.05};
-  p.goal_m = {0.50, 0.08};
-  p.circles = {{{0.0, -0.12}, 0.05},
-               {{0.0, 0.0}, 0.05},
-               {{0.0, 0.12}, 0.05},
-               {{-0.3, -0.02}, 0.05},
-               {{0.28, 0.10}, 0.05}};
-  return p;
-}
-
 PlanningProblem direct_five_robots() {
   PlanningProblem p = detour_five_robots();
   p.start_m = {-0.55, -0.15};
   p.goal_m = {0.50, -0.10};
-  return p;
-}
-
-PlanningProblem enclosed_goal() {
-  PlanningProblem p;
-  p.start_m = {-0.5, -0.3};
-  p.goal_m = {0.3, 0.2};
-  for (int k = 0; k < 8; ++k) {
-    const double a = k * (3.14159265358979323846 / 4.0);
-    p.circles.push_back({p.goal_m + Vec2{0.12 * std::cos(a), 0.12 * std::sin(a)}, 0.03});
-  }
   return p;
 }
 
@@ -110,9 +89,9 @@ void plan_one_problem(benchmark::State& state, Algorithm algorithm, PlanningProb
 // One frame of a team: three robots, two calls each, most of them direct, two detours.
 void plan_team_frame(benchmark::State& state) {
   RrtPlanner planner(FieldGeometry{}, PlannerSettings{});
-  const PlanningProblem problems[] = {detour_five_robots(),   direct_five_robots(),
-                                      wall_of_three_robots(), direct_five_robots(),
-                                      direct_five_robots(),   direct_five_robots()};
+  const PlanningProblem problems[] = {detour_five_robots(), direct_five_robots(),
+                                      five_robot_detour(),  direct_five_robots(),
+                                      direct_five_robots(), direct_five_robots()};
   CallStats stats;
   std::int64_t frame = 0;
   for (auto _ : state) {
@@ -138,8 +117,8 @@ BENCHMARK_CAPTURE(plan_one_problem, rrt_connect_detour_5_robots, Algorithm::RrtC
 BENCHMARK_CAPTURE(plan_one_problem, rrt_detour_5_robots, Algorithm::Rrt, detour_five_robots(),
                   false);
 BENCHMARK_CAPTURE(plan_one_problem, rrt_connect_wall_of_3_robots, Algorithm::RrtConnect,
-                  wall_of_three_robots(), false);
-BENCHMARK_CAPTURE(plan_one_problem, rrt_wall_of_3_robots, Algorithm::Rrt, wall_of_three_robots(),
+                  five_robot_detour(), false);
+BENCHMARK_CAPTURE(plan_one_problem, rrt_wall_of_3_robots, Algorithm::Rrt, five_robot_detour(),
                   false);
 BENCHMARK_CAPTURE(plan_one_problem, rrt_connect_detour_5_robots_with_tree, Algorithm::RrtConnect,
                   detour_five_robots(), true);

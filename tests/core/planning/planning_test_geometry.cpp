@@ -78,39 +78,4 @@ double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
   return point_is_free(field, problem, path.front());
 }
 
-PlanningProblem five_robot_detour() {
-  PlanningProblem p;
-  p.start_m = {-0.55, -0.05};
-  p.goal_m = {0.50, 0.08};
-  p.clearance_m = 0.04;
-  // A wall of three robots at x = 0 (overlapping once grown) and two more on the way.
-  p.circles = {{{0.0, -0.12}, 0.05},
-               {{0.0, 0.0}, 0.05},
-               {{0.0, 0.12}, 0.05},
-               {{-0.3, -0.02}, 0.05},
-               {{0.28, 0.10}, 0.05}};
-  return p;
-}
-
-PlanningProblem open_field() {
-  PlanningProblem p;
-  p.start_m = {-0.4, -0.3};
-  p.goal_m = {0.3, 0.2};
-  p.circles = {{{0.0, 0.4}, 0.05}, {{0.2, -0.3}, 0.05}};
-  return p;
-}
-
-PlanningProblem enclosed_goal() {
-  PlanningProblem p;
-  p.start_m = {-0.5, -0.3};
-  p.goal_m = {0.3, 0.2};
-  p.clearance_m = 0.04;
-  // Eight discs of 0.03 m (0.07 m grown) on a 0.12 m circle: neighbours 0.092 m apart overlap.
-  for (int k = 0; k < 8; ++k) {
-    const double a = k * (3.14159265358979323846 / 4.0);
-    p.circles.push_back({p.goal_m + Vec2{0.12 * std::cos(a), 0.12 * std::sin(a)}, 0.03});
-  }
-  return p;
-}
-
 }  // namespace vsss::testing_planning

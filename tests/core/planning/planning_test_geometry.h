@@ -1,5 +1,6 @@
 // Checks for the planner's output that share no code with the planner: dense sampling along each
-// segment plus exact point-to-segment distances, and the staged problems the tests plan on.
+// segment plus exact point-to-segment distances; the staged problems are in
+// tests/support/planning_problems.h.
 #pragma once
 #include <gtest/gtest.h>
 
@@ -7,6 +8,7 @@
 
 #include "core/geometry/field_geometry.h"
 #include "core/planning/planning.h"
+#include "tests/support/planning_problems.h"
 
 namespace vsss::testing_planning {
 
@@ -20,12 +22,5 @@ constexpr double kToleranceM = 1e-9;
                                            const PlanningProblem& problem, Vec2 a, Vec2 b);
 ::testing::AssertionResult path_is_free(const FieldGeometry& field, const PlanningProblem& problem,
                                         const std::vector<Vec2>& path);
-
-// Five robots (0.05 m discs) across the straight line from the left to the right half: a detour.
-PlanningProblem five_robot_detour();
-// Nothing between start and goal.
-PlanningProblem open_field();
-// The goal inside a closed ring of eight discs: free, but unreachable.
-PlanningProblem enclosed_goal();
 
 }  // namespace vsss::testing_planning
