@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "tests/core/team/scenario.h"
+#include "tests/support/observations.h"
 
 namespace vsss::testing {
 namespace {
@@ -67,11 +68,7 @@ TEST(SetPieces, NoTreeRunsWhileASetPieceIsBeingPlaced) {
 // --- placement ------------------------------------------------------------------------------
 
 RobotObservation robot(int id, Vec2 p, double heading) {
-  RobotObservation o;
-  o.id = id;
-  o.seen = true;
-  o.pose = {p, heading};
-  return o;
+  return test::seen_robot(id, p, heading);
 }
 
 // A team of three spread over its half, and three opponents, in field coordinates.

@@ -1,6 +1,7 @@
 // The world model: velocities from positions, lost objects predicted then absent, bad
 // coordinates rejected and counted, mirroring for a team that defends +x, the referee's state.
 #include "core/world/world_model.h"
+#include "tests/support/observations.h"
 
 #include <gtest/gtest.h>
 
@@ -35,11 +36,7 @@ Frame ball_frame(int n, Vec2 p) {
 }
 
 RobotObservation robot(int id, Vec2 p, double heading) {
-  RobotObservation o;
-  o.id = id;
-  o.seen = true;
-  o.pose = {p, heading};
-  return o;
+  return test::seen_robot(id, p, heading);
 }
 
 TEST(WorldModel, BallVelocityEstimatedFromPositions) {

@@ -10,6 +10,7 @@
 #include "core/team/team_config.h"
 #include "replay/match_log_writer.h"
 #include "replay/step_session.h"
+#include "tests/support/observations.h"
 
 namespace vsss::replay {
 namespace {
@@ -35,10 +36,7 @@ class StepSessionTest : public ::testing::Test {
       frame.time_s = f / 60.0;
       frame.ball.seen = true;
       frame.ball.position_m = {0.01 * f, 0.0};
-      RobotObservation robot;
-      robot.seen = true;
-      robot.pose = {{-0.5, 0.0}, 0.0};
-      frame.yellow.push_back(robot);
+      frame.yellow.push_back(test::seen_robot(0, {-0.5, 0.0}, 0.0));
       w.add_frame(frame);
       if (f == 0) w.add_referee(0, RefereeCommand{Foul::GameOn});
       TickTrace t;
