@@ -12,6 +12,7 @@
 #include "replay/match_log_reader.h"
 #include "replay/match_log_writer.h"
 #include "sim/match_recording.h"
+#include "tests/support/temp_dir.h"
 
 namespace vsss::reports::testing {
 
@@ -33,14 +34,8 @@ class StagedGoal final : public sim::MatchObserver {
 
 // The directory of this process's files, removed at exit.
 inline const std::filesystem::path& test_dir() {
-  struct Dir {
-    std::filesystem::path path = std::filesystem::temp_directory_path() /
-                                 ("vsss-reports-test-" + std::to_string(::getpid()));
-    Dir() { std::filesystem::create_directories(path); }
-    ~Dir() { std::filesystem::remove_all(path); }
-  };
-  static const Dir dir;
-  return dir.path;
+  static const vsss::test::TempDir dir("vsss-reports-test");
+  return dir.path();
 }
 
 inline const std::string& simulated_log_path() {

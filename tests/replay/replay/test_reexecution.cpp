@@ -10,6 +10,7 @@
 
 #include "replay/replay.h"
 #include "sim/match_recording.h"
+#include "tests/support/temp_dir.h"
 
 namespace vsss::replay {
 namespace {
@@ -22,9 +23,7 @@ constexpr double kDurationS = 20.0;
 class ReexecutionTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new fs::path(fs::temp_directory_path() /
-                        ("vsss-replay-test-" + std::to_string(::getpid())));
-    fs::create_directories(*dir_);
+    dir_ = new test::TempDir("vsss-replay-test");
     sim::MatchSettings s;
     s.seed = 7;
     s.duration_s = kDurationS;
@@ -34,14 +33,11 @@ class ReexecutionTest : public ::testing::Test {
     SteadyClock clock;
     frames_ = sim::record_match(s, sim::match_metadata(s), path(), clock).frames;
   }
-  static void TearDownTestSuite() {
-    fs::remove_all(*dir_);
-    delete dir_;
-  }
-  static std::string path() { return (*dir_ / "match.vsslog").string(); }
+  static void TearDownTestSuite() { delete dir_; }
+  static std::string path() { return dir_->file("match.vsslog"); }
   // A copy of the log to tamper with.
   static std::string copy(const std::string& name) {
-    const auto p = *dir_ / name;
+    const auto p = dir_->path() / name;
     fs::copy_file(path(), p, fs::copy_options::overwrite_existing);
     return p.string();
   }
@@ -56,12 +52,12 @@ class ReexecutionTest : public ::testing::Test {
     sqlite3_close(db);
   }
 
-  static fs::path* dir_;
+  static test::TempDir* dir_;
   static std::int64_t frames_;
   SteppingClock clock_;
 };
 
-fs::path* ReexecutionTest::dir_ = nullptr;
+test::TempDir* ReexecutionTest::dir_ = nullptr;
 std::int64_t ReexecutionTest::frames_ = 0;
 
 TEST_F(ReexecutionTest, TheSimulatedMatchIsRecorded) {

@@ -11,20 +11,18 @@
 #include "replay/match_log_writer.h"
 #include "replay/step_session.h"
 #include "tests/support/observations.h"
+#include "tests/support/temp_dir.h"
 
 namespace vsss::replay {
 namespace {
-
-namespace fs = std::filesystem;
 
 constexpr int kFrames = 100;
 
 class StepSessionTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    path_ = new std::string(
-        (fs::temp_directory_path() / ("vsss-step-test-" + std::to_string(::getpid()) + ".vsslog"))
-            .string());
+    dir_ = new test::TempDir("vsss-step-test");
+    path_ = new std::string(dir_->file("staged.vsslog"));
     const TeamConfig config = load_team_config("config");
     MatchMetadata meta;
     meta.source = "simulate";
@@ -61,8 +59,8 @@ class StepSessionTest : public ::testing::Test {
   }
   static void TearDownTestSuite() {
     delete log_;
-    fs::remove(*path_);
     delete path_;
+    delete dir_;
   }
 
   // Runs `script` and returns the frames the session visited after each command.
@@ -79,10 +77,12 @@ class StepSessionTest : public ::testing::Test {
     return out;
   }
 
+  static test::TempDir* dir_;
   static std::string* path_;
   static MatchLogReader* log_;
 };
 
+test::TempDir* StepSessionTest::dir_ = nullptr;
 std::string* StepSessionTest::path_ = nullptr;
 MatchLogReader* StepSessionTest::log_ = nullptr;
 
