@@ -2,7 +2,6 @@
 // strategy (so both sides are drawn and re-executed), and one goal event is staged at a known
 // frame so that the report has a goal to snapshot.
 #pragma once
-#include <unistd.h>
 
 #include <filesystem>
 #include <memory>

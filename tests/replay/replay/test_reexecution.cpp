@@ -4,7 +4,6 @@
 // before a frame regenerates the same trees as a re-execution from the first frame.
 #include <gtest/gtest.h>
 #include <sqlite3.h>
-#include <unistd.h>
 
 #include <filesystem>
 

@@ -2,7 +2,6 @@
 // at frame 55, a tick over the budget at frame 70. Commands come from a string stream, as from a
 // pipe.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <sstream>
