@@ -28,18 +28,17 @@ include(cmake/version.cmake)
 
 enable_testing()
 
+include(cmake/header_check.cmake)
+
+# The modules, in the order of the dependency graph (docs/architecture.md): each only links
+# what comes before it.
 add_subdirectory(core)
-add_subdirectory(sim)
+add_subdirectory(platform)
 add_subdirectory(replay)
-# Modules that land one at a time: each is built once its folder has a CMakeLists.txt, and the
-# `vsss` command picks up its subcommands when its library target exists (cli/CMakeLists.txt).
-# VSSS_SKIP_MODULES (a list) leaves some out, for working beside one that is half-written.
-set(VSSS_SKIP_MODULES "" CACHE STRING "Modules not to build (a ;-list of analysis, reports, live)")
-foreach(module analysis reports live)
-  if(EXISTS ${CMAKE_SOURCE_DIR}/${module}/CMakeLists.txt AND NOT module IN_LIST VSSS_SKIP_MODULES)
-    add_subdirectory(${module})
-  endif()
-endforeach()
+add_subdirectory(sim)
+add_subdirectory(analysis)
+add_subdirectory(reports)
+add_subdirectory(live)
 add_subdirectory(cli)
 add_subdirectory(tests)
 add_subdirectory(bench)

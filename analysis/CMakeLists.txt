@@ -1,4 +1,4 @@
-# Per-match metrics as tables (architecture.md): role swaps, timing budget, behaviour trees,
+# Per-match metrics as tables (docs/analysis.md): role swaps, timing budget, behaviour trees,
 # planning and play, from one pass over a match log.
 add_library(vsss_analysis STATIC
   match_analysis.cpp
@@ -9,3 +9,4 @@ add_library(vsss_analysis STATIC
   timing_analysis.cpp
   tree_analysis.cpp)
 target_link_libraries(vsss_analysis PUBLIC vsss_replay vsss_core PRIVATE fmt::fmt)
+vsss_check_module_headers(vsss_analysis)

@@ -1,13 +1,14 @@
 // What an analysis may be asked to vary: the budget, the windows and the distances behind the
 // definitions in docs/analysis.md. The defaults are the ones the report uses.
 #pragma once
+#include "core/clock/match_timing.h"
 
 namespace vsss::analysis {
 
 struct AnalysisOptions {
   // Timing budget of one team tick (architecture.md, "Budget"): a tick is over budget when its
   // total is strictly more than this, as `vsss replay info` counts it.
-  double budget_ms = 10.0;
+  double budget_ms = kTickBudgetMs;
   int worst_ticks = 10;  // the slowest ticks kept per team, worst first
 
   // A role switch undone (the robot back in the role it left) within this time is a flicker.

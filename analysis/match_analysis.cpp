@@ -1,4 +1,5 @@
 #include "analysis/match_analysis.h"
+#include "core/clock/match_timing.h"
 
 #include <fmt/format.h>
 
@@ -21,7 +22,7 @@ namespace {
 
 // The time between the first two consecutive frames near the start of the log.
 double frame_period(const replay::MatchLogReader& log) {
-  constexpr double kDefault = 1.0 / 60.0;
+  constexpr double kDefault = kCameraPeriodS;
   if (log.frame_count() < 2) return kDefault;
   std::optional<Frame> previous;
   for (std::int64_t n = log.first_frame(); n <= log.last_frame() && n < log.first_frame() + 16;
@@ -47,7 +48,7 @@ std::optional<std::pair<int, int>> final_score(const replay::MatchLogReader& log
 // The recorded trees of a strategy team, or nothing when the log has none that load.
 std::optional<RoleTrees> recorded_trees(const replay::MatchMetadata& meta, TeamColor c) {
   const replay::TeamInfo* t = replay::find_team(meta, c);
-  if (!t || t->kind != "vsss" || t->config_files.empty()) return std::nullopt;
+  if (!t || !t->runs_strategy()) return std::nullopt;
   try {
     const auto config = replay::recorded_config(meta, c);
     RoleTrees trees;
@@ -99,7 +100,7 @@ MatchAnalysis analyse(const replay::MatchLogReader& log, const AnalysisOptions& 
     team.defends_positive_x = replay::recorded_defends_positive_x(meta, c);
     if (info) {
       team.name = info->name;
-      team.kind = info->kind;
+      team.kind = info->kind.name();
     }
     if (auto t = recorded_trees(meta, c)) trees.set_trees(c, std::move(*t));
     log.for_each_trace(c, [&](const TickTrace& t) {

@@ -13,6 +13,7 @@
 #include "analysis/table.h"
 #include "analysis/timing_analysis.h"
 #include "analysis/tree_analysis.h"
+#include "core/clock/match_timing.h"
 #include "replay/match_log_reader.h"
 
 namespace vsss::analysis {
@@ -20,7 +21,7 @@ namespace vsss::analysis {
 struct TeamSummary {
   TeamColor color = TeamColor::None;
   std::string name;
-  std::string kind;  // "vsss", "chaser", ...
+  std::string kind;  // TeamKind::name(), as the log records it
   bool defends_positive_x = false;
   std::int64_t traces_read = 0;
   // Frames in the read range without a readable trace; 0 for a team with no traces at all.
@@ -34,7 +35,7 @@ struct LogCoverage {
   std::int64_t frames_missing = 0;  // numbers between first and last frame without a frame
   // The time between the first two consecutive frames of the log (1/60 s when it has none):
   // each frame read counts for this long in the time shares.
-  double frame_period_s = 1.0 / 60.0;
+  double frame_period_s = kCameraPeriodS;
   std::vector<std::string> damage;  // MatchLogReader::damage()
 };
 

@@ -247,9 +247,8 @@ PlayAnalysis PlayAnalysisBuilder::finish(std::optional<std::pair<int, int>> fina
     fl.frame = e.frame;
     fl.time_s = e.time_s;
     fl.team = e.team;
-    const auto colon = e.detail.find(": ");
-    fl.kind = e.detail.substr(0, colon);
-    if (colon != std::string::npos) fl.reason = e.detail.substr(colon + 2);
+    fl.kind = e.detail;
+    fl.reason = e.reason;
     ++counts[{fl.kind, team_order(fl.team)}];
     out.fouls.push_back(std::move(fl));
   }

@@ -27,7 +27,7 @@ struct Goal {
 struct Foul {
   std::int64_t frame = 0;
   double time_s = 0.0;
-  std::string kind;  // "PENALTY_KICK", "FREE_BALL", ...: the event detail before ':'
+  std::string kind;  // "PENALTY_KICK", "FREE_BALL", ...: the event's detail
   // The team the restart was awarded to (VSSReferee's convention); None for a free ball.
   TeamColor team = TeamColor::None;
   std::string reason;  // the event detail after ": ", "" when absent

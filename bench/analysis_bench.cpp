@@ -10,8 +10,9 @@
 #include <string>
 
 #include "analysis/analysis.h"
+#include "core/clock/clock.h"
 #include "core/team/team_config.h"
-#include "core/trace/clock.h"
+#include "platform/tsc_clock.h"
 #include "replay/match_log_reader.h"
 #include "sim/match_recording.h"
 
@@ -32,7 +33,7 @@ class BenchLog {
     vsss::sim::MatchSettings s;
     s.seed = 1;
     s.duration_s = 600.0;
-    s.yellow = s.blue = "vsss";
+    s.yellow = s.blue = vsss::TeamKind::strategy();
     s.yellow_config =
         std::make_shared<const vsss::TeamConfig>(vsss::load_team_config("config", s.field));
     s.blue_config = s.yellow_config;

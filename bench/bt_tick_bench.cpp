@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "core/bt/bt.h"
+#include "platform/tsc_clock.h"
 
 namespace {
 

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <random>
 
+#include "core/clock/match_timing.h"
 #include "core/positioning/positioning.h"
 
 namespace {
@@ -50,7 +51,7 @@ void BM_PositioningQuerySlowBall(benchmark::State& state) {
       DelaunayPositioning::load(config_path("config/positioning/assistant.txt"));
   double t = 0.0;
   for (auto _ : state) {
-    t += 1.0 / 60.0;
+    t += vsss::kCameraPeriodS;
     benchmark::DoNotOptimize(positioning.query({0.6 * std::sin(0.3 * t), 0.5 * std::cos(0.2 * t)}));
   }
 }

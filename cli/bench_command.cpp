@@ -6,9 +6,11 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "core/clock/match_timing.h"
 #include "core/team/team.h"
 #include "core/trace/timing_summary.h"
 #include "core/world/synthetic_frames.h"
+#include "platform/tsc_clock.h"
 
 namespace vsss::cli {
 
@@ -58,7 +60,7 @@ void add_bench_command(CLI::App& app, Runner& run) {
       }
       nlohmann::ordered_json j;
       j["frames"] = o->frames;
-      j["budget_us"] = 10000;
+      j["budget_us"] = kTickBudgetUs;
       for (const char* part : {"team_tick", "world", "coach", "tree_goalkeeper", "tree_main",
                                "tree_assistant", "control", "rrt_call"}) {
         const TimingSummary s = summarise(us[part]);
@@ -72,7 +74,7 @@ void add_bench_command(CLI::App& app, Runner& run) {
         fmt::print("{}\n", j.dump());
         return 0;
       }
-      fmt::print("{} situations, budget 10000 us per team tick\n", o->frames);
+      fmt::print("{} situations, budget {:g} us per team tick\n", o->frames, kTickBudgetUs);
       fmt::print("{:<16} {:>8} {:>10} {:>10} {:>10}\n", "part", "count", "median_us", "p99_us",
                  "max_us");
       for (const auto& [part, v] : j.items()) {

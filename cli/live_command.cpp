@@ -10,13 +10,15 @@
 #include <stdexcept>
 
 #include "cli/commands.h"
-#include "core/trace/clock.h"
+#include "cli/option_values.h"
+#include "core/clock/clock.h"
 #include "live/firasim_output.h"
 #include "live/live_loop.h"
 #include "live/live_metadata.h"
 #include "live/realtime_priority.h"
 #include "live/serial_radio_output.h"
 #include "live/signal_watch.h"
+#include "platform/tsc_clock.h"
 #include "replay/match_log_writer.h"
 
 namespace vsss::cli {
@@ -110,8 +112,7 @@ nlohmann::ordered_json to_json(const live::LiveSummary& m, const std::string& lo
 
 int run_live_command(const LiveOptions& o) {
   live::LiveSettings s;
-  if (o.team != "yellow" && o.team != "blue") throw std::invalid_argument("--team: yellow or blue");
-  s.team = o.team == "yellow" ? TeamColor::Yellow : TeamColor::Blue;
+  s.team = parse_team_color(o.team);
   // FIRASim's default: blue defends the left goal (-x), yellow the right one.
   const std::string side = o.side.empty() ? (s.team == TeamColor::Blue ? "left" : "right") : o.side;
   s.defends_positive_x = side == "right";

@@ -6,6 +6,8 @@
 #include <stdexcept>
 
 #include "cli/commands.h"
+#include "cli/option_values.h"
+#include "core/clock/match_timing.h"
 #include "replay/reexecution.h"
 #include "reports/reports.h"
 
@@ -16,10 +18,7 @@ namespace {
 using replay::MatchLogReader;
 
 TeamColor team_or_first_strategy_team(const MatchLogReader& log, const std::string& name) {
-  if (name == "yellow") return TeamColor::Yellow;
-  if (name == "blue") return TeamColor::Blue;
-  if (!name.empty())
-    throw std::runtime_error("--team: expected yellow or blue, got '" + name + "'");
+  if (!name.empty()) return parse_team_color(name);
   const auto teams = replay::strategy_teams(log.metadata());
   if (teams.empty()) throw std::runtime_error(log.path() + " has no strategy team");
   return teams.front();
@@ -54,7 +53,7 @@ struct VideoCommandOptions {
   std::string out;
   double from_s = 0.0;
   std::optional<double> to_s;
-  double fps = 60.0;
+  double fps = kCameraRateHz;
 };
 
 int run_video(const VideoCommandOptions& o) {

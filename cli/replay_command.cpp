@@ -10,7 +10,9 @@
 #include <optional>
 
 #include "cli/commands.h"
+#include "cli/option_values.h"
 #include "core/bt/tree_printer.h"
+#include "core/clock/match_timing.h"
 #include "core/version.h"
 #include "replay/replay.h"
 
@@ -20,15 +22,6 @@ namespace {
 
 using nlohmann::ordered_json;
 using replay::MatchLogReader;
-
-// The tick budget: what is left of a 60 Hz camera frame (architecture.md, "Budget").
-constexpr double kBudgetNs = 10e6;
-
-TeamColor parse_team(const std::string& s) {
-  if (s == "yellow") return TeamColor::Yellow;
-  if (s == "blue") return TeamColor::Blue;
-  throw std::runtime_error("--team: expected yellow or blue, got '" + s + "'");
-}
 
 std::string role_name(Role r) {
   return to_string(r);
@@ -89,7 +82,7 @@ int run_info(const InfoOptions& o) {
     log.for_each_trace(t.color, [&](const TickTrace& tr) {
       ++c.traces;
       c.switches += static_cast<std::int64_t>(tr.switches.size());
-      if (static_cast<double>(tr.total_ns) > kBudgetNs) ++c.over_budget;
+      if (tr.total_ns > kTickBudgetNs) ++c.over_budget;
       for (const RobotTrace& r : tr.robots)
         for (const RrtCall& call : r.rrt_calls) {
           ++c.rrt_calls;
@@ -101,7 +94,7 @@ int run_info(const InfoOptions& o) {
     });
     j["teams"].push_back({{"color", to_string(t.color)},
                           {"name", t.name},
-                          {"kind", t.kind},
+                          {"kind", t.kind.name()},
                           {"config_files", t.config_files.size()}});
   }
   const std::string sy = log.final_value("score_yellow"), sb = log.final_value("score_blue");
@@ -111,7 +104,8 @@ int run_info(const InfoOptions& o) {
   j["frames"] = log.frame_count();
   j["first_frame"] = log.first_frame();
   j["last_frame"] = log.last_frame();
-  j["duration_s"] = log.frame_count() > 0 ? static_cast<double>(log.last_frame() + 1) / 60.0 : 0.0;
+  j["duration_s"] =
+      log.frame_count() > 0 ? static_cast<double>(log.last_frame() + 1) / kCameraRateHz : 0.0;
   const auto commands = log.referee_commands();
   const auto events = log.events();
   ordered_json holds;
@@ -142,7 +136,7 @@ int run_info(const InfoOptions& o) {
   fmt::print("software: vsss {} (commit {})\n", m.software_version, m.software_commit);
   fmt::print("created:  {} ({}), match seed {}\n", m.created_utc, m.source, m.match_seed);
   for (const replay::TeamInfo& t : m.teams)
-    fmt::print("team:     {:<6} {} [{}]\n", to_string(t.color), t.name, t.kind);
+    fmt::print("team:     {:<6} {} [{}]\n", to_string(t.color), t.name, t.kind.name());
   if (!sy.empty() && !sb.empty()) fmt::print("score:    yellow {} - {} blue\n", sy, sb);
   fmt::print("duration: {:.1f} s, {} frames ({} to {})\n", j["duration_s"].get<double>(),
              log.frame_count(), log.first_frame(), log.last_frame());
@@ -153,7 +147,7 @@ int run_info(const InfoOptions& o) {
         "          {} traces: {} ({} role switches, {} RRT calls of which {} grew a tree, "
         "last at frame {}; {} ticks over the {:.0f} ms budget)\n",
         to_string(color), c.traces, c.switches, c.rrt_calls, c.rrt_trees, c.last_tree_frame,
-        c.over_budget, kBudgetNs / 1e6);
+        c.over_budget, kTickBudgetMs);
   for (const auto& [kind, n] : by_kind) fmt::print("          events {}: {}\n", kind, n);
   const auto damage = log.damage();
   if (damage.empty()) fmt::print("damage:   none\n");
@@ -210,7 +204,7 @@ int run_inspect(const InspectOptions& o) {
   const replay::MatchMetadata& meta = log.metadata();
   std::vector<TeamColor> teams;
   if (!o.team.empty())
-    teams.push_back(parse_team(o.team));
+    teams.push_back(parse_team_color(o.team));
   else
     for (TeamColor c : {TeamColor::Yellow, TeamColor::Blue})
       if (log.trace(c, o.frame)) teams.push_back(c);
@@ -222,7 +216,7 @@ int run_inspect(const InspectOptions& o) {
   j["frame"] = o.frame;
   j["time_s"] = frame->time_s;
   j["referee"] = referee_json(referee);
-  j["budget_ms"] = ms(static_cast<std::int64_t>(kBudgetNs));
+  j["budget_ms"] = kTickBudgetMs;
   j["teams"] = ordered_json::array();
   std::string text = fmt::format("frame {} (t = {:.3f} s), referee {}\n", o.frame, frame->time_s,
                                  referee_text(referee));
@@ -235,7 +229,7 @@ int run_inspect(const InspectOptions& o) {
       throw std::runtime_error(
           fmt::format("the log holds no {} trace at frame {}", to_string(color), o.frame));
     const replay::TeamInfo* info = replay::find_team(meta, color);
-    const bool strategy = info && info->kind == "vsss" && !info->config_files.empty();
+    const bool strategy = info && info->runs_strategy();
     std::shared_ptr<const TeamConfig> config;
     if (strategy) config = replay::recorded_config(meta, color);
 
@@ -257,22 +251,22 @@ int run_inspect(const InspectOptions& o) {
 
     ordered_json tj;
     tj["color"] = to_string(color);
-    tj["kind"] = info ? info->kind : "";
+    tj["kind"] = info ? info->kind.name() : "";
     tj["timing_ms"] = {{"world", ms(recorded->world_ns)},
                        {"coach", ms(recorded->coach_ns)},
                        {"total", ms(recorded->total_ns)},
-                       {"over_budget", static_cast<double>(recorded->total_ns) > kBudgetNs}};
+                       {"over_budget", recorded->total_ns > kTickBudgetNs}};
     tj["roles"] = ordered_json::array();
     for (const RobotTrace& r : recorded->robots)
       tj["roles"].push_back({{"robot", r.robot_id}, {"role", role_name(r.role)}});
     tj["switches"] = ordered_json::array();
-    text += fmt::format("\n== {} ({}) ==\n", to_string(color), info ? info->kind : "?");
+    text += fmt::format("\n== {} ({}) ==\n", to_string(color), info ? info->kind.name() : "?");
     text += fmt::format(
         "timing: world {:.3f} ms, coach {:.3f} ms, total {:.3f} ms of {:.0f} ms "
         "({:.0f}%){}\n",
-        ms(recorded->world_ns), ms(recorded->coach_ns), ms(recorded->total_ns), kBudgetNs / 1e6,
-        100.0 * static_cast<double>(recorded->total_ns) / kBudgetNs,
-        static_cast<double>(recorded->total_ns) > kBudgetNs ? "  OVER BUDGET" : "");
+        ms(recorded->world_ns), ms(recorded->coach_ns), ms(recorded->total_ns), kTickBudgetMs,
+        100.0 * static_cast<double>(recorded->total_ns) / static_cast<double>(kTickBudgetNs),
+        recorded->total_ns > kTickBudgetNs ? "  OVER BUDGET" : "");
     text += "roles:";
     for (const RobotTrace& r : recorded->robots)
       text += fmt::format(" robot {} {}", r.robot_id, role_name(r.role));
@@ -403,7 +397,7 @@ int run_inspect(const InspectOptions& o) {
 
 struct StepOptions {
   std::string log;
-  double budget_ms = kBudgetNs / 1e6;
+  double budget_ms = kTickBudgetMs;
 };
 
 int run_step(const StepOptions& o) {
@@ -437,13 +431,13 @@ int run_verify(const VerifyOptions& o) {
   const MatchLogReader log = MatchLogReader::open(o.log);
   warn_on_commit(log.metadata());
   if (replay::strategy_teams(log.metadata()).empty())
-    throw std::runtime_error(o.log + ": no strategy (vsss) team to verify");
+    throw std::runtime_error(o.log + ": no strategy team to verify");
   const auto inputs = replay::RecordedInputs::load(log);
   SteppingClock clock;  // durations are not decisions: the cheapest clock will do
   const replay::VerifyResult r = replay::verify(log, inputs, clock);
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const double match_s = static_cast<double>(r.frames_replayed) / 60.0;
+  const double match_s = static_cast<double>(r.frames_replayed) / kCameraRateHz;
   const double speed = wall_s > 0 ? match_s / wall_s : 0.0;
   ordered_json j;
   j["ok"] = !r.first;
@@ -499,8 +493,8 @@ int run_diff(const DiffOptions& o) {
   const MatchLogReader log = MatchLogReader::open(o.log);
   const replay::MatchMetadata& meta = log.metadata();
   std::vector<TeamColor> teams =
-      o.team.empty() ? replay::strategy_teams(meta) : std::vector{parse_team(o.team)};
-  if (teams.empty()) throw std::runtime_error(o.log + ": no strategy (vsss) team to diff");
+      o.team.empty() ? replay::strategy_teams(meta) : std::vector{parse_team_color(o.team)};
+  if (teams.empty()) throw std::runtime_error(o.log + ": no strategy team to diff");
   const auto inputs = replay::RecordedInputs::load(log);
   SteppingClock clock;
   ordered_json j;
@@ -509,7 +503,7 @@ int run_diff(const DiffOptions& o) {
   std::int64_t total = 0;
   for (TeamColor color : teams) {
     const replay::TeamInfo* info = replay::find_team(meta, color);
-    if (!info || info->kind != "vsss" || info->config_files.empty())
+    if (!info || !info->runs_strategy())
       throw std::runtime_error(
           fmt::format("{}: no strategy team plays {}", o.log, to_string(color)));
     std::shared_ptr<const TeamConfig> config;
@@ -546,8 +540,8 @@ int run_diff(const DiffOptions& o) {
                         d.ranges.size(), d.role_changes, d.node_status_changes, d.command_changes);
     for (const replay::DiffRange& r : d.ranges)
       text += fmt::format("  frames {}..{} ({:.2f}..{:.2f} s): {}: {}\n", r.first_frame,
-                          r.last_frame, static_cast<double>(r.first_frame) / 60.0,
-                          static_cast<double>(r.last_frame) / 60.0,
+                          r.last_frame, static_cast<double>(r.first_frame) / kCameraRateHz,
+                          static_cast<double>(r.last_frame) / kCameraRateHz,
                           r.first.robot_id < 0 ? std::string("team-wide")
                                                : fmt::format("robot {}", r.first.robot_id),
                           r.first.what);

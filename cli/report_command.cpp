@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "core/clock/match_timing.h"
 #include "reports/reports.h"
 
 namespace vsss::cli {
@@ -13,7 +14,7 @@ namespace {
 struct ReportCommandOptions {
   std::string log;
   std::string out;
-  double budget_ms = 10.0;
+  double budget_ms = kTickBudgetMs;
 };
 
 int run_report(const ReportCommandOptions& o) {

@@ -8,7 +8,9 @@
 #include <sstream>
 
 #include "cli/commands.h"
+#include "cli/option_values.h"
 #include "core/version.h"
+#include "platform/tsc_clock.h"
 #include "replay/match_log_writer.h"
 #include "sim/match_recording.h"
 
@@ -19,7 +21,8 @@ namespace {
 struct SimulateOptions {
   std::uint64_t seed = 1;
   double duration_s = 600.0;
-  std::string yellow = "vsss", blue = "chaser";
+  std::string yellow = TeamKind::strategy().name();
+  std::string blue = TeamKind::of(TeamKind::Id::Chaser).name();
   std::string yellow_config = "config", blue_config = "config";
   std::string noise;
   int substeps = 4;
@@ -84,8 +87,8 @@ void add_simulate_command(CLI::App& app, Runner& run) {
   cmd->add_option("--seed", o->seed, "Match seed (planner, vision noise)");
   cmd->add_option("--duration", o->duration_s, "Match length in seconds (two halves)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--yellow", o->yellow, "vsss | idle | chaser | wall");
-  cmd->add_option("--blue", o->blue, "vsss | idle | chaser | wall");
+  cmd->add_option("--yellow", o->yellow, TeamKind::names());
+  cmd->add_option("--blue", o->blue, TeamKind::names());
   cmd->add_option("--yellow-config", o->yellow_config,
                   "Configuration directory of a vsss yellow team");
   cmd->add_option("--blue-config", o->blue_config, "Configuration directory of a vsss blue team");
@@ -100,14 +103,14 @@ void add_simulate_command(CLI::App& app, Runner& run) {
       sim::MatchSettings s;
       s.seed = o->seed;
       s.duration_s = o->duration_s;
-      s.yellow = o->yellow;
-      s.blue = o->blue;
+      s.yellow = parse_team_kind(o->yellow, "--yellow");
+      s.blue = parse_team_kind(o->blue, "--blue");
       s.noise = parse_noise(o->noise);
       s.physics.substeps = o->substeps;
-      if (o->yellow == "vsss")
+      if (s.yellow.runs_strategy())
         s.yellow_config =
             std::make_shared<const TeamConfig>(load_team_config(o->yellow_config, s.field));
-      if (o->blue == "vsss")
+      if (s.blue.runs_strategy())
         s.blue_config =
             std::make_shared<const TeamConfig>(load_team_config(o->blue_config, s.field));
 

@@ -1,13 +1,29 @@
-# The strategy core: depends on nothing of the project and does no I/O besides reading its
-# configuration. Modules with a heavy dependency (OMPL, CGAL) are libraries of their own, so
-# that dependency's headers and flags reach only its one .cpp.
-add_library(vsss_core STATIC)
-target_include_directories(vsss_core PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(vsss_core PUBLIC vsss_version PRIVATE nlohmann_json::nlohmann_json)
+# The strategy core (docs/architecture.md): one library per folder, linked in the downward order
+# of the dependency graph the architecture document draws. Dependencies that are implementation
+# details (pugixml, nlohmann_json, fmt, OMPL, CGAL, Eigen) are PRIVATE: they reach only the .cpp
+# files that include them, and cmake/header_check.cmake fails the build if a public header of a
+# module starts to include one. core depends on nothing of the project and does no I/O besides
+# reading its configuration.
 
-# Every module folder that exists is built; a folder adds its sources in its own CMakeLists.txt.
-foreach(module geometry world referee bt trace control planning positioning behaviours coach team)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
-endforeach()
+# core/config_error.h: the error type every configuration reader throws.
+add_library(vsss_core_base INTERFACE)
+target_include_directories(vsss_core_base INTERFACE ${CMAKE_SOURCE_DIR})
+
+add_subdirectory(geometry)
+add_subdirectory(clock)
+add_subdirectory(referee)
+add_subdirectory(world)
+add_subdirectory(bt)
+add_subdirectory(control)
+add_subdirectory(trace)
+add_subdirectory(planning)
+add_subdirectory(positioning)
+add_subdirectory(behaviours)
+add_subdirectory(coach)
+add_subdirectory(team)
+
+# The whole core, for the modules above it (sim, replay, live, ...).
+add_library(vsss_core INTERFACE)
+target_link_libraries(vsss_core INTERFACE vsss_team)
+
+vsss_check_headers(vsss_core_base ${CMAKE_CURRENT_SOURCE_DIR}/config_error.h)

@@ -39,4 +39,5 @@ add_library(vsss_live STATIC
   udp_socket.cpp)
 target_link_libraries(vsss_live
   PUBLIC vsss_core vsss_replay
-  PRIVATE vsss_live_proto fmt::fmt)
+  PRIVATE vsss_live_proto fmt::fmt vsss_version)
+vsss_check_module_headers(vsss_live)

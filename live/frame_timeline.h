@@ -3,7 +3,9 @@
 // world model estimates velocities from them) and exposes reordered or repeated datagrams. A
 // source without steps (step 0) gets times from arrival.
 #pragma once
+
 #include <cstdint>
+#include "core/clock/match_timing.h"
 
 namespace vsss::live {
 
@@ -13,7 +15,7 @@ class FrameTimeline {
 
   // A step this far behind the last one is a restarted simulator, not a late packet.
   static constexpr std::uint32_t kRestartBackwardsMs = 5000;
-  static constexpr double kNominalPeriodS = 1.0 / 60.0;
+  static constexpr double kNominalPeriodS = kCameraPeriodS;
 
   // Whether a packet of `step_ms` is newer than the last accepted one (does not change state).
   Verdict judge(std::uint32_t step_ms) const;

@@ -141,7 +141,7 @@ class LiveLoop {
   }
 
   void event(const std::string& kind, const std::string& detail, TeamColor team = TeamColor::None) {
-    if (log_) log_->add_event({last_frame_number(), last_time_s_, kind, team, -1, detail});
+    if (log_) log_->add_event({last_frame_number(), last_time_s_, kind, team, -1, detail, ""});
   }
 
   void garbage(const char* socket, Refusal r, const std::string& detail) {

@@ -15,8 +15,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/clock/clock.h"
 #include "core/team/team_config.h"
-#include "core/trace/clock.h"
 #include "live/command_output.h"
 #include "live/endpoint.h"
 #include "live/signal_watch.h"

@@ -5,11 +5,6 @@
 
 namespace vsss::live {
 
-bool blue_on_left(TeamColor team, bool defends_positive_x) {
-  // Blue on the left means blue defends -x and yellow +x.
-  return team == TeamColor::Yellow ? defends_positive_x : !defends_positive_x;
-}
-
 replay::MatchMetadata live_metadata(const LiveSettings& s, const TeamConfig& config,
                                     const std::string& output_description,
                                     const std::string& created_utc) {
@@ -18,7 +13,6 @@ replay::MatchMetadata live_metadata(const LiveSettings& s, const TeamConfig& con
   meta.match_seed = s.match_seed;
   meta.source = "live";
   meta.field = config.field;
-  meta.extra["blue_on_left"] = blue_on_left(s.team, s.defends_positive_x) ? "true" : "false";
   meta.extra["vision"] = s.vision.to_string();
   meta.extra["referee"] = s.referee ? s.referee->to_string() : "none (GAME_ON throughout)";
   meta.extra["placement"] = s.placement.to_string();
@@ -29,14 +23,16 @@ replay::MatchMetadata live_metadata(const LiveSettings& s, const TeamConfig& con
   meta.extra["vision_timeout_s"] = fmt::format("{}", s.vision_timeout_s);
   replay::TeamInfo us;
   us.color = s.team;
-  us.kind = "vsss";
-  us.name = fmt::format("vsss ({})", config.origin);
+  us.kind = TeamKind::strategy();
+  us.name = fmt::format("{} ({})", us.kind.name(), config.origin);
+  us.defends_positive_x = s.defends_positive_x;
   us.config_files = config.files;
   meta.teams.push_back(us);
   // The opponent is another program: its decisions are not ours to re-execute.
   replay::TeamInfo them;
   them.color = opponent_of(s.team);
-  them.kind = "opponent";
+  them.kind = TeamKind::of(TeamKind::Id::External);
+  them.defends_positive_x = !s.defends_positive_x;
   them.name = "opponent (live)";
   meta.teams.push_back(them);
   return meta;

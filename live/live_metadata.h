@@ -1,6 +1,5 @@
 // The metadata of a live match log, written so that replay rebuilds the team exactly as it
-// played (replay/reexecution.h reads the side from extra.blue_on_left and the configuration
-// from the team's files).
+// played (the side each team defended, and the configuration from the team's files).
 #pragma once
 #include <string>
 
@@ -9,9 +8,6 @@
 #include "replay/match_log.h"
 
 namespace vsss::live {
-
-// `blue_on_left` as sim/referee.h means it, from the side our team defends.
-bool blue_on_left(TeamColor team, bool defends_positive_x);
 
 replay::MatchMetadata live_metadata(const LiveSettings& settings, const TeamConfig& config,
                                     const std::string& output_description,

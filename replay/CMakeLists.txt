@@ -1,5 +1,5 @@
-# The match log (writer and reader of .vsslog files, docs/log-format.md). SQLite appears only
-# here; the core never sees it.
+# The match log (writer and reader of .vsslog files, docs/log-format.md) and re-execution.
+# SQLite appears only in this module's .cpp files; its users never see it.
 add_library(vsss_replay STATIC
   log_codec.cpp
   log_schema.cpp
@@ -10,5 +10,6 @@ add_library(vsss_replay STATIC
   reexecution.cpp
   step_session.cpp)
 target_link_libraries(vsss_replay
-  PUBLIC vsss_core SQLite::SQLite3 Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
+  PUBLIC vsss_core Threads::Threads
+  PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json fmt::fmt vsss_version)
+vsss_check_module_headers(vsss_replay)

@@ -12,7 +12,8 @@ CREATE TABLE team_colors (team INTEGER PRIMARY KEY, color TEXT NOT NULL);
 INSERT INTO team_colors VALUES (0, 'blue'), (1, 'yellow'), (2, 'none');
 CREATE TABLE roles (role INTEGER PRIMARY KEY, name TEXT NOT NULL);
 INSERT INTO roles VALUES (0, 'goalkeeper'), (1, 'main'), (2, 'assistant');
-CREATE TABLE teams (team INTEGER PRIMARY KEY, name TEXT NOT NULL, kind TEXT NOT NULL);
+CREATE TABLE teams (team INTEGER PRIMARY KEY, name TEXT NOT NULL, kind TEXT NOT NULL,
+                    defends_positive_x INTEGER NOT NULL);
 CREATE TABLE config_files (team INTEGER NOT NULL, name TEXT NOT NULL, text TEXT NOT NULL,
                            PRIMARY KEY (team, name));
 CREATE TABLE strings (id INTEGER PRIMARY KEY, text TEXT NOT NULL);
@@ -36,7 +37,7 @@ CREATE TABLE referee (
   quadrant INTEGER NOT NULL, timestamp_s REAL, half TEXT NOT NULL);
 CREATE TABLE events (
   id INTEGER PRIMARY KEY, frame INTEGER NOT NULL, time_s REAL, kind TEXT NOT NULL,
-  team INTEGER NOT NULL, robot INTEGER NOT NULL, detail TEXT NOT NULL);
+  team INTEGER NOT NULL, robot INTEGER NOT NULL, detail TEXT NOT NULL, reason TEXT NOT NULL);
 CREATE TABLE latency (
   id INTEGER PRIMARY KEY, frame INTEGER NOT NULL, team INTEGER NOT NULL,
   arrival_to_command_ns INTEGER NOT NULL, frames_skipped INTEGER NOT NULL);

@@ -1,5 +1,7 @@
 #include "replay/log_sqlite.h"
 
+#include <sqlite3.h>
+
 #include <utility>
 
 namespace vsss::replay::detail {
@@ -101,6 +103,16 @@ bool Statement::step() {
   const std::string msg = sqlite3_errmsg(db_->get());
   sqlite3_reset(stmt_);
   throw SqliteError(rc, db_->path() + ": " + msg);
+}
+
+bool Statement::is_null(int c) const {
+  return sqlite3_column_type(stmt_, c) == SQLITE_NULL;
+}
+std::int64_t Statement::int64(int c) const {
+  return sqlite3_column_int64(stmt_, c);
+}
+double Statement::real(int c) const {
+  return sqlite3_column_double(stmt_, c);
 }
 
 std::string Statement::text(int c) const {

@@ -1,12 +1,15 @@
 // Thin RAII wrappers over the SQLite C API for the match log: a connection, a prepared statement
 // and one error type, so that every failure carries SQLite's message and the file's path.
 #pragma once
-#include <sqlite3.h>
-
 #include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+
+// SQLite's own types, declared rather than included: SQLite is a PRIVATE dependency of the
+// replay module, so its header reaches only the .cpp files that use its API.
+struct sqlite3;
+struct sqlite3_stmt;
 
 namespace vsss::replay::detail {
 
@@ -67,9 +70,9 @@ class Statement {
     reset();
   }
 
-  bool is_null(int c) const { return sqlite3_column_type(stmt_, c) == SQLITE_NULL; }
-  std::int64_t int64(int c) const { return sqlite3_column_int64(stmt_, c); }
-  double real(int c) const { return sqlite3_column_double(stmt_, c); }
+  bool is_null(int c) const;
+  std::int64_t int64(int c) const;
+  double real(int c) const;
   std::string text(int c) const;
   std::string_view blob(int c) const;
 

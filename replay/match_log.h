@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/geometry/field_geometry.h"
+#include "core/team/team_kind.h"
 #include "core/world/frame.h"
 
 namespace vsss::replay {
@@ -17,17 +18,23 @@ namespace vsss::replay {
 // The version of the file layout. A reader reads every minor version of its major (a minor
 // version only adds tables, columns or meta keys) and refuses a newer major.
 inline constexpr int kLogFormatMajor = 1;
-inline constexpr int kLogFormatMinor = 0;
+inline constexpr int kLogFormatMinor = 1;  // 1.1: teams.defends_positive_x, events.reason
 inline constexpr const char* kLogSuffix = ".vsslog";
 
 struct TeamInfo {
   TeamColor color = TeamColor::None;
   std::string name;
-  std::string kind;  // "vsss", "chaser", ...
+  TeamKind kind;
+  // The side it defended at kick-off: the goal at +x (true) or at -x. Logs of format 1.0 held it
+  // as the text meta "extra.blue_on_left"; the reader turns that into this.
+  bool defends_positive_x = false;
   // Everything the team ran with, file name -> file text: behaviour trees, positioning samples,
   // parameters. Enough to rebuild the team for re-execution without the original files.
   std::map<std::string, std::string> config_files;
 
+  // The strategy core played this team and the log holds what it ran with: its decisions can be
+  // re-executed.
+  bool runs_strategy() const { return kind.runs_strategy() && !config_files.empty(); }
   bool operator==(const TeamInfo&) const = default;
 };
 
@@ -50,8 +57,9 @@ struct MatchEvent {
   double time_s = 0.0;
   std::string kind;  // "goal", "foul", "half", ...
   TeamColor team = TeamColor::None;
-  int robot_id = -1;  // -1 when no robot is concerned
-  std::string detail;
+  int robot_id = -1;   // -1 when no robot is concerned
+  std::string detail;  // a foul's name ("PENALTY_KICK"), a goal's score ("1-0"), ...
+  std::string reason;  // why: the rule a foul was called by; empty when there is none
 
   bool operator==(const MatchEvent&) const = default;
 };

@@ -1,5 +1,7 @@
 #include "replay/match_log_reader.h"
 
+#include <sqlite3.h>
+
 #include <algorithm>
 #include <charconv>
 #include <filesystem>
@@ -361,14 +363,26 @@ void MatchLogReader::Impl::load_meta() {
 
 void MatchLogReader::Impl::load_teams() {
   std::map<std::int64_t, TeamInfo> teams;
-  scan("teams", "team, name, kind", [&](const Statement& s) {
-    const auto color = detail::team_from_code(s.int64(1));
-    if (!color) return note("teams: bad team code " + std::to_string(s.int64(1)));
-    TeamInfo& t = teams[s.int64(1)];
-    t.color = *color;
-    t.name = s.text(2);
-    t.kind = s.text(3);
-  });
+  // Format 1.0 kept the side as text: "extra.blue_on_left", anything but "false" (or no key)
+  // meaning blue defended -x, FIRASim's default.
+  const bool typed_side = meta.format_minor >= 1;
+  const auto legacy = meta.extra.find("blue_on_left");
+  const bool blue_on_left = legacy == meta.extra.end() || legacy->second != "false";
+  scan("teams", typed_side ? "team, name, kind, defends_positive_x" : "team, name, kind",
+       [&](const Statement& s) {
+         const auto color = detail::team_from_code(s.int64(1));
+         if (!color) return note("teams: bad team code " + std::to_string(s.int64(1)));
+         TeamInfo& t = teams[s.int64(1)];
+         t.color = *color;
+         t.name = s.text(2);
+         t.kind = TeamKind::from_record(s.text(3));
+         if (!typed_side)
+           t.defends_positive_x = (*color == TeamColor::Yellow) == blue_on_left;
+         else if (s.int64(4) == 0 || s.int64(4) == 1)
+           t.defends_positive_x = s.int64(4) == 1;
+         else
+           note("teams: bad side " + std::to_string(s.int64(4)) + " for " + to_string(*color));
+       });
   scan("config_files", "team, name, text", [&](const Statement& s) {
     const auto color = detail::team_from_code(s.int64(1));
     if (!color) return note("config_files: bad team code " + std::to_string(s.int64(1)));
@@ -402,21 +416,34 @@ void MatchLogReader::Impl::load_small_tables() {
   std::stable_sort(referee.begin(), referee.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
 
-  scan("events", "frame, time_s, kind, team, robot, detail", [&](const Statement& s) {
-    MatchEvent e;
-    const auto team = detail::team_from_code(s.int64(4));
-    const std::int64_t robot = s.int64(5);
-    if (!team || robot < std::numeric_limits<int>::min() || robot > std::numeric_limits<int>::max())
-      return note("events: row " + std::to_string(s.int64(0)) + " has bad values");
-    e.frame = s.int64(1);
-    bool null_time = false;
-    e.time_s = real_or_flag(s, 2, null_time);
-    e.kind = s.text(3);
-    e.team = *team;
-    e.robot_id = static_cast<int>(robot);
-    e.detail = s.text(6);
-    events.push_back(std::move(e));
-  });
+  const bool typed_reason = meta.format_minor >= 1;
+  scan("events",
+       typed_reason ? "frame, time_s, kind, team, robot, detail, reason"
+                    : "frame, time_s, kind, team, robot, detail",
+       [&](const Statement& s) {
+         MatchEvent e;
+         const auto team = detail::team_from_code(s.int64(4));
+         const std::int64_t robot = s.int64(5);
+         if (!team || robot < std::numeric_limits<int>::min() ||
+             robot > std::numeric_limits<int>::max())
+           return note("events: row " + std::to_string(s.int64(0)) + " has bad values");
+         e.frame = s.int64(1);
+         bool null_time = false;
+         e.time_s = real_or_flag(s, 2, null_time);
+         e.kind = s.text(3);
+         e.team = *team;
+         e.robot_id = static_cast<int>(robot);
+         e.detail = s.text(6);
+         if (typed_reason) {
+           e.reason = s.text(7);
+         } else if (const auto colon = e.detail.find(": ");
+                    e.kind == "foul" && colon != std::string::npos) {
+           // Format 1.0 joined a foul's name and reason as "NAME: reason".
+           e.reason = e.detail.substr(colon + 2);
+           e.detail.resize(colon);
+         }
+         events.push_back(std::move(e));
+       });
 
   scan("latency", "frame, team, arrival_to_command_ns, frames_skipped", [&](const Statement& s) {
     const auto team = detail::team_from_code(s.int64(2));

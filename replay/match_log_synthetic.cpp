@@ -75,7 +75,8 @@ MatchMetadata SyntheticMatch::metadata() const {
     TeamInfo t;
     t.color = color;
     t.name = color == TeamColor::Blue ? "Blue Robots" : "Yellow Robots";
-    t.kind = "vsss";
+    t.kind = TeamKind::strategy();
+    t.defends_positive_x = color == TeamColor::Yellow;  // FIRASim's default sides
     t.config_files["trees/goalkeeper.xml"] = sample_tree("Goalkeeper", 40);
     t.config_files["trees/main.xml"] = sample_tree("Main", 80);
     t.config_files["trees/assistant.xml"] = sample_tree("Assistant", 5);

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <random>
 
+#include "core/clock/match_timing.h"
 #include "core/trace/tick_trace.h"
 #include "core/world/frame.h"
 #include "replay/match_log.h"
@@ -15,7 +16,7 @@ namespace vsss::replay {
 struct SyntheticMatchOptions {
   std::uint64_t seed = 1;
   int robots_per_team = 3;
-  double frame_rate_hz = 60.0;
+  double frame_rate_hz = kCameraRateHz;
   // Values a log must keep exactly although they are awkward: -0.0, NaN and infinities in
   // commands and frames, lost robots, robots without velocity. NaN makes operator== false.
   bool edge_cases = false;

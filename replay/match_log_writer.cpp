@@ -1,5 +1,7 @@
 #include "replay/match_log_writer.h"
 
+#include <sqlite3.h>
+
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -192,13 +194,16 @@ void MatchLogWriter::Impl::write_metadata(const MatchMetadata& meta) {
   kv("field", field_geometry_to_json(meta.field));
   for (const auto& [k, v] : meta.extra) kv("extra." + k, v);
 
-  detail::Statement team(db, "INSERT OR REPLACE INTO teams (team, name, kind) VALUES (?1, ?2, ?3)");
+  detail::Statement team(db,
+                         "INSERT OR REPLACE INTO teams (team, name, kind, defends_positive_x) "
+                         "VALUES (?1, ?2, ?3, ?4)");
   detail::Statement file(
       db, "INSERT OR REPLACE INTO config_files (team, name, text) VALUES (?1, ?2, ?3)");
   for (const auto& t : meta.teams) {
     team.bind(1, team_code(t.color));
     team.bind(2, t.name);
-    team.bind(3, t.kind);
+    team.bind(3, t.kind.name());
+    team.bind(4, std::int64_t{t.defends_positive_x ? 1 : 0});
     team.run();
     for (const auto& [name, text] : t.config_files) {
       file.bind(1, team_code(t.color));
@@ -230,8 +235,8 @@ void MatchLogWriter::Impl::prepare() {
                         "INSERT INTO referee (frame, foul, team, quadrant, timestamp_s, half) "
                         "VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
   insert_event = detail::Statement(db,
-                                   "INSERT INTO events (frame, time_s, kind, team, robot, detail) "
-                                   "VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
+                                   "INSERT INTO events (frame, time_s, kind, team, robot, detail, "
+                                   "reason) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
   insert_latency = detail::Statement(
       db,
       "INSERT OR REPLACE INTO latency (id, frame, team, arrival_to_command_ns, frames_skipped) "
@@ -441,6 +446,7 @@ void MatchLogWriter::Impl::write_event(const MatchEvent& e) {
   s.bind(4, team_code(e.team));
   s.bind(5, std::int64_t{e.robot_id});
   s.bind(6, e.detail);
+  s.bind(7, e.reason);
   s.run();
 }
 

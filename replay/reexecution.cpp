@@ -1,4 +1,5 @@
 #include "replay/reexecution.h"
+#include "core/clock/match_timing.h"
 
 #include <algorithm>
 #include <chrono>
@@ -83,22 +84,20 @@ const TeamInfo* find_team(const MatchMetadata& meta, TeamColor color) {
 std::vector<TeamColor> strategy_teams(const MatchMetadata& meta) {
   std::vector<TeamColor> out;
   for (TeamColor c : {TeamColor::Yellow, TeamColor::Blue})
-    if (const TeamInfo* t = find_team(meta, c); t && t->kind == "vsss" && !t->config_files.empty())
-      out.push_back(c);
+    if (const TeamInfo* t = find_team(meta, c); t && t->runs_strategy()) out.push_back(c);
   return out;
 }
 
 bool recorded_defends_positive_x(const MatchMetadata& meta, TeamColor color) {
-  // The referee's default (sim/referee.h) is blue on the left; a log without the key is one.
-  auto it = meta.extra.find("blue_on_left");
-  const bool blue_on_left = it == meta.extra.end() || it->second != "false";
-  return color == TeamColor::Yellow ? blue_on_left : !blue_on_left;
+  // A colour the log has no team for gets FIRASim's default side: blue -x, yellow +x.
+  const TeamInfo* t = find_team(meta, color);
+  return t ? t->defends_positive_x : color == TeamColor::Yellow;
 }
 
 std::shared_ptr<const TeamConfig> recorded_config(const MatchMetadata& meta, TeamColor color) {
   const TeamInfo* t = find_team(meta, color);
-  if (!t || t->kind != "vsss" || t->config_files.empty())
-    throw std::runtime_error("the log has no strategy (vsss) team playing " + color_name(color));
+  if (!t || !t->runs_strategy())
+    throw std::runtime_error("the log has no strategy team playing " + color_name(color));
   return std::make_shared<const TeamConfig>(team_config_from_files(
       t->config_files, "the log's " + color_name(color) + " team", meta.field));
 }
@@ -312,7 +311,7 @@ std::optional<Regeneration> regenerate_at(const std::string& path, TeamColor tea
   // A second of frames at 60 Hz before the start, for the coach's last switches; more is read
   // when the log's frames come slower.
   const std::int64_t lookback =
-      static_cast<std::int64_t>(std::ceil(min_role_time_s * 60.0 * 2.0)) + 2;
+      static_cast<std::int64_t>(std::ceil(min_role_time_s * kCameraRateHz * 2.0)) + 2;
   if (starts.back() > 0) {
     const MatchLogReader window =
         MatchLogReader::open(path, ReadWindow{starts.back() - lookback, frame});

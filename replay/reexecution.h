@@ -12,8 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/clock/clock.h"
 #include "core/team/team.h"
-#include "core/trace/clock.h"
 #include "core/trace/trace_diff.h"
 #include "replay/match_log_reader.h"
 
@@ -21,7 +21,7 @@ namespace vsss::replay {
 
 // The team of `color` in the metadata, or nullptr.
 const TeamInfo* find_team(const MatchMetadata& meta, TeamColor color);
-// The colours of the teams that ran the strategy core ("vsss" with configuration files), yellow
+// The colours of the teams that ran the strategy core (TeamInfo::runs_strategy()), yellow
 // first.
 std::vector<TeamColor> strategy_teams(const MatchMetadata& meta);
 // The side a team defended, as sim/match_runner.cpp chose it: yellow defends +x when blue is on

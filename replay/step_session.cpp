@@ -156,12 +156,10 @@ bool StepSession::execute(const std::string& line, std::ostream& out) {
     if (!robot) return fail("tree needs a robot id");
     if (teams_.empty()) return fail("the log holds no traces");
     TeamColor team = teams_.front();
-    if (b == "yellow") {
-      team = TeamColor::Yellow;
-    } else if (b == "blue") {
-      team = TeamColor::Blue;
-    } else if (!b.empty()) {
-      return fail("'" + b + "' is not yellow or blue");
+    if (!b.empty()) {
+      const auto c = team_color_from_string(b);
+      if (!c) return fail("'" + b + "' is not yellow or blue");
+      team = *c;
     }
     show_tree(out, team, static_cast<int>(*robot));
     return true;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/clock/match_timing.h"
 #include "core/team/team_config.h"
 #include "replay/match_log_reader.h"
 
@@ -19,7 +20,7 @@ namespace vsss::replay {
 class StepSession {
  public:
   // `budget_ns`: the tick budget that `b` looks for ticks over.
-  explicit StepSession(const MatchLogReader& log, std::int64_t budget_ns = 10'000'000);
+  explicit StepSession(const MatchLogReader& log, std::int64_t budget_ns = kTickBudgetNs);
 
   // Runs commands from `in` until `q` or the end of the input; `prompt` is written before each
   // command (empty from a pipe). Returns the number of commands that were not understood.

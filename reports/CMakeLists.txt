@@ -25,3 +25,4 @@ add_library(vsss_reports STATIC
 target_link_libraries(vsss_reports
   PUBLIC vsss_analysis vsss_replay
   PRIVATE fmt::fmt ${OpenCV_LIBS} PkgConfig::GVC)
+vsss_check_module_headers(vsss_reports)

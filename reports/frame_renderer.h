@@ -6,7 +6,7 @@
 #include <map>
 #include <string>
 
-#include "core/trace/clock.h"
+#include "core/clock/clock.h"
 #include "replay/match_log_reader.h"
 #include "reports/canvas.h"
 #include "reports/field_renderer.h"

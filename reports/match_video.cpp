@@ -1,4 +1,5 @@
 #include "reports/match_video.h"
+#include "core/clock/match_timing.h"
 
 #include <fmt/core.h>
 
@@ -19,8 +20,6 @@ namespace {
 // Video frame k shows the match at from_s + k / fps; a hair of tolerance keeps k / fps from
 // landing just before a frame's time through rounding.
 constexpr double kTimeEpsilonS = 1e-6;
-// The camera's period (vsss-rules.md: 60 Hz): how long the last frame of a log lasts.
-constexpr double kFramePeriodS = 1.0 / 60.0;
 // Traces (with their trees) are copied only for frames this close before the range or inside
 // it: only they can be on screen.
 constexpr double kKeepBeforeS = 0.5;
@@ -41,7 +40,7 @@ VideoSummary write_match_video(const replay::MatchLogReader& log, const std::str
   VideoSummary summary;
   summary.from_s = options.from_s;
   // The end of the log is the end of its last frame.
-  summary.to_s = options.to_s.value_or(last->time_s + kFramePeriodS);
+  summary.to_s = options.to_s.value_or(last->time_s + kCameraPeriodS);
   const std::int64_t count = video_frame_count(summary.from_s, summary.to_s, options.fps);
   if (count == 0)
     throw std::invalid_argument(

@@ -6,7 +6,8 @@
 #include <optional>
 #include <string>
 
-#include "core/trace/clock.h"
+#include "core/clock/clock.h"
+#include "core/clock/match_timing.h"
 #include "replay/match_log_reader.h"
 #include "reports/field_renderer.h"
 
@@ -17,7 +18,7 @@ struct VideoOptions {
   std::optional<double> to_s;  // nullopt: the end of the log
   // Frames per second of the video, which plays in real time: at 60 (the camera's rate) every
   // log frame is shown, at 30 every other one.
-  double fps = 60.0;
+  double fps = kCameraRateHz;
   FieldRenderSettings field;
 };
 

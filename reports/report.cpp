@@ -11,7 +11,7 @@
 #include <stdexcept>
 
 #include "analysis/analysis.h"
-#include "core/trace/clock.h"
+#include "core/clock/clock.h"
 #include "replay/reexecution.h"
 #include "reports/ball_heat_map_figure.h"
 #include "reports/field_scene_builder.h"

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/clock/match_timing.h"
 #include "replay/match_log_reader.h"
 #include "reports/field_renderer.h"
 #include "reports/report_file.h"
@@ -14,9 +15,9 @@
 namespace vsss::reports {
 
 struct ReportOptions {
-  double budget_ms = 10.0;        // the team tick's budget (architecture.md, "Budget")
-  int role_switch_snapshots = 4;  // field snapshots of a sample of role switches, per team
-  FieldRenderSettings field;      // the snapshots' size
+  double budget_ms = kTickBudgetMs;  // the team tick's budget (docs/architecture.md, "Budget")
+  int role_switch_snapshots = 4;     // field snapshots of a sample of role switches, per team
+  FieldRenderSettings field;         // the snapshots' size
 };
 
 struct ReportSummary {

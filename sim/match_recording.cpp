@@ -13,14 +13,16 @@ replay::MatchMetadata match_metadata(const MatchSettings& s) {
   meta.field = s.field;
   meta.extra["duration_s"] = fmt::format("{}", s.duration_s);
   meta.extra["substeps"] = std::to_string(s.physics.substeps);
-  meta.extra["blue_on_left"] = s.referee.blue_on_left ? "true" : "false";
   for (const auto& [color, kind, config] :
        {std::tuple{TeamColor::Yellow, s.yellow, s.yellow_config},
         std::tuple{TeamColor::Blue, s.blue, s.blue_config}}) {
     replay::TeamInfo info;
     info.color = color;
     info.kind = kind;
-    info.name = kind == "vsss" && config ? "vsss (" + config->origin + ")" : kind;
+    // Blue defends -x when blue is on the left (sim/match_runner.cpp).
+    info.defends_positive_x = (color == TeamColor::Yellow) == s.referee.blue_on_left;
+    info.name =
+        kind.runs_strategy() && config ? kind.name() + " (" + config->origin + ")" : kind.name();
     if (config) info.config_files = config->files;
     meta.teams.push_back(std::move(info));
   }
@@ -44,8 +46,7 @@ void MatchLogRecorder::on_trace(TeamColor team, const TickTrace& t) {
 
 void MatchLogRecorder::on_event(const RefereeEvent& e) {
   // The log keeps why a foul was called after its name: "PENALTY_KICK: 2 defenders in ...".
-  log_.add_event({e.frame, e.time_s, e.kind, e.team, -1,
-                  e.reason.empty() ? e.detail : e.detail + ": " + e.reason});
+  log_.add_event({e.frame, e.time_s, e.kind, e.team, -1, e.detail, e.reason});
   if (next_) next_->on_event(e);
 }
 

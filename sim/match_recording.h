@@ -5,7 +5,7 @@
 #pragma once
 #include <string>
 
-#include "core/trace/clock.h"
+#include "core/clock/clock.h"
 #include "replay/match_log.h"
 #include "replay/match_log_writer.h"
 #include "sim/match_runner.h"

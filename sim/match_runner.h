@@ -17,9 +17,9 @@ namespace vsss::sim {
 struct MatchSettings {
   std::uint64_t seed = 1;
   double duration_s = 600.0;  // two halves of half this
-  std::string yellow = "vsss";
-  std::string blue = "chaser";
-  std::shared_ptr<const TeamConfig> yellow_config;  // for a "vsss" team
+  TeamKind yellow = TeamKind::strategy();
+  TeamKind blue = TeamKind::of(TeamKind::Id::Chaser);
+  std::shared_ptr<const TeamConfig> yellow_config;  // for a team that runs the strategy
   std::shared_ptr<const TeamConfig> blue_config;
   VisionNoise noise;  // off by default
   PhysicsSettings physics;

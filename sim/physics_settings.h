@@ -4,6 +4,8 @@
 // SI units at this interface; the Box2D world inside works in decimetres.
 #pragma once
 
+#include "core/clock/match_timing.h"
+
 namespace vsss::sim {
 
 // One differential-drive robot. Each wheel pushes the floor with
@@ -31,9 +33,9 @@ struct RobotModel {
 };
 
 struct PhysicsSettings {
-  int substeps = 4;                // Box2D steps per camera frame
-  double frame_dt_s = 1.0 / 60.0;  // one camera frame
-  int velocity_iterations = 8;     // Box2D solver iterations per step: fixed, for determinism
+  int substeps = 4;                    // Box2D steps per camera frame
+  double frame_dt_s = kCameraPeriodS;  // one camera frame
+  int velocity_iterations = 8;         // Box2D solver iterations per step: fixed, for determinism
   int position_iterations = 3;
   int robots_per_team = 3;
   RobotModel robot;

@@ -26,7 +26,7 @@ class StrategyTeam final : public TeamController {
   }
   const TickTrace* last_trace() const override { return trace_; }
   const Team* team() const override { return &team_; }
-  std::string kind() const override { return "vsss"; }
+  TeamKind kind() const override { return TeamKind::strategy(); }
 
  private:
   Team team_;
@@ -64,7 +64,7 @@ class Baseline : public TeamController {
 class IdleTeam final : public Baseline {
  public:
   using Baseline::Baseline;
-  std::string kind() const override { return "idle"; }
+  TeamKind kind() const override { return TeamKind::of(TeamKind::Id::Idle); }
 
  protected:
   WheelCommand drive(const RobotObservation&, const Frame&) override { return {}; }
@@ -74,7 +74,7 @@ class IdleTeam final : public Baseline {
 class ChaserTeam final : public Baseline {
  public:
   using Baseline::Baseline;
-  std::string kind() const override { return "chaser"; }
+  TeamKind kind() const override { return TeamKind::of(TeamKind::Id::Chaser); }
 
  protected:
   WheelCommand drive(const RobotObservation& robot, const Frame& f) override {
@@ -87,7 +87,7 @@ class ChaserTeam final : public Baseline {
 class WallTeam final : public Baseline {
  public:
   using Baseline::Baseline;
-  std::string kind() const override { return "wall"; }
+  TeamKind kind() const override { return TeamKind::of(TeamKind::Id::Wall); }
 
  protected:
   WheelCommand drive(const RobotObservation& robot, const Frame& f) override {
@@ -101,19 +101,22 @@ class WallTeam final : public Baseline {
 
 }  // namespace
 
-std::unique_ptr<TeamController> make_team_controller(const std::string& kind, TeamColor color,
+std::unique_ptr<TeamController> make_team_controller(const TeamKind& kind, TeamColor color,
                                                      bool defends_positive_x,
                                                      std::shared_ptr<const TeamConfig> config,
                                                      std::uint64_t match_seed, const Clock& clock) {
-  if (kind == "vsss") {
-    if (!config) throw std::invalid_argument("the vsss team needs a configuration");
-    return std::make_unique<StrategyTeam>(
-        std::move(config), TeamSetup{color, defends_positive_x, match_seed, false}, clock);
+  switch (kind.id()) {
+    case TeamKind::Id::Strategy:
+      if (!config) throw std::invalid_argument("the strategy team needs a configuration");
+      return std::make_unique<StrategyTeam>(
+          std::move(config), TeamSetup{color, defends_positive_x, match_seed, false}, clock);
+    case TeamKind::Id::Idle: return std::make_unique<IdleTeam>(color, defends_positive_x);
+    case TeamKind::Id::Chaser: return std::make_unique<ChaserTeam>(color, defends_positive_x);
+    case TeamKind::Id::Wall: return std::make_unique<WallTeam>(color, defends_positive_x);
+    case TeamKind::Id::External:
+    case TeamKind::Id::Unknown: break;
   }
-  if (kind == "idle") return std::make_unique<IdleTeam>(color, defends_positive_x);
-  if (kind == "chaser") return std::make_unique<ChaserTeam>(color, defends_positive_x);
-  if (kind == "wall") return std::make_unique<WallTeam>(color, defends_positive_x);
-  throw std::invalid_argument("unknown team '" + kind + "' (vsss, idle, chaser or wall)");
+  throw std::invalid_argument("unknown team '" + kind.name() + "' (" + TeamKind::names() + ")");
 }
 
 }  // namespace vsss::sim

@@ -9,6 +9,7 @@
 
 #include "core/referee/referee_command.h"
 #include "core/team/team.h"
+#include "core/team/team_kind.h"
 #include "core/world/frame.h"
 
 namespace vsss::sim {
@@ -24,15 +25,12 @@ class TeamController {
   // The trace of the last tick, for teams that have one (the strategy).
   virtual const TickTrace* last_trace() const { return nullptr; }
   virtual const Team* team() const { return nullptr; }
-  virtual std::string kind() const = 0;
+  virtual TeamKind kind() const = 0;
 };
 
-// The names `vsss simulate --yellow/--blue` accepts.
-inline constexpr const char* kTeamKinds[] = {"vsss", "idle", "chaser", "wall"};
-
-// Makes a controller of `kind`; `config` is used by "vsss" only. Throws std::invalid_argument on
-// an unknown kind.
-std::unique_ptr<TeamController> make_team_controller(const std::string& kind, TeamColor color,
+// Makes a controller of `kind` (the registry of core/team/team_kind.h); `config` is used by the
+// strategy only. Throws std::invalid_argument on a kind the simulator cannot play.
+std::unique_ptr<TeamController> make_team_controller(const TeamKind& kind, TeamColor color,
                                                      bool defends_positive_x,
                                                      std::shared_ptr<const TeamConfig> config,
                                                      std::uint64_t match_seed, const Clock& clock);

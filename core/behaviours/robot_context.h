@@ -3,10 +3,10 @@
 #pragma once
 #include <cstdint>
 
+#include "core/clock/clock.h"
 #include "core/control/motion_request.h"
 #include "core/planning/planning.h"
 #include "core/positioning/positioning.h"
-#include "core/trace/clock.h"
 #include "core/trace/tick_trace.h"
 #include "core/world/world_state.h"
 
@@ -18,7 +18,11 @@ struct BehaviourSettings {
   double obstacle_radius_m = 0.045;      // another robot's radius as an obstacle
   double ball_obstacle_radius_m = 0.03;  // keeps a path from hitting the ball from the wrong side
   int max_rrt_calls_per_robot = 3;       // per tick; a further request reuses the last path
-  bool keep_rrt_trees = false;           // replay: regenerate every vertex of every tree
+  // Non-goalkeepers never aim into the own goal area grown by this (half the robot diagonal and
+  // a margin); one found inside leaves to a point this much further out.
+  double own_goal_area_keep_out_m = 0.08;
+  double own_goal_area_exit_margin_m = 0.005;
+  bool keep_rrt_trees = false;  // replay: regenerate every vertex of every tree
 };
 
 struct RobotContext {

@@ -5,8 +5,8 @@
 #include <optional>
 #include <vector>
 
+#include "core/bt/node_tick.h"
 #include "core/bt/tree_definition.h"
-#include "core/trace/tick_trace.h"
 
 namespace vsss::bt {
 

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/trace/clock.h"
-#include "core/trace/tick_trace.h"
+#include "core/bt/node_tick.h"
+#include "core/clock/clock.h"
 
 namespace vsss::bt {
 

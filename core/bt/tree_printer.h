@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "core/bt/node_tick.h"
 #include "core/bt/tree_definition.h"
-#include "core/trace/tick_trace.h"
 
 namespace vsss::bt {
 

@@ -21,12 +21,13 @@ RoleCosts Coach::costs_of(const WorldState& w, const RobotState& r) const {
   // Time to get behind the ball, aimed at the enemy goal: the drive plus the turn onto the
   // approach line (either end of the robot may lead).
   const Vec2 aim = aim_direction(w, Aim::EnemyGoal);
-  const Vec2 behind = w.ball.position_m - aim * 0.08;
+  const Vec2 behind = w.ball.position_m - aim * settings_.approach_behind_ball_m;
   const Vec2 to_behind = behind - r.pose.position_m;
   double turn = std::abs(angle_difference_rad(to_behind.angle_rad(), r.pose.heading_rad));
   turn = std::min(turn, std::numbers::pi - turn);
   // A robot ahead of the ball must go around it.
-  const double detour = (r.pose.position_m - w.ball.position_m).dot(aim) > 0 ? 0.15 : 0.0;
+  const double detour =
+      (r.pose.position_m - w.ball.position_m).dot(aim) > 0 ? settings_.around_ball_detour_m : 0.0;
   c.to_ball_s =
       (to_behind.norm() + detour) / settings_.cruise_speed_mps + turn / settings_.turn_speed_radps;
   return c;

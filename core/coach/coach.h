@@ -6,7 +6,7 @@
 #include <map>
 #include <vector>
 
-#include "core/team/team_config.h"
+#include "core/coach/coach_settings.h"
 #include "core/trace/tick_trace.h"
 #include "core/world/world_state.h"
 

@@ -1,1 +1,3 @@
-target_sources(vsss_core PRIVATE differential_drive.cpp)
+add_library(vsss_control STATIC differential_drive.cpp)
+target_link_libraries(vsss_control PUBLIC vsss_geometry)
+vsss_check_module_headers(vsss_control)

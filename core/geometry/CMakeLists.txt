@@ -1,1 +1,3 @@
-target_sources(vsss_core PRIVATE field_geometry.cpp)
+add_library(vsss_geometry STATIC field_geometry.cpp)
+target_link_libraries(vsss_geometry PUBLIC vsss_core_base PRIVATE nlohmann_json::nlohmann_json)
+vsss_check_module_headers(vsss_geometry)

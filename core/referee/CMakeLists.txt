@@ -1,1 +1,3 @@
-target_sources(vsss_core PRIVATE referee_command.cpp)
+add_library(vsss_referee STATIC referee_command.cpp team_color.cpp)
+target_link_libraries(vsss_referee PUBLIC vsss_geometry)
+vsss_check_module_headers(vsss_referee)

@@ -1,11 +1,11 @@
 // The referee state the core receives with every tick: the VSSReferee command set
-// (../shared/docs/protocols.md), with the same numeric values as the wire enums.
+// (docs/protocols.md), with the same numeric values as the wire enums.
 #pragma once
 #include <optional>
 #include <string_view>
 
 #include "core/geometry/field_geometry.h"
-#include "core/world/frame.h"
+#include "core/referee/team_color.h"
 
 namespace vsss {
 

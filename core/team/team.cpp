@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "core/behaviours/behaviours.h"
 #include "core/control/differential_drive.h"
@@ -13,15 +12,18 @@ namespace {
 
 // A second defender inside the own goal area with the ball there is a penalty (vsss-rules.md):
 // whatever its tree asked, a robot that is not the goalkeeper never aims into the area (grown
-// by its half size), and one that finds itself inside leaves by the nearest side.
-void keep_out_of_own_goal_area(const FieldGeometry& f, const Pose& pose, MotionRequest& m) {
-  constexpr double kHalfRobot_m = 0.08;  // half the robot diagonal, and a margin
-  auto inside = [&](Vec2 p) { return f.in_own_goal_area(p, kHalfRobot_m); };
+// by `keep_out_m`, half the robot diagonal and a margin), and one that finds itself inside
+// leaves by the nearest side, to a point `exit_margin_m` beyond the grown area.
+void keep_out_of_own_goal_area(const FieldGeometry& f, const Pose& pose, const BehaviourSettings& b,
+                               MotionRequest& m) {
+  const double keep_out_m = b.own_goal_area_keep_out_m;
+  auto inside = [&](Vec2 p) { return f.in_own_goal_area(p, keep_out_m); };
   // The referee counts a robot whose centre is in the area.
   auto counted_inside = [&](Vec2 p) { return f.in_own_goal_area(p, 0.0); };
   auto outside_point = [&](Vec2 p) {
-    const double front_x = -f.half_length_m() + f.goal_area_depth_m + kHalfRobot_m + 0.005;
-    const double side_y = f.goal_area_width_m / 2 + kHalfRobot_m + 0.005;
+    const double front_x =
+        -f.half_length_m() + f.goal_area_depth_m + keep_out_m + b.own_goal_area_exit_margin_m;
+    const double side_y = f.goal_area_width_m / 2 + keep_out_m + b.own_goal_area_exit_margin_m;
     const Vec2 front{front_x, p.y}, side{p.x, p.y >= 0 ? side_y : -side_y};
     return distance(p, front) <= distance(p, side) ? front : side;
   };
@@ -137,7 +139,7 @@ const TickTrace& Team::tick(const Frame& frame, const RefereeCommand& referee) {
     const std::int64_t t_control = clock_.now_ns();
     rt.tree_ns = t_control - t_tree;
     if (me.present && roles[i] != Role::Goalkeeper)
-      keep_out_of_own_goal_area(w.field, me.pose, ctx.motion);
+      keep_out_of_own_goal_area(w.field, me.pose, behaviour_, ctx.motion);
     rt.command =
         me.present ? follow(me.pose, ctx.motion, config_->control, &rt.target_m) : WheelCommand{};
     rt.control_ns = clock_.now_ns() - t_control;
@@ -150,45 +152,10 @@ const TickTrace& Team::tick(const Frame& frame, const RefereeCommand& referee) {
 
 std::vector<PlacedRobot> Team::placement(const RefereeCommand& command, const Frame& frame) const {
   const FieldGeometry& f = config_->field;
-  const bool ours = command.team == setup_.color;
-  const double gk_x = -f.half_length_m() + 0.05;
-  std::vector<Pose> spots;  // team frame, in priority order: goalkeeper, main, assistant, others
-  auto pose = [](double x, double y, double heading = 0.0) { return Pose{{x, y}, heading}; };
-  switch (command.foul) {
-    case Foul::PenaltyKick:
-      if (ours) {
-        spots = {pose(gk_x, 0, std::numbers::pi / 2), pose(f.penalty_mark_x_m - 0.08, 0),
-                 pose(-0.15, 0.35), pose(-0.15, -0.35), pose(-0.30, 0)};
-      } else {
-        spots = {pose(-f.half_length_m() + 0.04, 0, std::numbers::pi / 2), pose(0.15, 0.30),
-                 pose(0.15, -0.30), pose(0.30, 0.45), pose(0.30, -0.45)};
-      }
-      break;
-    case Foul::GoalKick:
-      if (ours) {
-        spots = {pose(-f.half_length_m() + 0.045, 0), pose(-0.20, 0.25), pose(-0.20, -0.25),
-                 pose(-0.35, 0.45), pose(-0.35, -0.45)};
-      } else {
-        spots = {pose(gk_x, 0, std::numbers::pi / 2), pose(0.20, 0.30), pose(0.20, -0.30),
-                 pose(0.0, 0.45), pose(0.0, -0.45)};
-      }
-      break;
-    case Foul::FreeBall: {
-      const Quadrant q = world_.to_team(command.quadrant);
-      const Vec2 mark = f.free_ball_mark(q == Quadrant::None ? Quadrant::Q1 : q);
-      const double other_side_y = mark.y > 0 ? -0.35 : 0.35;
-      spots = {pose(gk_x, 0, std::numbers::pi / 2),
-               pose(mark.x - f.free_ball_robot_distance_m, mark.y),
-               pose(mark.x > 0 ? -0.20 : -0.45, other_side_y), pose(0.0, other_side_y),
-               pose(-0.55, other_side_y)};
-      break;
-    }
-    case Foul::Kickoff:
-    default:
-      spots = {pose(gk_x, 0, std::numbers::pi / 2), pose(ours ? -0.10 : -0.25, 0),
-               pose(-0.40, 0.25), pose(-0.40, -0.25), pose(-0.55, 0.10)};
-      break;
-  }
+  // Team frame, in priority order: goalkeeper, main, assistant, others.
+  const std::vector<Pose> spots =
+      placement_spots(config_->placement, f, command.foul, command.team == setup_.color,
+                      world_.to_team(command.quadrant));
   // Goalkeeper first: the robot nearest the own goal; then the others by id.
   std::vector<int> ids;
   for (const RobotObservation& r : frame.team(setup_.color)) ids.push_back(r.id);

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "core/bt/bt.h"
+#include "core/clock/clock.h"
 #include "core/coach/coach.h"
 #include "core/team/team_config.h"
-#include "core/trace/clock.h"
 #include "core/world/world_model.h"
 
 namespace vsss {

@@ -1,5 +1,9 @@
 #include "core/team/team_config.h"
 
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -73,11 +77,94 @@ class Section {
   std::vector<std::string> used_;
 };
 
-std::optional<Role> role_from_string(const std::string& s) {
-  if (s == "goalkeeper") return Role::Goalkeeper;
-  if (s == "main") return Role::Main;
-  if (s == "assistant") return Role::Assistant;
-  return std::nullopt;
+// One list of placement spots: [{"x_m": .., "y_m": .., "heading_rad": .., "from": ..}, ...].
+void read_spots(const json& section, const char* key, const std::string& origin,
+                SetPiecePlacement::Spots& out, std::vector<std::string>& errors) {
+  if (!section.contains(key)) return;
+  const std::string where = origin + ": \"placement." + key + "\"";
+  const json& list = section[key];
+  if (!list.is_array() || list.empty()) {
+    errors.push_back(where + " must be a non-empty list of spots");
+    return;
+  }
+  SetPiecePlacement::Spots spots;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const json& j = list[i];
+    const std::string at = fmt::format("{}[{}]", where, i);
+    if (!j.is_object()) {
+      errors.push_back(at + " must be an object {\"x_m\", \"y_m\", \"heading_rad\", \"from\"}");
+      continue;
+    }
+    PlacementSpot spot;
+    bool ok = true;
+    for (const auto& [k, v] : j.items()) {
+      if (k == "from") {
+        const auto anchor =
+            v.is_string() ? placement_anchor_from_string(v.get<std::string>()) : std::nullopt;
+        if (anchor) {
+          spot.anchor = *anchor;
+        } else {
+          errors.push_back(at +
+                           ".from must be one of \"field\", \"own_goal_line\", "
+                           "\"enemy_penalty_mark\", \"free_ball_kicker\"");
+          ok = false;
+        }
+      } else if (k == "x_m" || k == "y_m" || k == "heading_rad") {
+        if (!v.is_number() || !std::isfinite(v.get<double>())) {
+          errors.push_back(at + "." + k + ": expected a number");
+          ok = false;
+          continue;
+        }
+        (k == "x_m"   ? spot.offset_m.x
+         : k == "y_m" ? spot.offset_m.y
+                      : spot.heading_rad) = v.get<double>();
+      } else {
+        errors.push_back(at + ": unknown key \"" + k + "\"");
+        ok = false;
+      }
+    }
+    if (ok) spots.push_back(spot);
+  }
+  out = std::move(spots);
+}
+
+SetPiecePlacement read_placement(const json& root, const std::string& origin,
+                                 const FieldGeometry& field, std::vector<std::string>& errors) {
+  SetPiecePlacement p = SetPiecePlacement::defaults();
+  if (!root.contains("placement")) return p;
+  const json& section = root["placement"];
+  if (!section.is_object()) {
+    errors.push_back(origin + ": \"placement\" must be an object");
+    return p;
+  }
+  const std::pair<const char*, SetPiecePlacement::Spots*> lists[] = {
+      {"kickoff_ours", &p.kickoff_ours},
+      {"kickoff_theirs", &p.kickoff_theirs},
+      {"penalty_kick_ours", &p.penalty_kick_ours},
+      {"penalty_kick_theirs", &p.penalty_kick_theirs},
+      {"goal_kick_ours", &p.goal_kick_ours},
+      {"goal_kick_theirs", &p.goal_kick_theirs},
+      {"free_ball_attacking", &p.free_ball_attacking},
+      {"free_ball_defending", &p.free_ball_defending}};
+  for (const auto& [key, spots] : lists) read_spots(section, key, origin, *spots, errors);
+  for (const auto& [k, v] : section.items())
+    if (std::none_of(std::begin(lists), std::end(lists),
+                     [&](const auto& l) { return k == l.first; }))
+      errors.push_back(origin + ": unknown key \"placement." + k + "\"");
+  // Every spot must land on the field (a goal mouth counts), for every case it is used in.
+  for (const Foul foul : {Foul::Kickoff, Foul::PenaltyKick, Foul::GoalKick, Foul::FreeBall})
+    for (const bool ours : {true, false})
+      for (const Quadrant q : {Quadrant::Q1, Quadrant::Q2, Quadrant::Q3, Quadrant::Q4})
+        for (const Pose& spot : placement_spots(p, field, foul, ours, q))
+          if (!field.contains(spot.position_m) &&
+              !(std::abs(spot.position_m.x) <= field.half_length_m() + field.goal_depth_m &&
+                std::abs(spot.position_m.y) < field.goal_width_m / 2)) {
+            errors.push_back(fmt::format(
+                "{}: placement for {} puts a robot at ({:.3f}, {:.3f}) m, off the field", origin,
+                to_string(foul), spot.position_m.x, spot.position_m.y));
+            return p;
+          }
+  return p;
 }
 
 }  // namespace
@@ -127,6 +214,8 @@ TeamConfig team_config_from_files(const ConfigFiles& files, const std::string& o
     s.read("min_role_time_s", cfg.coach.min_role_time_s);
     s.read("cruise_speed_mps", cfg.coach.cruise_speed_mps);
     s.read("turn_speed_radps", cfg.coach.turn_speed_radps);
+    s.read("approach_behind_ball_m", cfg.coach.approach_behind_ball_m);
+    s.read("around_ball_detour_m", cfg.coach.around_ball_detour_m);
   }
   {
     Section s(root, "control", strategy_path, errors);
@@ -166,6 +255,8 @@ TeamConfig team_config_from_files(const ConfigFiles& files, const std::string& o
     s.read("obstacle_radius_m", b.obstacle_radius_m);
     s.read("ball_obstacle_radius_m", b.ball_obstacle_radius_m);
     s.read("max_rrt_calls_per_robot", b.max_rrt_calls_per_robot);
+    s.read("own_goal_area_keep_out_m", b.own_goal_area_keep_out_m);
+    s.read("own_goal_area_exit_margin_m", b.own_goal_area_exit_margin_m);
   }
   {
     Section s(root, "world", strategy_path, errors);
@@ -175,6 +266,7 @@ TeamConfig team_config_from_files(const ConfigFiles& files, const std::string& o
     s.read("ball_decel_mps2", w.ball_decel_mps2);
     s.read("field_margin_m", w.field_margin_m);
   }
+  cfg.placement = read_placement(root, strategy_path, field, errors);
   bt::ParamDefaults defaults;
   try {
     defaults = node_defaults(it->second, strategy_path);
@@ -183,7 +275,7 @@ TeamConfig team_config_from_files(const ConfigFiles& files, const std::string& o
   }
   for (const auto& [k, v] : root.items())
     if (k != "trees" && k != "positioning" && k != "coach" && k != "control" && k != "planning" &&
-        k != "behaviour" && k != "world" && k != "nodes")
+        k != "behaviour" && k != "world" && k != "placement" && k != "nodes")
       errors.push_back(strategy_path + ": unknown section \"" + k + "\"");
 
   const auto factory = make_strategy_factory();

@@ -10,22 +10,15 @@
 #include "core/behaviours/robot_context.h"
 #include "core/bt/tree_definition.h"
 #include "core/bt/vocabulary.h"
+#include "core/coach/coach_settings.h"
 #include "core/control/differential_drive.h"
 #include "core/planning/planning.h"
 #include "core/positioning/positioning.h"
+#include "core/team/set_piece_placement.h"
 #include "core/trace/tick_trace.h"
 #include "core/world/world_model.h"
 
 namespace vsss {
-
-struct CoachSettings {
-  std::vector<Role> formation = {Role::Goalkeeper, Role::Main, Role::Assistant};
-  double switch_margin_s = 0.25;             // a challenger must reach the ball this much sooner
-  double goalkeeper_switch_margin_m = 0.15;  // ... or be this much nearer the own goal
-  double min_role_time_s = 0.5;              // no robot changes role again sooner than this
-  double cruise_speed_mps = 0.6;             // for the time-to-ball estimate
-  double turn_speed_radps = 6.0;
-};
 
 // File name (relative to the config directory) -> text.
 using ConfigFiles = std::map<std::string, std::string>;
@@ -41,6 +34,7 @@ struct TeamConfig {
   PlannerSettings planning;
   BehaviourSettings behaviour;
   WorldModelSettings world;
+  SetPiecePlacement placement = SetPiecePlacement::defaults();
   FieldGeometry field;
 };
 

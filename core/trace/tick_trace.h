@@ -5,24 +5,12 @@
 #include <string>
 #include <vector>
 
-#include "core/bt/status.h"
+#include "core/bt/node_tick.h"
 #include "core/control/wheel_command.h"
 #include "core/geometry/vec2.h"
+#include "core/trace/role.h"
 
 namespace vsss {
-
-enum class Role : std::uint8_t { Goalkeeper = 0, Main = 1, Assistant = 2 };
-constexpr int kRoleCount = 3;
-const char* to_string(Role r);
-
-// One node ticked, in the order the nodes were entered (pre-order).
-struct NodeTick {
-  std::uint16_t node_id = 0;
-  bt::Status status = bt::Status::Failure;
-  std::uint32_t duration_ns = 0;
-
-  bool operator==(const NodeTick&) const = default;
-};
 
 struct RrtEdge {
   std::int32_t from = 0;

@@ -1,1 +1,3 @@
-target_sources(vsss_core PRIVATE frame.cpp synthetic_frames.cpp world_model.cpp)
+add_library(vsss_world STATIC synthetic_frames.cpp world_model.cpp)
+target_link_libraries(vsss_world PUBLIC vsss_geometry vsss_referee)
+vsss_check_module_headers(vsss_world)

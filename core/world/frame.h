@@ -5,10 +5,9 @@
 #include <vector>
 
 #include "core/geometry/pose.h"
+#include "core/referee/team_color.h"
 
 namespace vsss {
-
-enum class TeamColor : int { Blue = 0, Yellow = 1, None = 2 };
 
 struct BallObservation {
   bool seen = false;
@@ -45,10 +44,5 @@ struct Frame {
     return c == TeamColor::Yellow ? yellow : blue;
   }
 };
-
-inline TeamColor opponent_of(TeamColor c) {
-  return c == TeamColor::Yellow ? TeamColor::Blue : TeamColor::Yellow;
-}
-const char* to_string(TeamColor c);
 
 }  // namespace vsss

@@ -1,4 +1,5 @@
 #include "core/world/synthetic_frames.h"
+#include "core/clock/match_timing.h"
 
 #include <algorithm>
 #include <cmath>
@@ -48,8 +49,8 @@ Vec2 SyntheticFrames::at(const Mover& m, double t) const {
 Frame SyntheticFrames::next() {
   Frame f;
   f.number = frame_;
-  f.time_s = static_cast<double>(frame_) / 60.0;
-  const double t = f.time_s, dt = 1.0 / 60.0;
+  f.time_s = static_cast<double>(frame_) / kCameraRateHz;
+  const double t = f.time_s, dt = kCameraPeriodS;
   const double hx = field_.half_length_m() - field_.ball_radius_m;
   const double hy = field_.half_width_m() - field_.ball_radius_m;
 

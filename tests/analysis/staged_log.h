@@ -33,14 +33,14 @@ inline replay::MatchMetadata staged_metadata() {
   replay::TeamInfo yellow;
   yellow.color = TeamColor::Yellow;
   yellow.name = "staged yellow";
-  yellow.kind = "vsss";
+  yellow.kind = TeamKind::strategy();
+  yellow.defends_positive_x = true;  // blue on the left
   yellow.config_files = load_team_config("config", meta.field).files;
   replay::TeamInfo blue;
   blue.color = TeamColor::Blue;
   blue.name = "staged blue";
-  blue.kind = "chaser";
+  blue.kind = TeamKind::of(TeamKind::Id::Chaser);
   meta.teams = {yellow, blue};
-  meta.extra["blue_on_left"] = "true";
   return meta;
 }
 

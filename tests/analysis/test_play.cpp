@@ -128,13 +128,13 @@ TEST(AnalysisPlay, DistanceWithoutJumpsAndGaps) {
 // 262); at 400-410 rolling +x on y = 0.35 (wide: no shot); rolling -x from -0.3 m over 500-505
 // and 508-510 (one attempt: a 3-frame gap) and 520-522 (another: 10 frames later).
 void stage_goals(replay::MatchLogWriter& w) {
-  w.add_event(
-      {20, 20.0 / 60, "foul", TeamColor::Yellow, -1, "PENALTY_KICK: 2 defenders in own goal area"});
-  w.add_event({30, 30.0 / 60, "foul", TeamColor::None, -1, "FREE_BALL: ball stuck"});
-  w.add_event({40, 40.0 / 60, "foul", TeamColor::Yellow, -1, "PENALTY_KICK"});
-  w.add_event({300, 5.0, "goal", TeamColor::Blue, -1, "0-1"});
-  w.add_event({590, 590.0 / 60, "goal", TeamColor::Yellow, -1, "1-1"});
-  w.add_event({599, 599.0 / 60, "half", TeamColor::None, -1, "SECOND_HALF"});
+  w.add_event({20, 20.0 / 60, "foul", TeamColor::Yellow, -1, "PENALTY_KICK",
+               "2 defenders in own goal area"});
+  w.add_event({30, 30.0 / 60, "foul", TeamColor::None, -1, "FREE_BALL", "ball stuck"});
+  w.add_event({40, 40.0 / 60, "foul", TeamColor::Yellow, -1, "PENALTY_KICK", ""});
+  w.add_event({300, 5.0, "goal", TeamColor::Blue, -1, "0-1", ""});
+  w.add_event({590, 590.0 / 60, "goal", TeamColor::Yellow, -1, "1-1", ""});
+  w.add_event({599, 599.0 / 60, "half", TeamColor::None, -1, "SECOND_HALF", ""});
   for (std::int64_t n = 0; n < 600; ++n) {
     Frame f = staged_frame(n);
     const double k = static_cast<double>(n);

@@ -9,4 +9,4 @@ vsss_add_test(test_reports
     test_report.cpp
     test_tree_figure.cpp
     test_video.cpp
-  LIBS vsss_reports vsss_sim fmt::fmt ${OpenCV_LIBS})
+  LIBS vsss_reports vsss_sim_recording fmt::fmt ${OpenCV_LIBS})

@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "core/trace/clock.h"
+#include "core/clock/clock.h"
 #include "replay/match_log_reader.h"
 #include "replay/match_log_writer.h"
 #include "sim/match_recording.h"
@@ -24,7 +24,7 @@ class StagedGoal final : public sim::MatchObserver {
   explicit StagedGoal(replay::MatchLogWriter& log) : log_(log) {}
   void on_frame(const Frame& f) override {
     if (f.number == kStagedGoalFrame)
-      log_.add_event({f.number, f.time_s, "goal", TeamColor::Blue, -1, "0-1"});
+      log_.add_event({f.number, f.time_s, "goal", TeamColor::Blue, -1, "0-1", ""});
   }
 
  private:
@@ -43,7 +43,7 @@ inline const std::string& simulated_log_path() {
     sim::MatchSettings s;
     s.seed = 3;
     s.duration_s = kMatchS;
-    s.yellow = s.blue = "vsss";
+    s.yellow = s.blue = TeamKind::strategy();
     s.yellow_config = std::make_shared<const TeamConfig>(load_team_config("config", s.field));
     s.blue_config = s.yellow_config;
     replay::MatchLogWriter log(p, sim::match_metadata(s));

@@ -1,1 +1,1 @@
-vsss_add_test(test_core_determinism SOURCES determinism_test.cpp LIBS vsss_core)
+vsss_add_test(test_core_determinism SOURCES determinism_test.cpp LIBS vsss_team)

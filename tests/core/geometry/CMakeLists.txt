@@ -1,1 +1,1 @@
-vsss_add_test(test_core_geometry SOURCES field_geometry_test.cpp LIBS vsss_core)
+vsss_add_test(test_core_geometry SOURCES field_geometry_test.cpp LIBS vsss_geometry)

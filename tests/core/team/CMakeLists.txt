@@ -1,3 +1,3 @@
 vsss_add_test(test_core_team SOURCES scenario.cpp goalkeeper_test.cpp main_test.cpp
               conditions_test.cpp coach_test.cpp set_piece_test.cpp mirrored_test.cpp
-              LIBS vsss_core)
+              LIBS vsss_team)

@@ -16,7 +16,7 @@
 #include <thread>
 #include <vector>
 
-#include "core/trace/clock.h"
+#include "core/clock/clock.h"
 #include "live/endpoint.h"
 #include "live/protocol_codec.h"
 #include "live/udp_socket.h"
@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
     sim::MatchSettings s;
     s.seed = 21;
     s.duration_s = frames / 60.0 + 1.0;
-    s.yellow = s.blue = "chaser";
+    s.yellow = s.blue = TeamKind::of(TeamKind::Id::Chaser);
     SteppingClock clock;
     sim::run_match(s, &collect, clock);
 

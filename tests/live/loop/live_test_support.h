@@ -23,7 +23,7 @@
 #include <thread>
 #include <vector>
 
-#include "core/trace/clock.h"
+#include "core/clock/clock.h"
 #include "live/endpoint.h"
 #include "live/protocol_codec.h"
 #include "live/udp_socket.h"
@@ -120,8 +120,8 @@ inline std::vector<Frame> recorded_frames(int count, std::uint64_t seed = 5) {
   sim::MatchSettings s;
   s.seed = seed;
   s.duration_s = count / 60.0 + 0.5;
-  s.yellow = "chaser";
-  s.blue = "chaser";
+  s.yellow = TeamKind::of(TeamKind::Id::Chaser);
+  s.blue = TeamKind::of(TeamKind::Id::Chaser);
   SteppingClock clock;
   sim::run_match(s, &collect, clock);
   collect.frames.resize(static_cast<std::size_t>(count));

@@ -6,4 +6,4 @@ vsss_add_test(test_replay_log
     test_metadata.cpp
     test_round_trip.cpp
     test_size.cpp
-  LIBS vsss_replay)
+  LIBS vsss_replay SQLite::SQLite3)

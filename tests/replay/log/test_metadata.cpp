@@ -20,12 +20,16 @@ MatchMetadata sample_metadata() {
   m.source = "live";
   m.field = FieldGeometry::division_a();
   m.field.goal_width_m = 0.1 + 0.2;  // not a short decimal: must survive as the same double
-  TeamInfo blue{TeamColor::Blue, "Blue Team", "vsss", {}};
+  TeamInfo blue{TeamColor::Blue, "Blue Team", TeamKind::strategy(), false, {}};
   blue.config_files["trees/main.xml"] =
       "<root BTCPP_format=\"4\">\n  <!-- é, ü, 中文 -->\n</root>\n";
   blue.config_files["positioning/assistant.txt"] = std::string(20000, 'x') + "\n";
   blue.config_files["empty.txt"] = "";
-  TeamInfo yellow{TeamColor::Yellow, "Chaser", "chaser", {{"params.json", "{\"speed\": 1}"}}};
+  TeamInfo yellow{TeamColor::Yellow,
+                  "Chaser",
+                  TeamKind::of(TeamKind::Id::Chaser),
+                  true,
+                  {{"params.json", "{\"speed\": 1}"}}};
   m.teams = {blue, yellow};
   m.extra["frame_rate_hz"] = "60";
   m.extra["note"] = "quote ' and \" and newline\n";

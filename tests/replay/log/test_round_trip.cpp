@@ -46,7 +46,7 @@ TEST(MatchLogRoundTrip, FramesTracesRefereeEventsLatency) {
         latency.push_back(l);
       }
       if (i % 200 == 199) {
-        MatchEvent e{f.number, f.time_s, "goal", TeamColor::Yellow, 2, "shot from 0.4 m"};
+        MatchEvent e{f.number, f.time_s, "goal", TeamColor::Yellow, 2, "1-0", "shot from 0.4 m"};
         writer.add_event(e);
         events.push_back(e);
       }

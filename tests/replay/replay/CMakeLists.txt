@@ -1,1 +1,1 @@
-vsss_add_test(test_replay_replay SOURCES test_reexecution.cpp LIBS vsss_replay vsss_sim)
+vsss_add_test(test_replay_replay SOURCES test_reexecution.cpp LIBS vsss_sim_recording SQLite::SQLite3)

@@ -26,7 +26,7 @@ class ReexecutionTest : public ::testing::Test {
     sim::MatchSettings s;
     s.seed = 7;
     s.duration_s = kDurationS;
-    s.yellow = s.blue = "vsss";
+    s.yellow = s.blue = TeamKind::strategy();
     s.yellow_config = std::make_shared<const TeamConfig>(load_team_config("config", s.field));
     s.blue_config = s.yellow_config;
     SteadyClock clock;

@@ -25,7 +25,8 @@ class StepSessionTest : public ::testing::Test {
     const TeamConfig config = load_team_config("config");
     MatchMetadata meta;
     meta.source = "simulate";
-    meta.teams.push_back({TeamColor::Yellow, "vsss (config)", "vsss", config.files});
+    meta.teams.push_back(
+        {TeamColor::Yellow, "vsss (config)", TeamKind::strategy(), true, config.files});
     MatchLogWriter w(*path_, meta);
     for (int f = 0; f < kFrames; ++f) {
       Frame frame;
@@ -52,7 +53,7 @@ class StepSessionTest : public ::testing::Test {
       if (f == 40) t.switches.push_back({0, Role::Main, Role::Goalkeeper, "staged switch", {}});
       w.add_trace(TeamColor::Yellow, t);
     }
-    w.add_event({55, 55 / 60.0, "goal", TeamColor::Yellow, -1, "1-0"});
+    w.add_event({55, 55 / 60.0, "goal", TeamColor::Yellow, -1, "1-0", ""});
     w.close();
     log_ = new MatchLogReader(MatchLogReader::open(*path_));
   }

@@ -12,15 +12,16 @@ std::shared_ptr<const TeamConfig> strategy() {
   return config;
 }
 
-MatchSettings settings(const std::string& yellow, const std::string& blue, double duration_s,
-                       std::uint64_t seed = 3) {
+using Id = TeamKind::Id;
+
+MatchSettings settings(Id yellow, Id blue, double duration_s, std::uint64_t seed = 3) {
   MatchSettings s;
   s.seed = seed;
   s.duration_s = duration_s;
-  s.yellow = yellow;
-  s.blue = blue;
-  if (yellow == "vsss") s.yellow_config = strategy();
-  if (blue == "vsss") s.blue_config = strategy();
+  s.yellow = TeamKind::of(yellow);
+  s.blue = TeamKind::of(blue);
+  if (s.yellow.runs_strategy()) s.yellow_config = strategy();
+  if (s.blue.runs_strategy()) s.blue_config = strategy();
   return s;
 }
 
@@ -35,13 +36,13 @@ struct Counting final : MatchObserver {
 
 TEST(MatchRunner, SameSettingsGiveTheSameMatchBitForBit) {
   SteadyClock clock;
-  const MatchSummary a = run_match(settings("vsss", "chaser", 20.0), nullptr, clock);
-  const MatchSummary b = run_match(settings("vsss", "chaser", 20.0), nullptr, clock);
+  const MatchSummary a = run_match(settings(Id::Strategy, Id::Chaser, 20.0), nullptr, clock);
+  const MatchSummary b = run_match(settings(Id::Strategy, Id::Chaser, 20.0), nullptr, clock);
   EXPECT_EQ(a.final_state_hash, b.final_state_hash);
   EXPECT_EQ(a.frames, 1200);
   EXPECT_EQ(a.score.yellow, b.score.yellow);
   // The hash sees a change: the same match through a noisy camera ends elsewhere.
-  MatchSettings noisy = settings("vsss", "chaser", 20.0);
+  MatchSettings noisy = settings(Id::Strategy, Id::Chaser, 20.0);
   noisy.noise.position_sigma_m = 0.002;
   const MatchSummary c = run_match(noisy, nullptr, clock);
   EXPECT_NE(a.final_state_hash, c.final_state_hash);
@@ -50,7 +51,7 @@ TEST(MatchRunner, SameSettingsGiveTheSameMatchBitForBit) {
 TEST(MatchRunner, ReportsEveryFrameTraceAndRefereeChange) {
   SteadyClock clock;
   Counting seen;
-  const MatchSummary m = run_match(settings("vsss", "vsss", 10.0), &seen, clock);
+  const MatchSummary m = run_match(settings(Id::Strategy, Id::Strategy, 10.0), &seen, clock);
   EXPECT_EQ(seen.frames, m.frames);
   EXPECT_EQ(seen.traces, 2 * m.frames);  // both teams are the strategy
   EXPECT_GE(seen.referee_changes, 3);    // KICKOFF, STOP, GAME_ON
@@ -58,21 +59,25 @@ TEST(MatchRunner, ReportsEveryFrameTraceAndRefereeChange) {
 
 TEST(MatchRunner, TheStrategyScoresAgainstIdle) {
   SteadyClock clock;
-  const MatchSummary m = run_match(settings("vsss", "idle", 120.0), nullptr, clock);
+  const MatchSummary m = run_match(settings(Id::Strategy, Id::Idle, 120.0), nullptr, clock);
   EXPECT_GE(m.score.yellow, 1) << "no goal in 120 s against robots that stand still";
   EXPECT_EQ(m.score.blue, 0);
 }
 
 TEST(MatchRunner, UnknownTeamKindIsAnError) {
   SteadyClock clock;
-  EXPECT_THROW(run_match(settings("vsss", "nobody", 1.0), nullptr, clock), std::invalid_argument);
+  MatchSettings s = settings(Id::Strategy, Id::Idle, 1.0);
+  s.blue = TeamKind::from_record("nobody");
+  EXPECT_THROW(run_match(s, nullptr, clock), std::invalid_argument);
+  s.blue = TeamKind::of(Id::External);  // a live opponent: not something the simulator plays
+  EXPECT_THROW(run_match(s, nullptr, clock), std::invalid_argument);
 }
 
 // Baselines: a chaser's robots close in on a still ball; the wall's stay at their goal.
 TEST(Baselines, ChaserDrivesAtTheBallAndWallGuardsItsGoal) {
   SteadyClock clock;
-  for (const char* kind : {"chaser", "wall", "idle"}) {
-    auto team = make_team_controller(kind, TeamColor::Blue, false, nullptr, 1, clock);
+  for (const Id kind : {Id::Chaser, Id::Wall, Id::Idle}) {
+    auto team = make_team_controller(TeamKind::of(kind), TeamColor::Blue, false, nullptr, 1, clock);
     PhysicsWorld world(FieldGeometry{}, PhysicsSettings{});
     world.set_kickoff_positions(true);
     world.place_ball({0.3, 0.3});
@@ -85,12 +90,12 @@ TEST(Baselines, ChaserDrivesAtTheBallAndWallGuardsItsGoal) {
       world.step();
     }
     const Vec2 p = world.robot(TeamColor::Blue, 1).pose.position_m;
-    if (std::string(kind) == "chaser") {
-      EXPECT_LT(distance(p, {0.3, 0.3}), before - 0.2) << kind;
-    } else if (std::string(kind) == "wall") {
-      EXPECT_LT(p.x, -0.4) << kind;
+    if (kind == Id::Chaser) {
+      EXPECT_LT(distance(p, {0.3, 0.3}), before - 0.2) << TeamKind::of(kind).name();
+    } else if (kind == Id::Wall) {
+      EXPECT_LT(p.x, -0.4) << TeamKind::of(kind).name();
     } else {
-      EXPECT_NEAR(distance(p, {0.3, 0.3}), before, 1e-9) << kind;
+      EXPECT_NEAR(distance(p, {0.3, 0.3}), before, 1e-9) << TeamKind::of(kind).name();
     }
   }
 }

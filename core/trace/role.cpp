@@ -1,4 +1,4 @@
-#include "core/trace/tick_trace.h"
+#include "core/trace/role.h"
 
 namespace vsss {
 
@@ -9,6 +9,12 @@ const char* to_string(Role r) {
     case Role::Assistant: return "assistant";
   }
   return "?";
+}
+
+std::optional<Role> role_from_string(std::string_view s) {
+  for (Role r : {Role::Goalkeeper, Role::Main, Role::Assistant})
+    if (s == to_string(r)) return r;
+  return std::nullopt;
 }
 
 }  // namespace vsss

@@ -1,7 +1,10 @@
-#include "core/trace/clock.h"
+#include "platform/tsc_clock.h"
 
 #include <fstream>
 #include <string>
+#if defined(__x86_64__) || defined(__i386__)
+#include <x86intrin.h>
+#endif
 
 namespace vsss {
 
@@ -30,6 +33,15 @@ TscClock::TscClock() {
   base_ns_ = t0;
   base_tick_ = c0;
 #endif
+}
+
+std::int64_t TscClock::now_ns() const {
+#if defined(__x86_64__) || defined(__i386__)
+  if (ns_per_tick_ > 0.0)
+    return base_ns_ +
+           static_cast<std::int64_t>(static_cast<double>(__rdtsc() - base_tick_) * ns_per_tick_);
+#endif
+  return steady_.now_ns();
 }
 
 }  // namespace vsss

@@ -1,4 +1,4 @@
-#include "core/world/frame.h"
+#include "core/referee/team_color.h"
 
 namespace vsss {
 
@@ -9,6 +9,12 @@ const char* to_string(TeamColor c) {
     case TeamColor::None: break;
   }
   return "none";
+}
+
+std::optional<TeamColor> team_color_from_string(std::string_view s) {
+  if (s == "yellow") return TeamColor::Yellow;
+  if (s == "blue") return TeamColor::Blue;
+  return std::nullopt;
 }
 
 }  // namespace vsss

@@ -1,0 +1,19 @@
+#include "cli/option_values.h"
+
+#include <stdexcept>
+
+namespace vsss::cli {
+
+TeamColor parse_team_color(const std::string& value, const std::string& option) {
+  if (const auto c = team_color_from_string(value)) return *c;
+  throw std::runtime_error(option + ": expected yellow or blue, got '" + value + "'");
+}
+
+TeamKind parse_team_kind(const std::string& value, const std::string& option) {
+  const auto kind = TeamKind::parse(value);
+  for (const TeamKind::Entry& e : TeamKind::registry())
+    if (kind && e.id == kind->id() && e.simulated) return *kind;
+  throw std::runtime_error(option + ": expected " + TeamKind::names() + ", got '" + value + "'");
+}
+
+}  // namespace vsss::cli

@@ -1,0 +1,3 @@
+add_library(vsss_clock INTERFACE)
+target_link_libraries(vsss_clock INTERFACE vsss_core_base)
+vsss_check_module_headers(vsss_clock)
