@@ -1,5 +1,7 @@
 #include "analysis/match_analysis.h"
+
 #include "core/clock/match_timing.h"
+#include "replay/log_summary.h"
 
 #include <fmt/format.h>
 
@@ -36,13 +38,10 @@ double frame_period(const replay::MatchLogReader& log) {
 }
 
 std::optional<std::pair<int, int>> final_score(const replay::MatchLogReader& log) {
-  const std::string y = log.final_value("score_yellow"), b = log.final_value("score_blue");
-  if (y.empty() || b.empty()) return std::nullopt;
-  try {
-    return std::pair<int, int>{std::stoi(y), std::stoi(b)};
-  } catch (const std::exception&) {
-    return std::nullopt;  // a damaged value: count the goals instead
-  }
+  // A damaged value gives nullopt: the goals are counted instead.
+  const auto s = replay::recorded_final_score(log);
+  if (!s) return std::nullopt;
+  return std::pair<int, int>{s->yellow, s->blue};
 }
 
 // The recorded trees of a strategy team, or nothing when the log has none that load.

@@ -1,9 +1,13 @@
 # The match log (writer and reader of .vsslog files, docs/log-format.md) and re-execution.
 # SQLite appears only in this module's .cpp files; its users never see it.
 add_library(vsss_replay STATIC
+  frame_inspection.cpp
+  inspection_json.cpp
+  inspection_text.cpp
   log_codec.cpp
   log_schema.cpp
   log_sqlite.cpp
+  log_summary.cpp
   match_log_reader.cpp
   match_log_synthetic.cpp
   match_log_writer.cpp

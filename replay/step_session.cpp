@@ -9,8 +9,7 @@
 #include <ostream>
 #include <sstream>
 
-#include "core/bt/executing_leaf.h"
-#include "core/bt/tree_printer.h"
+#include "replay/inspection_text.h"
 #include "replay/reexecution.h"
 
 namespace vsss::replay {
@@ -44,26 +43,12 @@ std::optional<double> parse_double(const std::string& s) {
   }
 }
 
-std::string referee_line(const RefereeCommand& c) {
-  std::string s(to_string(c.foul));
-  if (c.team != TeamColor::None) s += fmt::format(" for {}", to_string(c.team));
-  if (c.quadrant != Quadrant::None) s += fmt::format(" quadrant {}", static_cast<int>(c.quadrant));
-  return s;
-}
-
 }  // namespace
 
 StepSession::StepSession(const MatchLogReader& log, std::int64_t budget_ns)
-    : log_(log), budget_ns_(budget_ns) {
+    : log_(log), inspector_(log), budget_ns_(budget_ns) {
   for (TeamColor c : {TeamColor::Yellow, TeamColor::Blue})
     if (log.trace(c, log.last_frame())) teams_.push_back(c);
-  for (TeamColor c : strategy_teams(log.metadata())) {
-    try {
-      configs_[c] = recorded_config(log.metadata(), c);
-    } catch (const std::exception&) {
-      // A configuration that no longer loads: its nodes are shown without names.
-    }
-  }
   log.for_each_frame([&](const Frame& f) { frames_.push_back(f.number); });
   for (TeamColor c : teams_)
     log.for_each_trace(c, [&](const TickTrace& t) {
@@ -184,69 +169,30 @@ void StepSession::next_in(const std::vector<std::int64_t>& frames, const char* w
   move_to(*it, out);
 }
 
+FrameInspection StepSession::inspect() const {
+  InspectionRequest request;
+  request.teams = teams_;
+  request.budget_ns = budget_ns_;
+  return inspector_.inspect(frame_, request);
+}
+
 void StepSession::show(std::ostream& out) const {
-  const auto f = log_.frame(frame_);
-  if (!f) {
+  if (!log_.frame(frame_)) {
     out << fmt::format("frame {}: unreadable\n", frame_);
     return;
   }
-  out << fmt::format("frame {} (t = {:.3f} s), referee {}\n", frame_, f->time_s,
-                     referee_line(log_.referee_at(frame_)));
-  out << fmt::format(
-      "  ball {}\n",
-      f->ball.seen ? fmt::format("({:.3f}, {:.3f}) m", f->ball.position_m.x, f->ball.position_m.y)
-                   : std::string("not seen"));
-  for (const MatchEvent& e : log_.events())
-    if (e.frame == frame_)
-      out << fmt::format("  event: {} {} {}\n", e.kind, to_string(e.team), e.detail);
-  for (TeamColor team : teams_) {
-    const auto t = log_.trace(team, frame_);
-    if (!t) {
-      out << fmt::format("  {}: no trace\n", to_string(team));
-      continue;
-    }
-    const auto c = configs_.find(team);
-    const TeamConfig* config = c == configs_.end() ? nullptr : c->second.get();
-    out << fmt::format("  {}: tick {:.3f} ms{}\n", to_string(team),
-                       static_cast<double>(t->total_ns) / 1e6,
-                       t->total_ns > budget_ns_ ? "  OVER BUDGET" : "");
-    for (const RoleSwitch& s : t->switches)
-      out << fmt::format("    switch: robot {} {} -> {}: {}\n", s.robot_id, to_string(s.from),
-                         to_string(s.to), s.reason);
-    for (const RobotTrace& r : t->robots) {
-      const bt::TreeDefinition* tree =
-          config ? config->trees[static_cast<int>(r.role)].get() : nullptr;
-      const bt::NodeDefinition* leaf = nullptr;
-      if (tree)
-        if (const auto id = bt::executing_leaf(*tree, r.nodes)) leaf = &tree->nodes[*id];
-      out << fmt::format(
-          "    robot {} {:<10} {:<8} {:<32} wheels {:7.2f} {:7.2f} rad/s{}\n", r.robot_id,
-          to_string(r.role), r.present ? bt::to_string(r.root_status) : "absent",
-          leaf ? leaf->name : "-", r.command.left_radps, r.command.right_radps,
-          r.rrt_calls.empty() ? "" : fmt::format(", {} RRT call(s)", r.rrt_calls.size()));
-    }
-  }
+  out << inspection_summary_text(inspect());
 }
 
 void StepSession::show_tree(std::ostream& out, TeamColor team, int robot) const {
-  const auto t = log_.trace(team, frame_);
-  if (!t) {
-    out << fmt::format("{} has no trace at frame {}\n", to_string(team), frame_);
+  if (!log_.frame(frame_)) {
+    out << fmt::format("frame {}: unreadable\n", frame_);
     return;
   }
-  for (const RobotTrace& r : t->robots) {
-    if (r.robot_id != robot) continue;
-    const auto config = configs_.find(team);
-    if (config == configs_.end()) {
-      out << fmt::format("{} ran no behaviour tree the log can rebuild\n", to_string(team));
-      return;
-    }
-    out << fmt::format("{} robot {} ({}) at frame {}, root {}:\n", to_string(team), robot,
-                       to_string(r.role), frame_, bt::to_string(r.root_status));
-    out << bt::to_text(*config->second->trees[static_cast<int>(r.role)], &r.nodes);
-    return;
-  }
-  out << fmt::format("{} has no robot {} at frame {}\n", to_string(team), robot, frame_);
+  InspectionRequest request;
+  request.teams = {team};
+  request.robot = robot;
+  out << robot_tree_text(inspector_.inspect(frame_, request), team, robot);
 }
 
 }  // namespace vsss::replay

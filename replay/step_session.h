@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "core/clock/match_timing.h"
-#include "core/team/team_config.h"
+#include "replay/frame_inspection.h"
 #include "replay/match_log_reader.h"
 
 namespace vsss::replay {
@@ -40,10 +40,12 @@ class StepSession {
   // The first frame after the current one in `frames` (sorted), or a message that there is none.
   void next_in(const std::vector<std::int64_t>& frames, const char* what, std::ostream& out);
 
+  FrameInspection inspect() const;
+
   const MatchLogReader& log_;
+  FrameInspector inspector_;
   std::int64_t budget_ns_;
-  std::vector<TeamColor> teams_;                                    // with traces, yellow first
-  std::map<TeamColor, std::shared_ptr<const TeamConfig>> configs_;  // the strategy teams'
+  std::vector<TeamColor> teams_;        // with traces, yellow first
   std::vector<std::int64_t> frames_;    // every readable frame, ascending
   std::vector<std::int64_t> switches_;  // frames with a role switch in some team
   std::vector<std::int64_t> events_;    // frames of goals and fouls

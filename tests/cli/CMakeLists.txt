@@ -5,3 +5,5 @@ add_test(NAME cli.simulate COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/simulate_test.sh 
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME cli.replay COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/replay_test.sh $<TARGET_FILE:vsss>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+add_test(NAME cli.format_1_0_log COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format_1_0_test.sh $<TARGET_FILE:vsss>
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

@@ -349,5 +349,89 @@ TEST_F(ReexecutionTest, AReaderOnAWindowHoldsOnlyItsFrames) {
   EXPECT_TRUE(log.damage().empty());
 }
 
+// The inspection model (replay/frame_inspection.h): one frame with every node named by its path,
+// the executing leaf, and the RRT trees regenerated at their recorded sizes; its JSON and text
+// renderings carry the same facts.
+TEST_F(ReexecutionTest, AFrameInspectionHoldsTheTreesNodesAndRegeneratedRrtTrees) {
+  const auto log = MatchLogReader::open(path());
+  const FrameInspector inspector(log);
+  // The first frame after the kick-off whose yellow ticks grew an RRT tree.
+  std::int64_t frame = -1;
+  log.for_each_trace(TeamColor::Yellow, [&](const TickTrace& t) {
+    for (const RobotTrace& r : t.robots)
+      for (const RrtCall& c : r.rrt_calls)
+        if (frame < 0 && c.tree_vertices > 0) frame = t.frame_number;
+  });
+  ASSERT_GE(frame, 0) << "no RRT call grew a tree in the whole match";
+  InspectionRequest request;
+  request.regenerate_trees = true;
+  const FrameInspection f = inspector.inspect(frame, request);
+  EXPECT_EQ(f.frame, frame);
+  ASSERT_EQ(f.teams.size(), 2u);
+  EXPECT_TRUE(f.trees_match);
+  const TeamInspection& yellow = f.teams[0];
+  EXPECT_EQ(yellow.color, TeamColor::Yellow);
+  EXPECT_TRUE(yellow.runs_strategy);
+  ASSERT_TRUE(yellow.regenerated.has_value());
+  EXPECT_LE(yellow.regenerated->from_frame, frame);
+  ASSERT_EQ(yellow.robots.size(), 3u);
+  std::size_t trees = 0;
+  for (const RobotInspection& r : yellow.robots) {
+    ASSERT_NE(r.tree, nullptr);
+    EXPECT_EQ(r.nodes.size(), r.trace.nodes.size());
+    for (const NodeInspection& n : r.nodes) EXPECT_FALSE(n.path.empty());
+    EXPECT_EQ(r.nodes.size() + r.not_ticked.size(), r.tree->size());
+    if (r.trace.present) {
+      EXPECT_TRUE(r.executing_leaf.has_value());
+    }
+    for (const RrtInspection& c : r.rrt) {
+      ASSERT_TRUE(c.regenerated.has_value());
+      EXPECT_TRUE(c.matches_recorded());
+      trees += c.regenerated->tree_vertex_m.size() > 0;
+    }
+  }
+  EXPECT_GE(trees, 1u);
+
+  const std::string json = inspection_json(f, 0.5);
+  EXPECT_NE(json.find("\"frame\":" + std::to_string(frame)), std::string::npos);
+  EXPECT_NE(json.find("\"vertex_m\":[["), std::string::npos);
+  EXPECT_NE(json.find("\"trees_match\":true"), std::string::npos);
+  const std::string text = inspection_text(f);
+  EXPECT_NE(text.find("equals the recorded size"), std::string::npos);
+  EXPECT_EQ(text.find("DIFFERS"), std::string::npos);
+
+  // Without regeneration nothing is re-executed, and one robot can be asked for alone.
+  request.regenerate_trees = false;
+  request.teams = {TeamColor::Blue};
+  request.robot = 1;
+  const FrameInspection quick = inspector.inspect(frame, request);
+  ASSERT_EQ(quick.teams.size(), 1u);
+  EXPECT_FALSE(quick.teams[0].regenerated.has_value());
+  ASSERT_EQ(quick.teams[0].robots.size(), 1u);
+  EXPECT_EQ(quick.teams[0].robots[0].trace.robot_id, 1);
+  for (const RrtInspection& c : quick.teams[0].robots[0].rrt) EXPECT_FALSE(c.regenerated);
+  EXPECT_THROW(inspector.inspect(frames_ + 100), std::runtime_error);
+}
+
+// The summary `vsss replay info` prints: a damaged final score is no score, never an exception.
+TEST_F(ReexecutionTest, TheLogSummaryCountsTracesAndSurvivesADamagedScore) {
+  const auto log = MatchLogReader::open(path());
+  const LogSummary s = summarize_log(log);
+  EXPECT_EQ(s.frames, frames_);
+  ASSERT_TRUE(s.score.has_value());
+  EXPECT_EQ(s.traces.at(TeamColor::Yellow).traces, frames_);
+  EXPECT_EQ(s.traces.at(TeamColor::Blue).traces, frames_);
+  EXPECT_NE(log_summary_json(s).find("\"score\":{\"yellow\":"), std::string::npos);
+
+  const std::string damaged = copy("damaged_score.vsslog");
+  sql(damaged, "UPDATE meta SET value = '2x' WHERE key = 'final.score_yellow'");
+  const auto d = MatchLogReader::open(damaged);
+  EXPECT_FALSE(recorded_final_score(d).has_value());
+  const LogSummary ds = summarize_log(d);
+  EXPECT_FALSE(ds.score.has_value());
+  EXPECT_NE(log_summary_json(ds).find("\"score\":null"), std::string::npos);
+  EXPECT_EQ(log_summary_text(ds).find("score:"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace vsss::replay
