@@ -1,5 +1,5 @@
-// The analysis module: metrics and tables from a match log (architecture.md). analyse() reads a
-// log once and returns every topic's results; tables() turns them into CSV-ready tables whose
+// The analysis module: metrics and tables from a match log (docs/architecture.md). analyse() reads
+// a log once and returns every topic's results; tables() turns them into CSV-ready tables whose
 // columns are described in docs/analysis.md.
 #pragma once
 #include "analysis/analysis_options.h"

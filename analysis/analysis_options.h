@@ -6,7 +6,7 @@
 namespace vsss::analysis {
 
 struct AnalysisOptions {
-  // Timing budget of one team tick (architecture.md, "Budget"): a tick is over budget when its
+  // Timing budget of one team tick (docs/architecture.md, "Budget"): a tick is over budget when its
   // total is strictly more than this, as `vsss replay info` counts it.
   double budget_ms = kTickBudgetMs;
   int worst_ticks = 10;  // the slowest ticks kept per team, worst first

@@ -1,4 +1,4 @@
-// The match log's writer on the tick's thread (architecture.md, contract 4: recording never
+// The match log's writer on the tick's thread (docs/architecture.md, contract 4: recording never
 // blocks the tick): how long add_trace takes to hand one realistic team tick's trace over,
 // median and tail; and what the background thread spends encoding and decoding one.
 #include <benchmark/benchmark.h>

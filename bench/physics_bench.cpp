@@ -1,6 +1,6 @@
 // The simulator's physics alone: a whole 600 s match (36,000 camera frames) of 6 robots and the
 // ball under random wheel speeds, and the cost of one frame at several substep counts. Target
-// (../shared/docs/library-notes.md): about 1 s per match with 4 substeps.
+// (docs/architecture.md, "Budget"): about 1 s per match with 4 substeps.
 #include <benchmark/benchmark.h>
 
 #include <random>

@@ -194,7 +194,7 @@ class LiveLoop {
     frame.time_s =
         timeline_.accept(packet.step_ms, static_cast<double>(arrival_ns - start_real_ns_) / 1e9);
     const TickTrace& trace = team_.tick(frame, referee_);
-    // Robots stop on every command but GAME_ON (protocols.md); the core does so too, and this
+    // Robots stop on every command but GAME_ON (docs/protocols.md); the core does so too, and this
     // keeps it true whatever a tree does.
     const bool playing = referee_.foul == Foul::GameOn;
     wheels_.clear();

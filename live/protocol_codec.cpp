@@ -1,5 +1,5 @@
-// The one translation unit that includes the generated protobuf headers (style.md: a heavy
-// dependency in one .cpp of its module).
+// The one translation unit that includes the generated protobuf headers (docs/architecture.md: a
+// heavy dependency in one .cpp of its module).
 #include "live/protocol_codec.h"
 
 #include <fmt/core.h>

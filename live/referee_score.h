@@ -1,5 +1,5 @@
 // The score as the referee implies it. VSSRef_Command carries no score and FIRASim's goals are
-// unreliable (protocols.md), but after a goal VSSReferee restarts with a KICKOFF for the team
+// unreliable (docs/protocols.md), but after a goal VSSReferee restarts with a KICKOFF for the team
 // that conceded: a KICKOFF within a half, after that half's first, is a goal for the other
 // team.
 #pragma once

@@ -1,4 +1,4 @@
-// The datagrams of FIRASim and VSSReferee (../shared/docs/protocols.md) as the project's own
+// The datagrams of FIRASim and VSSReferee (docs/protocols.md) as the project's own
 // plain structs: live/protocol_codec.cpp converts them to and from protobuf, so no other file
 // sees a protobuf header. SI units, field coordinates, radians (the codec converts the
 // placement's degrees).
@@ -26,7 +26,7 @@ struct VisionPacket {
   std::uint32_t step_ms = 0;  // simulated time
   Frame frame;
   std::optional<FiraField> field;
-  std::uint32_t goals_blue = 0, goals_yellow = 0;  // unreliable (protocols.md): not used
+  std::uint32_t goals_blue = 0, goals_yellow = 0;  // unreliable (docs/protocols.md): not used
 
   bool operator==(const VisionPacket&) const = default;
 };

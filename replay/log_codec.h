@@ -128,10 +128,10 @@ struct TickColumns {
   std::array<Slot, kRobotColumnSlots> slots;
 };
 
-// The seed the core gives RRT call `call_index` of robot `robot_id` on `frame` (architecture.md,
-// contract 1: a splitmix64 chain over match seed, frame, robot, call). A recorded seed equal to
-// it is stored as one bit. Frozen here as part of the log format: if the core ever derives its
-// seeds differently, its seeds are simply stored in full.
+// The seed the core gives RRT call `call_index` of robot `robot_id` on `frame`
+// (docs/architecture.md, contract 1: a splitmix64 chain over match seed, frame, robot, call). A
+// recorded seed equal to it is stored as one bit. Frozen here as part of the log format: if the
+// core ever derives its seeds differently, its seeds are simply stored in full.
 std::uint64_t standard_rrt_seed(std::uint64_t match_seed, std::int64_t frame, int robot_id,
                                 int call_index);
 

@@ -1,4 +1,4 @@
-// The match log (architecture.md, contract 4): one SQLite 3 file per match, suffix .vsslog,
+// The match log (docs/architecture.md, contract 4): one SQLite 3 file per match, suffix .vsslog,
 // holding the metadata and configuration needed to re-execute, every input frame and referee
 // command, every team tick's trace, the match events and, for live play, latency figures.
 // docs/log-format.md describes the file for anyone querying it with sqlite3 or Python.

@@ -1,5 +1,5 @@
 // Re-execution: the strategy core run again over the frames and referee commands of a match log
-// (architecture.md, contracts 1 and 4). Because the core is deterministic, a team rebuilt from
+// (docs/architecture.md, contracts 1 and 4). Because the core is deterministic, a team rebuilt from
 // the log's configuration files, match seed and side decides exactly what it recorded; verify
 // checks that, diff runs another configuration over the same inputs, and inspect regenerates
 // what the log does not store (the vertices of every RRT tree).

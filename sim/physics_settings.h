@@ -1,5 +1,5 @@
 // The numbers of the simulated world: robot drive model, ball, contact materials, stepping.
-// Defaults reproduce FIRASim's measured behaviour (../shared/docs/protocols.md): 10 rad/s on both
+// Defaults reproduce FIRASim's measured behaviour (docs/protocols.md): 10 rad/s on both
 // wheels settles near 0.20 m/s, 30 rad/s near 0.50 m/s, -10/+10 rad/s turns at about 4.7 rad/s.
 // SI units at this interface; the Box2D world inside works in decimetres.
 #pragma once

@@ -127,7 +127,7 @@ const RefereeCommand& Referee::update(const PhysicsWorld& world, std::int64_t fr
 
   switch (phase_) {
     case Phase::SetPiece:
-      // protocols.md: after a foul the referee sends STOP some time later, then GAME_ON.
+      // docs/protocols.md: after a foul the referee sends STOP some time later, then GAME_ON.
       if (time_s - phase_start_s_ >= settings_.placement_s - kTimeEps) {
         command_ =
             RefereeCommand{Foul::Stop, TeamColor::None, Quadrant::None, time_s, command_.half};

@@ -1,5 +1,5 @@
-// The simulator's referee: what VSSReferee does for a FIRASim match (../shared/docs/protocols.md,
-// ../shared/docs/vsss-rules.md). Each frame it reads the physics world, detects goals and the
+// The simulator's referee: what VSSReferee does for a FIRASim match (docs/protocols.md,
+// docs/vsss-rules.md). Each frame it reads the physics world, detects goals and the
 // fouls the league's referee calls (FREE_BALL, PENALTY_KICK, GOAL_KICK), keeps the score and the
 // halves, and runs every restart as VSSReferee does: the set-piece command (teams placed at its
 // start), STOP some time later, then GAME_ON. Field coordinates throughout (blue defends x < 0

@@ -87,8 +87,8 @@ class GoalSpin final : public StrategyAction {
 };
 
 // Goal Catch: otherwise follow the ball along the goal line. A ball resting in the own goal area
-// is the keeper's to clear (vsss-rules.md: kept there it is a penalty, and the main may not come
-// in): the keeper comes to the ball's goal side, close enough for Goal Spin to take over. From
+// is the keeper's to clear (docs/vsss-rules.md: kept there it is a penalty, and the main may not
+// come in): the keeper comes to the ball's goal side, close enough for Goal Spin to take over. From
 // the field side it goes round the ball, planned: straight at the goal side it would push the
 // ball into its own goal.
 class GoalCatch final : public StrategyAction {

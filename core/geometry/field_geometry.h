@@ -1,4 +1,4 @@
-// The field as data (IEEE VSSS rules, see ../shared/docs/vsss-rules.md): the 3 vs 3 field by
+// The field as data (IEEE VSSS rules, see docs/vsss-rules.md): the 3 vs 3 field by
 // default, the 5 vs 5 field loadable. Metres, origin at the centre, x along the length.
 #pragma once
 #include <string>

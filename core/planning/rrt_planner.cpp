@@ -1,4 +1,4 @@
-// The one translation unit of the project that includes OMPL (library-notes.md: 2 s and 310 MB to
+// The one translation unit of the project that includes OMPL (it takes 2 s and 310 MB to
 // compile). Everything OMPL would otherwise decide by chance or by history is replaced here:
 //  - samples come from SeededSampler, reseeded for every call (OMPL's own RNGs, seeded from a
 //    global generator, decide nothing: RRT's goal bias is done by the sampler too);

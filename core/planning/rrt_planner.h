@@ -4,7 +4,7 @@
 //   RRT-Connect: J. J. Kuffner and S. M. LaValle, "RRT-Connect: an efficient approach to
 //        single-query path planning", Proc. IEEE ICRA 2000, pp. 995-1001.
 // Each call is bounded by an iteration count and seeded by the caller, so that it gives the same
-// result whatever ran before it (architecture.md, contract 1). OMPL appears only in the .cpp.
+// result whatever ran before it (docs/architecture.md, contract 1). OMPL appears only in the .cpp.
 #pragma once
 #include <cstdint>
 #include <memory>

@@ -10,7 +10,7 @@ namespace vsss {
 
 namespace {
 
-// A second defender inside the own goal area with the ball there is a penalty (vsss-rules.md):
+// A second defender inside the own goal area with the ball there is a penalty (docs/vsss-rules.md):
 // whatever its tree asked, a robot that is not the goalkeeper never aims into the area (grown
 // by `keep_out_m`, half the robot diagonal and a margin), and one that finds itself inside
 // leaves by the nearest side, to a point `exit_margin_m` beyond the grown area.

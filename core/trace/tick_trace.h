@@ -1,5 +1,5 @@
-// The trace of one team tick (architecture.md, contract 3): everything the core decided and how
-// long each part took. The recorder writes it; nothing in core knows about files.
+// The trace of one team tick (docs/architecture.md, contract 3): everything the core decided and
+// how long each part took. The recorder writes it; nothing in core knows about files.
 #pragma once
 #include <cstdint>
 #include <string>

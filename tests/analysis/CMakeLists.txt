@@ -1,10 +1,10 @@
 vsss_add_test(test_analysis
   SOURCES
-    test_csv.cpp
-    test_damage.cpp
-    test_planning.cpp
-    test_play.cpp
-    test_roles.cpp
-    test_timing.cpp
-    test_trees.cpp
+    csv_test.cpp
+    damage_test.cpp
+    planning_test.cpp
+    play_test.cpp
+    roles_test.cpp
+    timing_test.cpp
+    trees_test.cpp
   LIBS vsss_analysis fmt::fmt)

@@ -4,9 +4,9 @@
 find_package(OpenCV REQUIRED core imgcodecs videoio)
 vsss_add_test(test_reports
   SOURCES
-    test_charts.cpp
-    test_field_render.cpp
-    test_report.cpp
-    test_tree_figure.cpp
-    test_video.cpp
+    charts_test.cpp
+    field_render_test.cpp
+    report_test.cpp
+    tree_figure_test.cpp
+    video_test.cpp
   LIBS vsss_reports vsss_sim_recording fmt::fmt ${OpenCV_LIBS})

@@ -1,5 +1,5 @@
-// Contract 1 of architecture.md: the same frames give the same decisions, bit for bit, in fresh
-// processes and whatever ran before.
+// Contract 1 of docs/architecture.md: the same frames give the same decisions, bit for bit, in
+// fresh processes and whatever ran before.
 #include <gtest/gtest.h>
 
 #include <array>

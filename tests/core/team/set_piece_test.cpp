@@ -1,5 +1,6 @@
-// Set pieces (vsss-rules.md): every robot stops and no tree runs outside GAME_ON; the placement a
-// team asks of the referee respects the rules of each restart, for both colours and both sides.
+// Set pieces (docs/vsss-rules.md): every robot stops and no tree runs outside GAME_ON; the
+// placement a team asks of the referee respects the rules of each restart, for both colours and
+// both sides.
 #include <gtest/gtest.h>
 
 #include <algorithm>

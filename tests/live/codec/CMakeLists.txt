@@ -1,5 +1,5 @@
 # live/: the wire codecs, the radio packet, the sanity checks and the small pieces of the loop.
-vsss_add_test(live_codec_test
+vsss_add_test(test_live_codec
   SOURCES protocol_codec_test.cpp radio_packet_test.cpp frame_timeline_test.cpp
           referee_score_test.cpp endpoint_test.cpp
   LIBS vsss_live)

@@ -1,5 +1,5 @@
 // The FIRASim and VSSReferee codecs against hand-made wire bytes (the field numbers of
-// protocols.md), and every kind of garbage refused with its reason.
+// docs/protocols.md), and every kind of garbage refused with its reason.
 #include "live/protocol_codec.h"
 
 #include <gtest/gtest.h>

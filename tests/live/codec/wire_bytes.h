@@ -1,5 +1,5 @@
 // Protobuf wire bytes written by hand, so the codec tests check the field numbers and wire types
-// of protocols.md independently of the generated code.
+// of docs/protocols.md independently of the generated code.
 #pragma once
 #include <cstdint>
 #include <cstring>

@@ -1,9 +1,9 @@
 vsss_add_test(test_replay_log
   SOURCES
-    test_codec.cpp
-    test_damage.cpp
-    test_kill.cpp
-    test_metadata.cpp
-    test_round_trip.cpp
-    test_size.cpp
+    codec_test.cpp
+    damage_test.cpp
+    kill_test.cpp
+    metadata_test.cpp
+    round_trip_test.cpp
+    size_test.cpp
   LIBS vsss_replay SQLite::SQLite3)

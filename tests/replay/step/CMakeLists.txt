@@ -1,1 +1,1 @@
-vsss_add_test(test_replay_step SOURCES test_step_session.cpp LIBS vsss_replay)
+vsss_add_test(test_replay_step SOURCES step_session_test.cpp LIBS vsss_replay)

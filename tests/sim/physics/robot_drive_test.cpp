@@ -1,4 +1,4 @@
-// The differential drive against FIRASim's measured figures (../shared/docs/protocols.md):
+// The differential drive against FIRASim's measured figures (docs/protocols.md):
 // 10 rad/s on both wheels settles at 0.20 m/s, 30 rad/s at about 0.50 m/s, -10/+10 rad/s turns in
 // place at about 4.7 rad/s; plus the acceleration and the absence of sideways sliding.
 #include <gtest/gtest.h>

@@ -1,5 +1,6 @@
 // The referee's command sequence: kick-off, STOP, GAME_ON with the configured timings; goals and
-// the score; halves and the end of the match (vsss-rules.md "Match", protocols.md VSSReferee).
+// the score; halves and the end of the match (docs/vsss-rules.md "Match", docs/protocols.md
+// VSSReferee).
 #include <gtest/gtest.h>
 
 #include "tests/sim/referee/referee_test_support.h"

@@ -1,4 +1,4 @@
-// The fouls the league's referee calls (vsss-rules.md "Fouls"), each staged with the physics
+// The fouls the league's referee calls (docs/vsss-rules.md "Fouls"), each staged with the physics
 // world: it fires with the right team and quadrant, and a clean situation next to it does not.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The rules' default placements (vsss-rules.md "Fouls" restart column) and place(): bodies
+// The rules' default placements (docs/vsss-rules.md "Fouls" restart column) and place(): bodies
 // always inside the walls, robots never overlapping each other or the ball.
 #include <gtest/gtest.h>
 
