@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "analysis/analysis.h"
+#include "reports/html_index.h"
 #include "reports/report.h"
 #include "simulated_log.h"
 
@@ -121,8 +122,9 @@ TEST_F(ReportTest, IndexReferencesEveryFileThatExistsAndOnlyThose) {
   }
   EXPECT_EQ(referenced, files);
   EXPECT_NE(html.find("<h2 id=\"summary\">"), std::string::npos);
+  // The page holds each caption HTML-escaped (a switch's "main -> assistant" has a '>').
   for (const ReportFile& f : summary_->figures)
-    EXPECT_NE(html.find(f.caption.substr(0, 30)), std::string::npos) << f.name;
+    EXPECT_NE(html.find(html_escape(f.caption).substr(0, 30)), std::string::npos) << f.name;
 }
 
 TEST_F(ReportTest, BudgetOptionReachesTheAnalysis) {
