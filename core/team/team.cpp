@@ -144,6 +144,10 @@ const TickTrace& Team::tick(const Frame& frame, const RefereeCommand& referee) {
     ctx.trace = nullptr;
     to_field_frame(rt);
   }
+  // What was sent moves the own robots in the world model's prediction of the next frames.
+  sent_.clear();
+  for (const RobotTrace& rt : tr.robots) sent_.push_back({rt.robot_id, rt.command});
+  world_.commands_sent(frame.number, sent_);
   tr.total_ns = clock_.now_ns() - t_start;
   return tr;
 }

@@ -45,9 +45,9 @@ class Team {
 
   // Replay's warm start (replay/reexecution.h): a fresh team that joins a recorded match at
   // some frame rather than at its first, with the roles the record shows and when each robot
-  // took its own. Call before the first tick. The world model needs no such help: its memory
-  // (velocity smoothing, lost-robot prediction) fades within a second of frames, and the warm
-  // start begins before the referee command in force.
+  // took its own. Call before the first tick. The world model needs no such help: its filters
+  // forget every frame older than world.memory_frames() and restart at each new referee command
+  // (core/world/kalman_track.h), and the warm start begins before the referee command in force.
   void resume_roles(const std::vector<RoleSince>& roles) { coach_.resume(roles); }
 
   const TeamSetup& setup() const { return setup_; }
@@ -72,6 +72,7 @@ class Team {
   RrtPlanner planner_;
   BehaviourSettings behaviour_;  // the config's, with the setup's choice of keeping RRT trees
   std::vector<std::unique_ptr<Robot>> robots_;  // by id order
+  std::vector<SentCommand> sent_;               // reused each tick
   TickTrace trace_;
 };
 

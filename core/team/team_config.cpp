@@ -1,5 +1,6 @@
 #include "core/team/team_config.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -168,13 +169,77 @@ TeamConfig team_config_from_files(const ConfigFiles& files, const std::string& o
     s.read("max_rrt_calls_per_robot", b.max_rrt_calls_per_robot);
   }
   {
+    // The world model (core/world/world_model.h; the models, the numbers and the rules are in
+    // docs/world-model.md). Sigmas are standard deviations: measurement noise is what vision
+    // reports, process noise the white acceleration the filters allow between two frames.
     Section s(root, "world", strategy_path, errors);
     WorldModelSettings& w = cfg.world;
-    s.read("max_frames_unseen", w.max_frames_unseen);
-    s.read("velocity_smoothing", w.velocity_smoothing);
-    s.read("ball_decel_mps2", w.ball_decel_mps2);
+    auto check = [&](const char* key, bool ok, const std::string& rule, const auto& value) {
+      if (!ok)
+        errors.push_back(strategy_path + ": world." + key + " must be " + rule + " (is " +
+                         json(value).dump() + ")");
+    };
+    auto positive = [&](const char* key, double& out) {
+      s.read(key, out);
+      check(key, std::isfinite(out) && out > 0.0, "a number > 0", out);
+    };
+    auto frames = [&](const char* key, int& out, int lo, int hi) {
+      s.read(key, out);
+      check(key, out >= lo && out <= hi,
+            "an integer from " + std::to_string(lo) + " to " + std::to_string(hi), out);
+    };
+    frames("max_frames_unseen", w.max_frames_unseen, 0, 600);
     s.read("field_margin_m", w.field_margin_m);
+    check("field_margin_m", std::isfinite(w.field_margin_m) && w.field_margin_m >= 0.0,
+          "a number >= 0", w.field_margin_m);
+    // Camera frames between capture and delivery, and between sending a wheel command and its
+    // first effect (FIRASim: 2): the state is predicted ahead by their sum.
+    frames("vision_latency_frames", w.vision_latency_frames, 0, kMaxHorizonFrames);
+    frames("command_delay_frames", w.command_delay_frames, 0, kMaxHorizonFrames);
+    if (w.horizon_frames() > kMaxHorizonFrames)
+      errors.push_back(strategy_path +
+                       ": world.vision_latency_frames + world.command_delay_frames must be at "
+                       "most " +
+                       std::to_string(kMaxHorizonFrames));
+    // Each filter restarts every filter_memory_frames (two, staggered): replay's warm start
+    // reproduces a frame when it begins that far back (replay/reexecution.cpp).
+    frames("filter_memory_frames", w.filter_memory_frames, 10, 3600);
+    frames("confirm_frames", w.confirm_frames, 1, 30);
+    // The ball: measurement noise of a position and of a source's velocity (FIRASim reports
+    // them), process noise, the speed a restarted filter allows for, the gate (chi-square, 2
+    // degrees of freedom), the rolling deceleration and the walls' restitution.
+    positive("ball_position_sigma_m", w.ball_position_sigma_m);
+    positive("ball_velocity_sigma_mps", w.ball_velocity_sigma_mps);
+    positive("ball_accel_sigma_mps2", w.ball_accel_sigma_mps2);
+    positive("ball_initial_speed_sigma_mps", w.ball_initial_speed_sigma_mps);
+    positive("ball_gate_chi2", w.ball_gate_chi2);
+    s.read("ball_decel_mps2", w.ball_decel_mps2);
+    check("ball_decel_mps2", std::isfinite(w.ball_decel_mps2) && w.ball_decel_mps2 >= 0.0,
+          "a number >= 0", w.ball_decel_mps2);
+    s.read("ball_wall_restitution", w.ball_wall_restitution);
+    check("ball_wall_restitution", w.ball_wall_restitution >= 0.0 && w.ball_wall_restitution <= 1.0,
+          "a number from 0 to 1", w.ball_wall_restitution);
+    // Robots: the same, with the heading and turn rate (gate: 3 degrees of freedom), and the own
+    // robots' wheel acceleration and braking for predicting them under the commands sent.
+    positive("robot_position_sigma_m", w.robot_position_sigma_m);
+    positive("robot_heading_sigma_rad", w.robot_heading_sigma_rad);
+    positive("robot_velocity_sigma_mps", w.robot_velocity_sigma_mps);
+    positive("robot_turn_rate_sigma_radps", w.robot_turn_rate_sigma_radps);
+    positive("robot_accel_sigma_mps2", w.robot_accel_sigma_mps2);
+    positive("robot_angular_accel_sigma_radps2", w.robot_angular_accel_sigma_radps2);
+    positive("robot_initial_speed_sigma_mps", w.robot_initial_speed_sigma_mps);
+    positive("robot_initial_turn_rate_sigma_radps", w.robot_initial_turn_rate_sigma_radps);
+    positive("robot_gate_chi2", w.robot_gate_chi2);
+    positive("robot_accel_mps2", w.robot_accel_mps2);
+    positive("robot_brake_mps2", w.robot_brake_mps2);
+    // Replaced by the Kalman filters; still accepted so that the configurations older match logs
+    // carry load (their decisions re-execute differently all the same).
+    double velocity_smoothing = 0.0;
+    s.read("velocity_smoothing", velocity_smoothing);
   }
+  // The own robots' drive model in the world model is the one control drives.
+  cfg.world.wheel_radius_m = cfg.control.wheel_radius_m;
+  cfg.world.half_track_m = cfg.control.half_track_m;
   bt::ParamDefaults defaults;
   try {
     defaults = node_defaults(it->second, strategy_path);

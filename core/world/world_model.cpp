@@ -8,9 +8,66 @@
 
 namespace vsss {
 
+namespace {
+
+// One wheel's ground speed after `dt` of driving toward `target` (both m/s): it slows at `brake`
+// while its speed shrinks or reverses, and speeds up at `accel` away from zero.
+double wheel_step(double v, double target, double dt, double accel, double brake) {
+  double left_s = dt;
+  if (v != 0.0 && (target * v <= 0.0 || std::abs(target) < std::abs(v))) {
+    // Slowing: toward the target if it lies on the same side, else toward zero first.
+    const double goal = target * v > 0.0 ? target : 0.0;
+    const double need_s = std::abs(v - goal) / brake;
+    if (need_s >= left_s) return v + (goal > v ? 1.0 : -1.0) * brake * left_s;
+    v = goal;
+    left_s -= need_s;
+  }
+  return v + std::clamp(target - v, -accel * left_s, accel * left_s);
+}
+
+}  // namespace
+
+TrackSettings WorldModelSettings::ball_track(const FieldGeometry& field) const {
+  TrackSettings t;
+  t.position_sigma_m = ball_position_sigma_m;
+  t.velocity_sigma_mps = ball_velocity_sigma_mps;
+  t.accel_sigma_mps2 = ball_accel_sigma_mps2;
+  t.initial_speed_sigma_mps = ball_initial_speed_sigma_mps;
+  t.gate_chi2 = ball_gate_chi2;
+  t.confirm_frames = confirm_frames;
+  t.memory_frames = filter_memory_frames;
+  t.max_frames_unseen = max_frames_unseen;
+  t.rolling_decel_mps2 = ball_decel_mps2;
+  t.wall_restitution = ball_wall_restitution;
+  t.field = field;
+  return t;
+}
+
+TrackSettings WorldModelSettings::robot_track() const {
+  TrackSettings t;
+  t.position_sigma_m = robot_position_sigma_m;
+  t.heading_sigma_rad = robot_heading_sigma_rad;
+  t.velocity_sigma_mps = robot_velocity_sigma_mps;
+  t.turn_rate_sigma_radps = robot_turn_rate_sigma_radps;
+  t.accel_sigma_mps2 = robot_accel_sigma_mps2;
+  t.angular_accel_sigma_radps2 = robot_angular_accel_sigma_radps2;
+  t.initial_speed_sigma_mps = robot_initial_speed_sigma_mps;
+  t.initial_turn_rate_sigma_radps = robot_initial_turn_rate_sigma_radps;
+  t.gate_chi2 = robot_gate_chi2;
+  t.confirm_frames = confirm_frames;
+  t.memory_frames = filter_memory_frames;
+  t.max_frames_unseen = max_frames_unseen;
+  return t;
+}
+
 WorldModel::WorldModel(const FieldGeometry& field, TeamColor color, bool defends_positive_x,
                        WorldModelSettings settings)
-    : field_(field), color_(color), mirrored_(defends_positive_x), settings_(settings) {
+    : field_(field),
+      color_(color),
+      mirrored_(defends_positive_x),
+      settings_(settings),
+      robot_track_(settings.robot_track()),
+      ball_(settings.ball_track(field)) {
   state_.field = field;
 }
 
@@ -31,74 +88,122 @@ bool WorldModel::valid(Vec2 p) const {
          std::abs(p.y) <= field_.half_width_m() + settings_.field_margin_m;
 }
 
-void WorldModel::update_ball(const BallObservation& obs, double dt_s) {
-  BallState& b = state_.ball;
+void WorldModel::update_ball(const BallObservation& obs, std::int64_t frame, double time_s,
+                             bool gate_open, bool restart) {
   const bool seen =
       obs.seen && valid(obs.position_m) && (!obs.has_velocity || obs.velocity_mps.is_finite());
   if (obs.seen && !seen) ++counters_.rejected_ball;
-  if (seen) {
-    const Vec2 p = to_team(obs.position_m);
-    if (obs.has_velocity) {
-      b.velocity_mps = to_team(obs.velocity_mps);
-    } else if (b.present && b.frames_unseen == 0 && dt_s > 0) {
-      const Vec2 measured = (p - b.position_m) / dt_s;
-      b.velocity_mps = b.velocity_mps * (1.0 - settings_.velocity_smoothing) +
-                       measured * settings_.velocity_smoothing;
-    } else if (!b.present) {
-      b.velocity_mps = {};
-    }
-    // Seen again after a short loss: keep the predicted velocity (a fast ball must not look
-    // still for a frame); the next frames' differences correct it.
-    b.position_m = p;
-    b.present = true;
-    b.frames_unseen = 0;
-    return;
-  }
-  if (!b.present) return;
-  if (++b.frames_unseen > settings_.max_frames_unseen) {
-    b.present = false;
-    b.velocity_mps = {};
-    return;
-  }
-  // Predicted: rolling on with the usual deceleration.
-  b.position_m += b.velocity_mps * dt_s;
-  const double speed = b.velocity_mps.norm();
-  const double slowed = std::max(0.0, speed - settings_.ball_decel_mps2 * dt_s);
-  b.velocity_mps = speed > 0 ? b.velocity_mps * (slowed / speed) : Vec2{};
+  TrackDetection d;
+  d.position_m = obs.position_m;
+  d.has_velocity = obs.has_velocity;
+  d.velocity_mps = obs.velocity_mps;
+  const TrackVerdict v = ball_.update(frame, time_s, seen ? &d : nullptr, gate_open, restart);
+  counters_.outliers_ball += v == TrackVerdict::Outlier;
+  counters_.jumps_ball += v == TrackVerdict::Jump;
+  const TrackEstimate e = ball_.predicted(step_s_, settings_.horizon_frames());
+  BallState& b = state_.ball;
+  b.present = e.present;
+  b.frames_unseen = e.frames_unseen;
+  // Absent: nothing of the past stays in the state (a warm start could not know it).
+  b.position_m = e.present ? to_team(e.position_m) : Vec2{};
+  b.velocity_mps = e.present ? to_team(e.velocity_mps) : Vec2{};
 }
 
-void WorldModel::update_robot(RobotState& s, const RobotObservation* obs, double dt_s, bool first) {
-  const bool seen = obs && obs->seen && valid(obs->pose.position_m) &&
-                    std::isfinite(obs->pose.heading_rad) &&
-                    (!obs->has_velocity ||
-                     (obs->velocity_mps.is_finite() && std::isfinite(obs->angular_velocity_radps)));
-  if (obs && obs->seen && !seen) ++counters_.rejected_robots;
-  if (seen) {
-    const Pose p = to_team(obs->pose);
-    if (obs->has_velocity) {
-      s.velocity_mps = to_team(obs->velocity_mps);
-      s.angular_velocity_radps = obs->angular_velocity_radps;
-    } else if (!first && s.present && s.frames_unseen == 0 && dt_s > 0) {
-      const double a = settings_.velocity_smoothing;
-      s.velocity_mps = s.velocity_mps * (1 - a) + ((p.position_m - s.pose.position_m) / dt_s) * a;
-      s.angular_velocity_radps = s.angular_velocity_radps * (1 - a) +
-                                 angle_difference_rad(p.heading_rad, s.pose.heading_rad) / dt_s * a;
-    } else if (first || !s.present) {
-      s.velocity_mps = {};
-      s.angular_velocity_radps = 0;
-    }  // else seen again after a short loss: the predicted velocity stands
-    s.pose = p;
-    s.present = true;
-    s.frames_unseen = 0;
-    return;
+TrackEstimate WorldModel::predicted_own(const Robot& r, std::int64_t frame) const {
+  // The commands sent in the last horizon frames have not all acted yet when this frame's image
+  // was taken: the one sent at frame - H + j drives the j-th step ahead.
+  const int h = settings_.horizon_frames();
+  TrackEstimate e = r.track.estimate();
+  if (!e.present || h == 0) return e;
+  const double b = settings_.half_track_m, radius = settings_.wheel_radius_m, dt = step_s_;
+  Vec2 p = e.position_m;
+  double heading = e.heading_rad, turn = e.turn_rate_radps;
+  // A differential drive does not slide: only the speed along the heading carries on.
+  double forward = e.velocity_mps.dot(Vec2::from_polar(1.0, heading));
+  for (int j = 0; j < h; ++j) {
+    const std::int64_t sent = frame - h + j;
+    const auto slot = static_cast<std::size_t>(((sent % kMaxHorizonFrames) + kMaxHorizonFrames) %
+                                               kMaxHorizonFrames);
+    const WheelCommand c = r.command_frame[slot] == sent ? r.command[slot] : WheelCommand{};
+    const double left = wheel_step(forward - turn * b, c.left_radps * radius, dt,
+                                   settings_.robot_accel_mps2, settings_.robot_brake_mps2);
+    const double right = wheel_step(forward + turn * b, c.right_radps * radius, dt,
+                                    settings_.robot_accel_mps2, settings_.robot_brake_mps2);
+    const double next_forward = (left + right) / 2.0, next_turn = (right - left) / (2.0 * b);
+    // Midpoint rule: the mean speeds along the mean heading of the step.
+    const double mid_heading = heading + (turn + next_turn) * dt / 4.0;
+    p += Vec2::from_polar((forward + next_forward) * dt / 2.0, mid_heading);
+    heading = wrap_angle_rad(heading + (turn + next_turn) * dt / 2.0);
+    forward = next_forward;
+    turn = next_turn;
   }
-  if (!s.present) return;
-  if (++s.frames_unseen > settings_.max_frames_unseen) {
-    s.present = false;
-    return;
+  e.position_m = p;
+  e.heading_rad = heading;
+  e.velocity_mps = Vec2::from_polar(forward, heading);
+  e.turn_rate_radps = turn;
+  return e;
+}
+
+void WorldModel::update_team(std::vector<Robot>& robots, std::vector<RobotState>& states,
+                             const std::vector<RobotObservation>& obs, bool own, std::int64_t frame,
+                             double time_s, bool gate_open, bool restart) {
+  // Every id ever seen keeps a slot; slots stay sorted by id (deterministic order).
+  for (const RobotObservation& o : obs) {
+    if (o.id < 0 || o.id > 255) continue;
+    const auto it = std::lower_bound(robots.begin(), robots.end(), o.id,
+                                     [](const Robot& r, int id) { return r.id < id; });
+    if (it == robots.end() || it->id != o.id) {
+      Robot fresh{o.id, RobotTrack(robot_track_), {}, {}};
+      fresh.command_frame.fill(-1);
+      const auto at = robots.insert(it, fresh);
+      RobotState s;
+      s.id = o.id;
+      states.insert(states.begin() + (at - robots.begin()), s);
+    }
   }
-  s.pose.position_m += s.velocity_mps * dt_s;
-  s.pose.heading_rad = wrap_angle_rad(s.pose.heading_rad + s.angular_velocity_radps * dt_s);
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    Robot& r = robots[i];
+    const RobotObservation* match = nullptr;
+    for (const RobotObservation& o : obs)
+      if (o.id == r.id) match = &o;
+    const bool seen = match && match->seen && valid(match->pose.position_m) &&
+                      std::isfinite(match->pose.heading_rad) &&
+                      (!match->has_velocity || (match->velocity_mps.is_finite() &&
+                                                std::isfinite(match->angular_velocity_radps)));
+    if (match && match->seen && !seen) ++counters_.rejected_robots;
+    TrackDetection d;
+    if (seen) {
+      d.position_m = match->pose.position_m;
+      d.heading_rad = wrap_angle_rad(match->pose.heading_rad);
+      d.has_velocity = match->has_velocity;
+      d.velocity_mps = match->velocity_mps;
+      d.turn_rate_radps = match->angular_velocity_radps;
+    }
+    const TrackVerdict v = r.track.update(frame, time_s, seen ? &d : nullptr, gate_open, restart);
+    counters_.outliers_robots += v == TrackVerdict::Outlier;
+    counters_.jumps_robots += v == TrackVerdict::Jump;
+    const TrackEstimate e =
+        own ? predicted_own(r, frame) : r.track.predicted(step_s_, settings_.horizon_frames());
+    RobotState& s = states[i];
+    s.present = e.present;
+    s.frames_unseen = e.frames_unseen;
+    // Absent: nothing of the past stays in the state (a warm start could not know it).
+    s.pose = e.present ? to_team(Pose{e.position_m, e.heading_rad}) : Pose{};
+    s.velocity_mps = e.present ? to_team(e.velocity_mps) : Vec2{};
+    s.angular_velocity_radps = e.turn_rate_radps;  // a half turn keeps the sense of rotation
+  }
+}
+
+void WorldModel::commands_sent(std::int64_t frame, std::span<const SentCommand> commands) {
+  for (const SentCommand& c : commands) {
+    const auto it = std::lower_bound(allies_.begin(), allies_.end(), c.robot_id,
+                                     [](const Robot& r, int id) { return r.id < id; });
+    if (it == allies_.end() || it->id != c.robot_id) continue;
+    const auto slot = static_cast<std::size_t>(((frame % kMaxHorizonFrames) + kMaxHorizonFrames) %
+                                               kMaxHorizonFrames);
+    it->command_frame[slot] = frame;
+    it->command[slot] = c.command;
+  }
 }
 
 void WorldModel::update_game(const RefereeCommand& referee, double time_s) {
@@ -130,33 +235,20 @@ void WorldModel::update_game(const RefereeCommand& referee, double time_s) {
 
 const WorldState& WorldModel::update(const Frame& frame, const RefereeCommand& referee) {
   const double dt_s = has_previous_ ? frame.time_s - state_.time_s : 0.0;
-  const bool first = !has_previous_;
+  // The prediction ahead steps by the camera's period (a missed frame aside).
+  if (dt_s > 0.0 && dt_s <= 0.1) step_s_ = dt_s;
+  // A new referee command is a boundary of the filters' memory: the referee may move everything,
+  // and replay's warm start begins at such a command. While play is stopped, every detection is
+  // taken at once (robots and ball are being placed; nobody plays on them).
+  const bool restart = !has_command_ || !same_command(last_command_, referee);
+  const bool gate_open = referee.foul != Foul::GameOn;
   state_.frame = frame.number;
   state_.time_s = frame.time_s;
-  update_ball(frame.ball, dt_s);
-
-  auto update_team = [&](std::vector<RobotState>& states,
-                         const std::vector<RobotObservation>& obs) {
-    // Every id ever seen keeps a slot; slots stay sorted by id (deterministic order).
-    for (const RobotObservation& o : obs) {
-      if (o.id < 0 || o.id > 255) continue;
-      const auto it = std::lower_bound(states.begin(), states.end(), o.id,
-                                       [](const RobotState& s, int id) { return s.id < id; });
-      if (it == states.end() || it->id != o.id) {
-        RobotState fresh;
-        fresh.id = o.id;
-        states.insert(it, fresh);
-      }
-    }
-    for (RobotState& s : states) {
-      const RobotObservation* match = nullptr;
-      for (const RobotObservation& o : obs)
-        if (o.id == s.id) match = &o;
-      update_robot(s, match, dt_s, first);
-    }
-  };
-  update_team(state_.allies, frame.team(color_));
-  update_team(state_.opponents, frame.team(opponent_of(color_)));
+  update_ball(frame.ball, frame.number, frame.time_s, gate_open, restart);
+  update_team(allies_, state_.allies, frame.team(color_), true, frame.number, frame.time_s,
+              gate_open, restart);
+  update_team(opponents_, state_.opponents, frame.team(opponent_of(color_)), false, frame.number,
+              frame.time_s, gate_open, restart);
   update_game(referee, frame.time_s);
   has_previous_ = true;
   return state_;

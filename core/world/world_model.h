@@ -1,27 +1,94 @@
-// The world model: turns vision frames (field coordinates) into the team's WorldState. It
-// estimates velocities when the source gives none, keeps a ball or robot that vanishes for a few
-// frames (predicted forward), then marks it absent, and rejects and counts NaN or out-of-field
-// coordinates so they never reach a decision. Mirroring happens here, at the edge: a team that
-// defends the +x goal sees the field rotated by 180 degrees.
+// The world model: turns vision frames (field coordinates) into the team's WorldState.
+// - A Kalman filter tracks the ball and each robot (core/world/kalman_track.h): positions
+//   smoothed, velocities estimated (or the source's, when it reports them, used as
+//   measurements), a lost object predicted for a few frames and then absent.
+// - Bad detections never reach a decision: NaN or out-of-field coordinates are rejected and
+//   counted; a detection the filter finds implausible (Mahalanobis gate) is rejected and counted,
+//   until enough consistent detections say the object really moved (a kick, the referee
+//   placing it); while the referee has stopped play every detection is taken at once.
+// - Each detection counts on its own: a frame without the ball, or with one robot missing or
+//   absurd, still updates everything else.
+// - Latency: the state handed to the strategy is predicted forward to the moment the command it
+//   computes takes effect (vision latency plus the command's dead time), the team's own robots
+//   with the wheel commands it sent in those frames (commands_sent), the rest by their models.
+// - Mirroring happens here, at the edge: a team that defends the +x goal sees the field rotated
+//   by 180 degrees.
+// docs/world-model.md gives the models, the numbers and the rules.
 #pragma once
 #include <cstdint>
+#include <span>
+#include <vector>
 
+#include "core/control/wheel_command.h"
 #include "core/referee/referee_command.h"
 #include "core/world/frame.h"
+#include "core/world/kalman_track.h"
 #include "core/world/world_state.h"
 
 namespace vsss {
 
+// strategy.json's "world" section (parsed and checked in core/team/team_config.cpp).
 struct WorldModelSettings {
-  int max_frames_unseen = 15;       // predicted for this many frames, then absent
-  double velocity_smoothing = 0.5;  // weight of the newest finite-difference estimate
-  double ball_decel_mps2 = 0.3;     // used when predicting a lost ball
-  double field_margin_m = 0.15;     // coordinates this far outside the walls are rejected
+  int max_frames_unseen = 15;    // predicted for this many frames without a detection, then absent
+  double field_margin_m = 0.15;  // coordinates this far outside the walls (and goals) are rejected
+
+  // Timing.
+  int vision_latency_frames = 0;  // camera frames between capture and delivery
+  int command_delay_frames = 0;   // frames between sending a wheel command and its effect
+  int filter_memory_frames = 60;  // each filter restarts this often (replay's warm start)
+  int confirm_frames = 2;         // consistent detections outside the gate that make a jump real
+
+  // The ball (measurement and process noise, gate, model).
+  double ball_position_sigma_m = 0.002;
+  double ball_velocity_sigma_mps = 0.05;  // the source's velocities (FIRASim)
+  double ball_accel_sigma_mps2 = 3.0;
+  double ball_initial_speed_sigma_mps = 1.0;
+  double ball_gate_chi2 = 16.0;  // 2 degrees of freedom (position)
+  double ball_decel_mps2 = 0.0756;
+  double ball_wall_restitution = 0.3;
+
+  // Robots.
+  double robot_position_sigma_m = 0.002;
+  double robot_heading_sigma_rad = 0.02;
+  double robot_velocity_sigma_mps = 0.05;
+  double robot_turn_rate_sigma_radps = 0.5;
+  double robot_accel_sigma_mps2 = 3.0;
+  double robot_angular_accel_sigma_radps2 = 40.0;
+  double robot_initial_speed_sigma_mps = 0.5;
+  double robot_initial_turn_rate_sigma_radps = 10.0;
+  double robot_gate_chi2 = 20.0;  // 3 degrees of freedom (position and heading)
+
+  // The own robots' drive, for predicting them under the commands sent.
+  double robot_accel_mps2 = 1.26;  // each wheel's surface, speeding up
+  double robot_brake_mps2 = 6.0;   // ... slowing down
+  double wheel_radius_m = 0.020;   // from the "control" section
+  double half_track_m = 0.040;     // from the "control" section
+
+  // Frames ahead the strategy's state is predicted.
+  int horizon_frames() const { return vision_latency_frames + command_delay_frames; }
+  // How far back a frame (or a command sent) can still change the state: a warm start must begin
+  // at least this many frames before the frame it wants to reproduce.
+  int memory_frames() const { return filter_memory_frames + horizon_frames(); }
+  TrackSettings ball_track(const FieldGeometry& field) const;
+  TrackSettings robot_track() const;
 };
 
+// The most frames the state can be predicted ahead (latency plus dead time).
+inline constexpr int kMaxHorizonFrames = 15;
+
 struct WorldModelCounters {
-  std::int64_t rejected_ball = 0;
-  std::int64_t rejected_robots = 0;
+  std::int64_t rejected_ball = 0;    // NaN or out of the field
+  std::int64_t rejected_robots = 0;  // NaN or out of the field
+  std::int64_t outliers_ball = 0;    // outside the gate, not used
+  std::int64_t outliers_robots = 0;
+  std::int64_t jumps_ball = 0;  // outside the gate, then confirmed: the filter restarted there
+  std::int64_t jumps_robots = 0;
+};
+
+// A wheel command the team sent to one of its robots.
+struct SentCommand {
+  int robot_id = 0;
+  WheelCommand command;
 };
 
 class WorldModel {
@@ -30,8 +97,14 @@ class WorldModel {
              WorldModelSettings settings = {});
 
   const WorldState& update(const Frame& frame, const RefereeCommand& referee);
+  // The commands the team sent after deciding on frame `frame` (the frame of the last update):
+  // they move the own robots in the prediction of the next frames. A robot without a command is
+  // taken to have been sent zero speeds.
+  void commands_sent(std::int64_t frame, std::span<const SentCommand> commands);
+
   const WorldState& state() const { return state_; }
   const WorldModelCounters& counters() const { return counters_; }
+  const WorldModelSettings& settings() const { return settings_; }
 
   TeamColor color() const { return color_; }
   bool defends_positive_x() const { return mirrored_; }
@@ -45,18 +118,34 @@ class WorldModel {
   Quadrant to_team(Quadrant q) const;
 
  private:
+  struct Robot {
+    int id = 0;
+    RobotTrack track;
+    // The commands sent in the last frames, by frame number modulo the ring's size.
+    std::array<std::int64_t, kMaxHorizonFrames> command_frame{};
+    std::array<WheelCommand, kMaxHorizonFrames> command{};
+  };
+
   bool valid(Vec2 p) const;
-  void update_ball(const BallObservation& obs, double dt_s);
-  void update_robot(RobotState& s, const RobotObservation* obs, double dt_s, bool first);
+  void update_ball(const BallObservation& obs, std::int64_t frame, double time_s, bool gate_open,
+                   bool restart);
+  void update_team(std::vector<Robot>& robots, std::vector<RobotState>& states,
+                   const std::vector<RobotObservation>& obs, bool own, std::int64_t frame,
+                   double time_s, bool gate_open, bool restart);
+  TrackEstimate predicted_own(const Robot& r, std::int64_t frame) const;
   void update_game(const RefereeCommand& referee, double time_s);
 
   FieldGeometry field_;
   TeamColor color_;
   bool mirrored_;
   WorldModelSettings settings_;
+  TrackSettings robot_track_;
   WorldModelCounters counters_;
   WorldState state_;
+  BallTrack ball_;
+  std::vector<Robot> allies_, opponents_;  // in id order, like the state's
   bool has_previous_ = false;
+  double step_s_ = 1.0 / 60.0;  // the last frame period, for the prediction ahead
   RefereeCommand last_command_;
   double command_time_s_ = 0.0;
   bool has_command_ = false;

@@ -127,6 +127,9 @@ TEST(Coach, SwitchRecordsItsReasonAndCosts) {
   ASSERT_EQ(s.role(1), Role::Main);
   ASSERT_EQ(s.role(2), Role::Assistant);
   s.ball({0.15, -0.30});
+  // The world model takes a jump of the ball once world.confirm_frames detections agree on it
+  // (a one-frame glitch must switch nothing): until then no role changes.
+  for (int i = 1; i < s.config().world.confirm_frames; ++i) ASSERT_TRUE(s.tick().switches.empty());
   const TickTrace& t = s.tick();
   ASSERT_EQ(t.switches.size(), 2u);
   EXPECT_EQ(s.role(1), Role::Assistant);
@@ -155,6 +158,7 @@ TEST(Coach, NoSwitchBackSoonerThanTheMinimumRoleTime) {
   s.ball({0.15, 0.30});
   s.run(40);
   s.ball({0.15, -0.30});
+  s.run(s.config().world.confirm_frames - 1);  // the jump confirmed, as in the test above
   const double switched_at = s.tick().time_s;
   ASSERT_EQ(s.role(2), Role::Main);
   s.ball({0.15, 0.30});  // straight back

@@ -40,17 +40,23 @@ RobotObservation robot(int id, Vec2 p, double heading) {
 }
 
 TEST(WorldModel, BallVelocityEstimatedFromPositions) {
-  WorldModel w({}, TeamColor::Yellow, false);
+  WorldModelSettings settings;
+  settings.ball_decel_mps2 = 0.0;  // the staged ball does not slow down
+  WorldModel w({}, TeamColor::Yellow, false, settings);
   const Vec2 v{0.6, -0.3};
   w.update(ball_frame(0, {0, 0}), game_on());
   EXPECT_EQ(w.state().ball.velocity_mps, Vec2{});  // nothing to difference yet
-  for (int n = 1; n <= 30; ++n) w.update(ball_frame(n, v * (n * kDt)), game_on());
+  for (int n = 1; n <= 30; ++n) {
+    w.update(ball_frame(n, v * (n * kDt)), game_on());
+  }
   EXPECT_NEAR(w.state().ball.velocity_mps.x, v.x, 1e-3);
   EXPECT_NEAR(w.state().ball.velocity_mps.y, v.y, 1e-3);
-  // The estimate is smoothed: half of a sudden change at once (velocity_smoothing = 0.5).
+  // The ball stops: the estimate follows within a few frames, without a jump.
   const Vec2 last = v * (30 * kDt);
-  w.update(ball_frame(31, last), game_on());  // stopped
-  EXPECT_NEAR(w.state().ball.velocity_mps.x, v.x / 2, 1e-3);
+  for (int n = 31; n <= 45; ++n) {
+    w.update(ball_frame(n, last), game_on());
+  }
+  EXPECT_NEAR(w.state().ball.velocity_mps.x, 0.0, 0.02);
 }
 
 TEST(WorldModel, SourceVelocityIsTakenAsGiven) {
@@ -96,16 +102,15 @@ TEST(WorldModel, LostBallPredictedForwardThenAbsent) {
   f.ball.has_velocity = true;
   f.ball.velocity_mps = {0.6, 0.0};
   w.update(f, game_on());
-  double x = 0.0, speed = 0.6;
   for (int n = 1; n <= 5; ++n) {
     w.update(frame_at(n), game_on());  // not seen
     const BallState& b = w.state().ball;
     ASSERT_TRUE(b.present) << n;
     EXPECT_EQ(b.frames_unseen, n);
-    x += speed * kDt;
-    speed -= settings.ball_decel_mps2 * kDt;
-    EXPECT_NEAR(b.position_m.x, x, 1e-12) << n;  // rolling on, slowing
-    EXPECT_NEAR(b.velocity_mps.x, speed, 1e-12) << n;
+    // Rolling on, slowing at the constant rolling deceleration.
+    const double t = n * kDt, a = settings.ball_decel_mps2;
+    EXPECT_NEAR(b.position_m.x, 0.6 * t - a * t * t / 2, 1e-12) << n;
+    EXPECT_NEAR(b.velocity_mps.x, 0.6 - a * t, 1e-12) << n;
     EXPECT_EQ(b.position_m.y, 0.0);
   }
   w.update(frame_at(6), game_on());
@@ -228,7 +233,9 @@ TEST(WorldModel, MirroringRotatesTheFieldByPi) {
   EXPECT_NEAR(back.heading_rad, 1.0, 1e-12);
   EXPECT_EQ(back.position_m, p.position_m);
   // Velocity estimated from positions is mirrored too.
-  WorldModel m2({}, TeamColor::Blue, true);
+  WorldModelSettings constant_speed;
+  constant_speed.ball_decel_mps2 = 0.0;  // the staged ball does not slow down
+  WorldModel m2({}, TeamColor::Blue, true, constant_speed);
   for (int n = 0; n <= 30; ++n) m2.update(ball_frame(n, Vec2{0.4, 0.0} * (n * kDt)), game_on());
   EXPECT_NEAR(m2.state().ball.velocity_mps.x, -0.4, 1e-3);
 }
