@@ -299,15 +299,19 @@ std::optional<Regeneration> regenerate_at(const std::string& path, TeamColor tea
   if (!recorded || !head.frame(frame) || head.last_frame() != frame) return std::nullopt;
   const auto config = recorded_config(head.metadata(), team);
   const double min_role_time_s = config->coach.min_role_time_s;
+  // The world model forgets everything older than its memory_frames() (core/world/kalman_track.h):
+  // a start that far back at least reproduces its state, whatever its configuration.
+  WarmStartSettings settle = warm;
+  settle.settle_frames = std::max<std::int64_t>(warm.settle_frames, config->world.memory_frames());
 
   // The start that sees the referee command in force and the last set piece begin, and, when
   // that is far back, first a start only settle_frames before: the commands' timing matters
   // to few decisions (the restart of a set piece), and the check below says whether it did here.
   // (A failed quick try costs its frames again, so it is tried only when it saves many.)
-  const std::int64_t safe = warm_start_frame(head.referee_commands(), frame, warm.settle_frames);
+  const std::int64_t safe = warm_start_frame(head.referee_commands(), frame, settle.settle_frames);
   std::vector<std::int64_t> starts;
-  if (safe < frame - warm.settle_frames - warm.quick_when_further_than)
-    starts.push_back(frame - warm.settle_frames);
+  if (safe < frame - settle.settle_frames - settle.quick_when_further_than)
+    starts.push_back(frame - settle.settle_frames);
   starts.push_back(safe);
   // A second of frames at 60 Hz before the start, for the coach's last switches; more is read
   // when the log's frames come slower.

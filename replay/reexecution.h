@@ -118,7 +118,8 @@ std::map<std::int64_t, TickTrace> regenerate(const MatchLogReader& log, TeamColo
                                              const Clock& clock);
 
 // inspect's fast path. Re-executing from the first frame costs about a second at the end of a
-// full match; most of the team's memory is short (the world model forgets in a second, the coach's
+// full match; most of the team's memory is short (the world model forgets every frame older than
+// world.memory_frames(), one second by default, and restarts at each referee command; the coach's
 // whole state is in the record), so a fresh team resumed a few seconds before the frame usually
 // decides exactly what was recorded. The warm start begins no later than `settle_frames` before
 // the frame, and no later than the referee command in force and the last set piece (the world
@@ -140,7 +141,9 @@ struct Regeneration {
 // Opens the log at `path` itself, reading only the frames it needs. Nullopt when the log holds
 // no complete frame `frame` or no strategy team of that colour.
 struct WarmStartSettings {
-  std::int64_t settle_frames = 120;            // the quick start, and the least any start settles
+  // The quick start, and the least any start settles; never less than the recorded
+  // configuration's world.memory_frames().
+  std::int64_t settle_frames = 120;
   std::int64_t quick_when_further_than = 600;  // frames beyond settle_frames
 };
 std::optional<Regeneration> regenerate_at(const std::string& path, TeamColor team,
