@@ -92,6 +92,9 @@ nlohmann::ordered_json to_json(const live::LiveSummary& m, const std::string& lo
   j["garbage_total"] = m.garbage_total;
   j["garbage"] = nlohmann::ordered_json::object();
   for (const auto& [k, v] : m.garbage) j["garbage"][k] = v;
+  j["dropped_total"] = m.dropped_total;
+  j["dropped"] = nlohmann::ordered_json::object();
+  for (const auto& [k, v] : m.dropped) j["dropped"][k] = v;
   j["referee_commands"] = m.referee_commands;
   j["placements_sent"] = m.placements_sent;
   j["safety_stops"] = m.safety_stops;
@@ -158,6 +161,8 @@ int run_live_command(const LiveOptions& o) {
     log->set_final("frames_stale", std::to_string(m.frames_stale));
     log->set_final("garbage_total", std::to_string(m.garbage_total));
     for (const auto& [k, v] : m.garbage) log->set_final("garbage_" + k, std::to_string(v));
+    log->set_final("dropped_total", std::to_string(m.dropped_total));
+    for (const auto& [k, v] : m.dropped) log->set_final("dropped_" + k, std::to_string(v));
     log->set_final("score_yellow", std::to_string(m.score_yellow));
     log->set_final("score_blue", std::to_string(m.score_blue));
     log->set_final("safety_stops", std::to_string(m.safety_stops));
@@ -169,8 +174,11 @@ int run_live_command(const LiveOptions& o) {
     fmt::print("{}\n", to_json(m, log_path, scheduling).dump());
     return 0;
   }
-  fmt::print("stopped ({}): {} frames ticked, {} skipped, {} stale, {} garbage datagrams\n",
-             m.stop_reason, m.frames_ticked, m.frames_skipped, m.frames_stale, m.garbage_total);
+  fmt::print(
+      "stopped ({}): {} frames ticked, {} skipped, {} stale, {} garbage datagrams, {} absurd "
+      "detections dropped\n",
+      m.stop_reason, m.frames_ticked, m.frames_skipped, m.frames_stale, m.garbage_total,
+      m.dropped_total);
   fmt::print("latency arrival to command written: p50 {:.3f} ms, p99 {:.3f} ms, max {:.3f} ms\n",
              static_cast<double>(m.latency_p50_ns) / 1e6,
              static_cast<double>(m.latency_p99_ns) / 1e6,

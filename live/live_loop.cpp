@@ -156,6 +156,17 @@ class LiveLoop {
     ++logged;
   }
 
+  // An absurd detection: counted by kind and reason, logged like garbage (the first ones).
+  void dropped(const DroppedDetection& x) {
+    ++summary_.dropped[x.key()];
+    ++summary_.dropped_total;
+    if (dropped_logged_ < s_.max_logged_garbage)
+      event("dropped", x.detail, x.team);
+    else if (dropped_logged_ == s_.max_logged_garbage)
+      event("dropped", "further absurd detections only counted (final.dropped_*)");
+    ++dropped_logged_;
+  }
+
   void read_vision() {
     std::optional<VisionPacket> newest;
     std::int64_t newest_arrival_ns = 0;
@@ -173,6 +184,7 @@ class LiveLoop {
         garbage("vision", decoded.refusal, decoded.detail);
         continue;
       }
+      for (const DroppedDetection& x : decoded.dropped) dropped(x);
       const std::uint32_t step = decoded.value->step_ms;
       const bool older_than_pending = newest && step != 0 && newest->step_ms != 0 &&
                                       step <= newest->step_ms &&
@@ -342,6 +354,7 @@ class LiveLoop {
   std::int64_t last_arrival_real_ns_ = 0;
   double period_ns_ = 0.0;  // between frames, 0 until known
   std::map<std::string, std::size_t> garbage_logged_;
+  std::size_t dropped_logged_ = 0;
   std::vector<std::int64_t> latencies_;
   LiveSummary summary_;
 };

@@ -1,8 +1,9 @@
 // The real-time loop of live play: ticks the strategy core on every new vision frame (the
 // newest wins; frames that arrived during a tick are skipped and counted), sends the commands,
 // follows the referee (placements for set pieces), stops every robot when vision is silent,
-// on STOP and HALT and on exit, counts and drops garbage, and records the match like a
-// simulated one, with each frame's latency from arrival to command written.
+// on STOP and HALT and on exit, counts and drops garbage (and absurd detections, keeping the rest
+// of their frame), and records the match like a simulated one, with each frame's latency from
+// arrival to command written.
 #pragma once
 #include <netinet/in.h>
 
@@ -51,6 +52,9 @@ struct LiveSummary {
   std::int64_t frames_stale = 0;    // older than (or the same step as) a frame already used
   std::map<std::string, std::int64_t> garbage;  // "vision.not_protobuf" -> count
   std::int64_t garbage_total = 0;
+  // Absurd detections taken out of frames that were used otherwise (live/packet_sanity.h).
+  std::map<std::string, std::int64_t> dropped;  // "ball.not_finite" -> count
+  std::int64_t dropped_total = 0;
   std::int64_t referee_commands = 0;
   std::int64_t placements_sent = 0;
   std::int64_t safety_stops = 0;  // times every robot was stopped (silence, STOP/HALT, exit)

@@ -2,8 +2,9 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
-#include <set>
+#include <map>
 
 namespace vsss::live {
 
@@ -13,50 +14,101 @@ bool finite(Vec2 v) {
   return std::isfinite(v.x) && std::isfinite(v.y);
 }
 
-std::optional<std::string> check_position(const char* what, Vec2 p, const FieldGeometry& field,
-                                          const SanityLimits& limits) {
-  if (!finite(p)) return fmt::format("{}: position not finite", what);
+struct Problem {
+  DropReason reason;
+  std::string detail;
+};
+
+std::optional<Problem> check_position(Vec2 p, const FieldGeometry& field,
+                                      const SanityLimits& limits) {
+  if (!finite(p)) return Problem{DropReason::NotFinite, "position not finite"};
   // The goals reach past the walls: the margin counts from the back of the goal.
   const double max_x = field.half_length_m() + field.goal_depth_m + limits.outside_field_m;
   const double max_y = field.half_width_m() + limits.outside_field_m;
   if (std::abs(p.x) > max_x || std::abs(p.y) > max_y)
-    return fmt::format("{}: position ({:.3f}, {:.3f}) m far outside the field", what, p.x, p.y);
+    return Problem{DropReason::FarOutside,
+                   fmt::format("position ({:.3f}, {:.3f}) m far outside the field", p.x, p.y)};
   return std::nullopt;
 }
 
-std::optional<std::string> check_velocity(const char* what, Vec2 v, const SanityLimits& limits) {
-  if (!finite(v)) return fmt::format("{}: velocity not finite", what);
+std::optional<Problem> check_velocity(Vec2 v, const SanityLimits& limits) {
+  if (!finite(v)) return Problem{DropReason::NotFinite, "velocity not finite"};
   if (std::hypot(v.x, v.y) > limits.max_speed_mps)
-    return fmt::format("{}: speed {:.1f} m/s", what, std::hypot(v.x, v.y));
+    return Problem{DropReason::TooFast, fmt::format("speed {:.1f} m/s", std::hypot(v.x, v.y))};
+  return std::nullopt;
+}
+
+std::optional<Problem> check_robot(const RobotObservation& r, const FieldGeometry& field,
+                                   const SanityLimits& limits) {
+  if (r.id < 0 || r.id > limits.max_robot_id) return Problem{DropReason::BadId, "bad id"};
+  if (auto e = check_position(r.pose.position_m, field, limits)) return e;
+  if (!std::isfinite(r.pose.heading_rad))
+    return Problem{DropReason::NotFinite, "orientation not finite"};
+  if (std::abs(r.pose.heading_rad) > limits.max_abs_angle_rad)
+    return Problem{DropReason::BadAngle, fmt::format("orientation {}", r.pose.heading_rad)};
+  if (auto e = check_velocity(r.velocity_mps, limits)) return e;
+  if (!std::isfinite(r.angular_velocity_radps))
+    return Problem{DropReason::NotFinite, "angular speed not finite"};
+  if (std::abs(r.angular_velocity_radps) > limits.max_angular_radps)
+    return Problem{DropReason::TooFast, fmt::format("angular speed {}", r.angular_velocity_radps)};
   return std::nullopt;
 }
 
 }  // namespace
 
-std::optional<std::string> absurd_vision(const VisionPacket& packet, const FieldGeometry& field,
-                                         const SanityLimits& limits) {
-  const Frame& f = packet.frame;
-  if (auto e = check_position("ball", f.ball.position_m, field, limits)) return e;
-  if (auto e = check_velocity("ball", f.ball.velocity_mps, limits)) return e;
-  for (TeamColor team : {TeamColor::Yellow, TeamColor::Blue}) {
-    const auto& robots = f.team(team);
-    if (robots.size() > limits.max_robots_per_team)
-      return fmt::format("{} robots for {}", robots.size(), to_string(team));
-    std::set<int> ids;
-    for (const RobotObservation& r : robots) {
-      const std::string what = fmt::format("{} robot {}", to_string(team), r.id);
-      if (r.id < 0 || r.id > limits.max_robot_id) return fmt::format("{}: bad id", what);
-      if (!ids.insert(r.id).second) return fmt::format("{}: listed twice", what);
-      if (auto e = check_position(what.c_str(), r.pose.position_m, field, limits)) return e;
-      if (!std::isfinite(r.pose.heading_rad) ||
-          std::abs(r.pose.heading_rad) > limits.max_abs_angle_rad)
-        return fmt::format("{}: orientation {}", what, r.pose.heading_rad);
-      if (auto e = check_velocity(what.c_str(), r.velocity_mps, limits)) return e;
-      if (!std::isfinite(r.angular_velocity_radps) ||
-          std::abs(r.angular_velocity_radps) > limits.max_angular_radps)
-        return fmt::format("{}: angular speed {}", what, r.angular_velocity_radps);
+const char* to_string(DropReason r) {
+  switch (r) {
+    case DropReason::NotFinite: return "not_finite";
+    case DropReason::FarOutside: return "far_outside";
+    case DropReason::TooFast: return "too_fast";
+    case DropReason::BadAngle: return "bad_angle";
+    case DropReason::BadId: return "bad_id";
+    case DropReason::ListedTwice: return "listed_twice";
+  }
+  return "?";
+}
+
+std::string DroppedDetection::key() const {
+  return fmt::format("{}.{}", ball ? "ball" : "robot", to_string(reason));
+}
+
+std::vector<DroppedDetection> drop_absurd_detections(VisionPacket& packet,
+                                                     const FieldGeometry& field,
+                                                     const SanityLimits& limits) {
+  std::vector<DroppedDetection> dropped;
+  Frame& f = packet.frame;
+  if (f.ball.seen) {
+    auto e = check_position(f.ball.position_m, field, limits);
+    if (!e && f.ball.has_velocity) e = check_velocity(f.ball.velocity_mps, limits);
+    if (e) {
+      dropped.push_back({true, TeamColor::None, -1, e->reason, "ball: " + e->detail});
+      f.ball = BallObservation{};
     }
   }
+  for (TeamColor team : {TeamColor::Yellow, TeamColor::Blue}) {
+    std::vector<RobotObservation>& robots = f.team(team);
+    std::map<int, int> listed;  // id -> detections (ordered: deterministic)
+    for (const RobotObservation& r : robots) ++listed[r.id];
+    std::vector<RobotObservation> kept;
+    kept.reserve(robots.size());
+    for (const RobotObservation& r : robots) {
+      const std::string what = fmt::format("{} robot {}", to_string(team), r.id);
+      std::optional<Problem> e = check_robot(r, field, limits);
+      if (!e && listed[r.id] > 1) e = Problem{DropReason::ListedTwice, "listed twice"};
+      if (e)
+        dropped.push_back({false, team, r.id, e->reason, what + ": " + e->detail});
+      else
+        kept.push_back(r);
+    }
+    robots = std::move(kept);
+  }
+  return dropped;
+}
+
+std::optional<std::string> absurd_vision(const VisionPacket& packet, const SanityLimits& limits) {
+  for (TeamColor team : {TeamColor::Yellow, TeamColor::Blue})
+    if (packet.frame.team(team).size() > limits.max_robots_per_team)
+      return fmt::format("{} robots for {}", packet.frame.team(team).size(), to_string(team));
   if (packet.field) {
     const FiraField& g = *packet.field;
     for (double v : {g.width_m, g.length_m, g.goal_width_m, g.goal_depth_m, g.center_radius_m,

@@ -9,7 +9,6 @@
 #include <limits>
 #include <numbers>
 
-#include "live/packet_sanity.h"
 #include "packet.pb.h"
 #include "vssref_command.pb.h"
 #include "vssref_placement.pb.h"
@@ -107,13 +106,15 @@ Decoded<VisionPacket> decode_environment(std::string_view bytes, const FieldGeom
   if (auto n = mistyped_field(f, 3))
     return refuse<VisionPacket>(Refusal::WrongMessage,
                                 fmt::format("not a Frame: field {} has another wire type", *n));
-  if (!f.has_ball()) return refuse<VisionPacket>(Refusal::WrongMessage, "Frame without a ball");
   VisionPacket p;
   p.step_ms = env.step();
-  p.frame.ball.seen = true;
-  p.frame.ball.position_m = {f.ball().x(), f.ball().y()};
-  p.frame.ball.has_velocity = true;
-  p.frame.ball.velocity_mps = {f.ball().vx(), f.ball().vy()};
+  // A camera that lost the ball (a robot over it) sends the frame without one.
+  if (f.has_ball()) {
+    p.frame.ball.seen = true;
+    p.frame.ball.position_m = {f.ball().x(), f.ball().y()};
+    p.frame.ball.has_velocity = true;
+    p.frame.ball.velocity_mps = {f.ball().vx(), f.ball().vy()};
+  }
   for (const auto& r : f.robots_yellow()) p.frame.yellow.push_back(from_pb(r));
   for (const auto& r : f.robots_blue()) p.frame.blue.push_back(from_pb(r));
   if (env.has_field()) {
@@ -123,8 +124,9 @@ Decoded<VisionPacket> decode_environment(std::string_view bytes, const FieldGeom
   }
   p.goals_blue = env.goals_blue();
   p.goals_yellow = env.goals_yellow();
-  if (auto why = absurd_vision(p, field)) return refuse<VisionPacket>(Refusal::AbsurdValue, *why);
+  if (auto why = absurd_vision(p)) return refuse<VisionPacket>(Refusal::AbsurdValue, *why);
   Decoded<VisionPacket> d;
+  d.dropped = drop_absurd_detections(p, field);
   d.value = std::move(p);
   return d;
 }
@@ -133,11 +135,13 @@ std::string encode_environment(const VisionPacket& p) {
   fira_message::sim_to_ref::Environment env;
   env.set_step(p.step_ms);
   fira_message::Frame* f = env.mutable_frame();
-  fira_message::Ball* b = f->mutable_ball();
-  b->set_x(p.frame.ball.position_m.x);
-  b->set_y(p.frame.ball.position_m.y);
-  b->set_vx(p.frame.ball.velocity_mps.x);
-  b->set_vy(p.frame.ball.velocity_mps.y);
+  if (p.frame.ball.seen) {
+    fira_message::Ball* b = f->mutable_ball();
+    b->set_x(p.frame.ball.position_m.x);
+    b->set_y(p.frame.ball.position_m.y);
+    b->set_vx(p.frame.ball.velocity_mps.x);
+    b->set_vy(p.frame.ball.velocity_mps.y);
+  }
   // FIRASim lists the robots it has; an unseen robot is simply absent.
   for (const RobotObservation& r : p.frame.yellow)
     if (r.seen) to_pb(r, f->add_robots_yellow());

@@ -1,5 +1,6 @@
 // The FIRASim and VSSReferee codecs against hand-made wire bytes (the field numbers of
-// protocols.md), and every kind of garbage refused with its reason.
+// protocols.md), every kind of garbage refused with its reason, and an absurd detection dropped
+// from a frame that passes otherwise.
 #include "live/protocol_codec.h"
 
 #include <gtest/gtest.h>
@@ -48,6 +49,14 @@ WireBytes environment(double ball_x = 0.25) {
 }
 
 const FieldGeometry kField;
+
+RobotObservation test_robot(int id) {
+  RobotObservation r;
+  r.id = id;
+  r.seen = true;
+  r.pose = {{0.01 * id, 0.0}, 0.0};
+  return r;
+}
 
 TEST(live_codec, DecodesAnEnvironmentByFieldNumber) {
   const auto d = decode_environment(environment().str(), kField);
@@ -201,25 +210,102 @@ TEST(live_codec, WrongMessagesAreRefused) {
   EXPECT_EQ(no_frame.refusal, Refusal::WrongMessage);
 }
 
-TEST(live_codec, AbsurdValuesAreRefused) {
-  const auto nan = decode_environment(environment(std::nan("")).str(), kField);
-  EXPECT_FALSE(nan.value);
-  EXPECT_EQ(nan.refusal, Refusal::AbsurdValue);
-  const auto far = decode_environment(environment(40.0).str(), kField);
-  EXPECT_FALSE(far.value);
-  EXPECT_EQ(far.refusal, Refusal::AbsurdValue) << far.detail;
-  // In the goal, or just behind a wall, is plausible (vision noise, a ball in the goal).
-  EXPECT_TRUE(decode_environment(environment(0.83).str(), kField).value);
+TEST(live_codec, AFrameWithoutABallIsAFrame) {
+  // A camera that lost the ball (a robot over it) sends the frame without one: the robots pass.
+  WireBytes frame;
+  frame.message(2, robot(0, -0.25, 0.0, 0.5)).message(3, robot(1, 0.5, -0.2, 3.0));
+  const auto d = decode_environment(WireBytes().varint(1, 16).message(2, frame).str(), kField);
+  ASSERT_TRUE(d.value) << d.detail;
+  EXPECT_FALSE(d.value->frame.ball.seen);
+  EXPECT_EQ(d.value->frame.yellow.size(), 1u);
+  EXPECT_EQ(d.value->frame.blue.size(), 1u);
+  EXPECT_TRUE(d.dropped.empty());
+  // And back: an unseen ball is not written, so it stays unseen.
+  const auto again = decode_environment(encode_environment(*d.value), kField);
+  ASSERT_TRUE(again.value);
+  EXPECT_EQ(*again.value, *d.value);
+}
 
-  VisionPacket p = *decode_environment(environment().str(), kField).value;
-  p.frame.yellow[1].id = p.frame.yellow[0].id;
-  EXPECT_EQ(decode_environment(encode_environment(p), kField).refusal, Refusal::AbsurdValue);
-  p = *decode_environment(environment().str(), kField).value;
+TEST(live_codec, AnAbsurdDetectionIsDroppedAndTheRestOfTheFramePasses) {
+  const VisionPacket clean = *decode_environment(environment().str(), kField).value;
+  // The ball at NaN: the ball is not seen, the three robots pass untouched.
+  const auto nan = decode_environment(environment(std::nan("")).str(), kField);
+  ASSERT_TRUE(nan.value) << nan.detail;
+  EXPECT_FALSE(nan.value->frame.ball.seen);
+  EXPECT_EQ(nan.value->frame.yellow, clean.frame.yellow);
+  EXPECT_EQ(nan.value->frame.blue, clean.frame.blue);
+  ASSERT_EQ(nan.dropped.size(), 1u);
+  EXPECT_TRUE(nan.dropped[0].ball);
+  EXPECT_EQ(nan.dropped[0].key(), "ball.not_finite");
+  // 40 m away: far outside.
+  const auto far = decode_environment(environment(40.0).str(), kField);
+  ASSERT_TRUE(far.value);
+  EXPECT_FALSE(far.value->frame.ball.seen);
+  ASSERT_EQ(far.dropped.size(), 1u);
+  EXPECT_EQ(far.dropped[0].key(), "ball.far_outside");
+  // In the goal, or just behind a wall, is plausible (vision noise, a ball in the goal).
+  const auto in_goal = decode_environment(environment(0.83).str(), kField);
+  ASSERT_TRUE(in_goal.value);
+  EXPECT_TRUE(in_goal.value->frame.ball.seen);
+  EXPECT_TRUE(in_goal.dropped.empty());
+
+  // One robot 12 m off the field, one with an infinite orientation, one too fast: each is
+  // taken off its team's list with its reason, and nothing else changes.
+  VisionPacket p = clean;
+  p.frame.yellow[1].pose.position_m = {12.0, 0.0};
   p.frame.blue[0].pose.heading_rad = std::numeric_limits<double>::infinity();
-  EXPECT_FALSE(decode_environment(encode_environment(p), kField).value);
-  p = *decode_environment(environment().str(), kField).value;
+  auto d = decode_environment(encode_environment(p), kField);
+  ASSERT_TRUE(d.value) << d.detail;
+  EXPECT_EQ(d.value->frame.ball, clean.frame.ball);
+  ASSERT_EQ(d.value->frame.yellow.size(), 1u);
+  EXPECT_EQ(d.value->frame.yellow[0], clean.frame.yellow[0]);
+  EXPECT_TRUE(d.value->frame.blue.empty());
+  ASSERT_EQ(d.dropped.size(), 2u);
+  EXPECT_EQ(d.dropped[0].key(), "robot.far_outside");
+  EXPECT_EQ(d.dropped[0].team, TeamColor::Yellow);
+  EXPECT_EQ(d.dropped[0].robot_id, 2);
+  EXPECT_EQ(d.dropped[1].key(), "robot.not_finite");
+  EXPECT_EQ(d.dropped[1].team, TeamColor::Blue);
+  p = clean;
   p.frame.blue[0].velocity_mps = {300.0, 0.0};
-  EXPECT_FALSE(decode_environment(encode_environment(p), kField).value);
+  d = decode_environment(encode_environment(p), kField);
+  ASSERT_TRUE(d.value);
+  EXPECT_TRUE(d.value->frame.blue.empty());
+  ASSERT_EQ(d.dropped.size(), 1u);
+  EXPECT_EQ(d.dropped[0].key(), "robot.too_fast");
+  // Two detections of one robot: neither can be trusted.
+  p = clean;
+  p.frame.yellow[1].id = p.frame.yellow[0].id;
+  d = decode_environment(encode_environment(p), kField);
+  ASSERT_TRUE(d.value);
+  EXPECT_TRUE(d.value->frame.yellow.empty());
+  EXPECT_EQ(d.value->frame.blue, clean.frame.blue);
+  ASSERT_EQ(d.dropped.size(), 2u);
+  EXPECT_EQ(d.dropped[0].key(), "robot.listed_twice");
+  // An id no robot has.
+  WireBytes frame;
+  frame.message(2, robot(40, 0.1, 0.1, 0.0)).message(2, robot(1, 0.2, 0.1, 0.0));
+  d = decode_environment(WireBytes().varint(1, 16).message(2, frame).str(), kField);
+  ASSERT_TRUE(d.value);
+  ASSERT_EQ(d.value->frame.yellow.size(), 1u);
+  EXPECT_EQ(d.value->frame.yellow[0].id, 1);
+  ASSERT_EQ(d.dropped.size(), 1u);
+  EXPECT_EQ(d.dropped[0].key(), "robot.bad_id");
+}
+
+TEST(live_codec, AbsurdValuesAreRefused) {
+  // What no single detection explains refuses the packet: more robots than a team has, a field
+  // of impossible size.
+  VisionPacket p = *decode_environment(environment().str(), kField).value;
+  for (int id = 3; id < 20; ++id) p.frame.yellow.push_back(test_robot(id));
+  const auto crowd = decode_environment(encode_environment(p), kField);
+  EXPECT_FALSE(crowd.value);
+  EXPECT_EQ(crowd.refusal, Refusal::AbsurdValue) << crowd.detail;
+  p = *decode_environment(environment().str(), kField).value;
+  p.field->width_m = std::nan("");
+  const auto field = decode_environment(encode_environment(p), kField);
+  EXPECT_FALSE(field.value);
+  EXPECT_EQ(field.refusal, Refusal::AbsurdValue) << field.detail;
 
   WireBytes foul42;
   foul42.varint(1, 42).fixed64(4, 1.0);

@@ -28,6 +28,7 @@ struct Session {
   int garbage_sent = 0;  // on both sockets
   int referee_garbage_sent = 0;
   int stale_sent = 0;
+  int dropped_sent = 0;  // absurd detections inside frames otherwise used
 };
 
 constexpr std::size_t kHaltedFrames = 10;
@@ -86,16 +87,17 @@ Session play(const std::vector<Frame>& frames, TeamColor team, bool with_garbage
       std::string junk(1 + rng() % 120, '\0');
       for (char& c : junk) c = static_cast<char>(rng());
       const std::string valid = test::environment_bytes(frames[i], step);
-      Frame nan_frame = frames[i];
-      nan_frame.ball.position_m.x = std::nan("");
-      Frame far_frame = frames[i];
-      if (!far_frame.yellow.empty()) far_frame.yellow[0].pose.position_m = {12.0, 0.0};
+      // A field of NaN width: absurd as a whole, refused.
+      VisionPacket bad_field;
+      bad_field.step_ms = step + 8;
+      bad_field.frame = frames[i];
+      bad_field.field = FiraField{std::nan(""), 1.5, 0.4, 0.1, 0.2, 0.7, 0.15, 0.375};
       switch (i % 8) {
         case 0: send(vision, junk); break;
         case 1: send(vision, valid.substr(0, valid.size() / 2)); break;
         case 2: send(vision, encode_command_packet({TeamColor::Blue, {{0, 9.0, 9.0}}})); break;
-        case 3: send(vision, test::environment_bytes(nan_frame, step + 8)); break;
-        case 4: send(vision, test::environment_bytes(far_frame, step + 8)); break;
+        case 3: send(vision, encode_environment(bad_field)); break;
+        case 4: send(vision, valid.substr(0, valid.size() / 3)); break;  // and see below
         case 5: send(vision, encode_referee_command(command(Foul::GameOn))); break;
         case 6: send(vision, ""); break;
         case 7: break;
@@ -115,7 +117,20 @@ Session play(const std::vector<Frame>& frames, TeamColor team, bool with_garbage
     }
     if (i == frames.size() / 2 + kHaltedFrames)
       send(referee, encode_referee_command(command(Foul::GameOn)));
-    send(vision, test::environment_bytes(frames[i], step));
+    if (with_garbage && i % 8 == 4) {
+      // The frame with one more robot, 12 m off the field or at NaN: that detection is dropped
+      // and counted, the rest of the frame is the frame.
+      Frame absurd = frames[i];
+      RobotObservation ghost;
+      ghost.id = 9;
+      ghost.seen = true;
+      ghost.pose.position_m = i % 16 == 4 ? Vec2{12.0, 0.0} : Vec2{std::nan(""), 0.1};
+      absurd.blue.push_back(ghost);
+      send(vision, test::environment_bytes(absurd, step));
+      ++s.dropped_sent;
+    } else {
+      send(vision, test::environment_bytes(frames[i], step));
+    }
     if (with_garbage && i % 8 == 7 && i > 0) {
       // A repeated older frame after the new one: stale, dropped, not garbage.
       send(vision, test::environment_bytes(frames[i - 1], step - 16));
@@ -154,7 +169,10 @@ Session play(const std::vector<Frame>& frames, TeamColor team, bool with_garbage
 }
 
 TEST(live_loopback, CommandsForEveryFrameEqualReexecutionOfTheLog) {
-  const auto frames = test::recorded_frames(300);
+  auto frames = test::recorded_frames(300);
+  // Partial frames, as a real camera sends them: the ball occluded now and then, a robot lost.
+  for (std::size_t i = 13; i < frames.size(); i += 29) frames[i].ball.seen = false;
+  for (std::size_t i = 7; i < frames.size(); i += 41) frames[i].blue.erase(frames[i].blue.begin());
   test::TempDir dir;
   const Session s = play(frames, TeamColor::Yellow, false, dir, "clean");
   ASSERT_EQ(s.exit_status, 0);
@@ -189,6 +207,9 @@ TEST(live_loopback, CommandsForEveryFrameEqualReexecutionOfTheLog) {
   const auto log = replay::MatchLogReader::open(s.log);
   EXPECT_EQ(log.metadata().source, "live");
   EXPECT_EQ(log.frame_count(), static_cast<std::int64_t>(frames.size()));
+  // The partial frames were played as they came.
+  for (std::size_t i = 13; i < frames.size(); i += 29)
+    EXPECT_FALSE(log.frame(static_cast<std::int64_t>(i))->ball.seen) << "frame " << i;
   const auto latency = log.latency(TeamColor::Yellow);
   ASSERT_EQ(latency.size(), frames.size());
   for (const auto& l : latency) {
@@ -251,6 +272,9 @@ TEST(live_loopback, GarbageInTheVisionStreamChangesNoDecision) {
   EXPECT_TRUE(dirty.every_batch_for_our_team);
   EXPECT_EQ(dirty.summary["garbage_total"], dirty.garbage_sent) << dirty.summary.dump();
   EXPECT_EQ(dirty.summary["frames_stale"], dirty.stale_sent);
+  EXPECT_EQ(dirty.summary["dropped_total"], dirty.dropped_sent) << dirty.summary.dump();
+  for (const char* kind : {"robot.far_outside", "robot.not_finite"})
+    EXPECT_GT(dirty.summary["dropped"].value(kind, 0), 0) << kind << ": " << dirty.summary.dump();
   EXPECT_EQ(dirty.summary["frames_ticked"], frames.size());
   for (const char* kind : {"vision.not_protobuf", "vision.wrong_message", "vision.absurd_value",
                            "referee.not_protobuf"})
