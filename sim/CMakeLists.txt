@@ -3,9 +3,11 @@
 find_package(box2d REQUIRED)
 
 add_library(vsss_sim STATIC
+  physics_profile.cpp
   physics_world.cpp
   referee.cpp
   vision_model.cpp
+  wheel_drive.cpp
 )
 target_link_libraries(vsss_sim PUBLIC vsss_core PRIVATE box2d::box2d)
 target_sources(vsss_sim PRIVATE match_recording.cpp match_runner.cpp team_controller.cpp)

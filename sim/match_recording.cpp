@@ -13,6 +13,7 @@ replay::MatchMetadata match_metadata(const MatchSettings& s) {
   meta.field = s.field;
   meta.extra["duration_s"] = fmt::format("{}", s.duration_s);
   meta.extra["substeps"] = std::to_string(s.physics.substeps);
+  meta.extra["physics_profile"] = s.physics_profile;
   meta.extra["blue_on_left"] = s.referee.blue_on_left ? "true" : "false";
   for (const auto& [color, kind, config] :
        {std::tuple{TeamColor::Yellow, s.yellow, s.yellow_config},

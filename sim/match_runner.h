@@ -21,9 +21,10 @@ struct MatchSettings {
   std::string blue = "chaser";
   std::shared_ptr<const TeamConfig> yellow_config;  // for a "vsss" team
   std::shared_ptr<const TeamConfig> blue_config;
-  VisionNoise noise;  // off by default
-  PhysicsSettings physics;
-  RefereeSettings referee;  // half_duration_s is set from duration_s
+  VisionNoise noise;                        // off by default
+  PhysicsSettings physics;                  // a profile (sim/physics_profile.h)
+  std::string physics_profile = "firasim";  // the name `physics` came from, for the log
+  RefereeSettings referee;                  // half_duration_s is set from duration_s
   FieldGeometry field;
 };
 

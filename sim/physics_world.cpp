@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/geometry/angle.h"
+#include "sim/wheel_drive.h"
 
 namespace vsss::sim {
 namespace {
@@ -35,7 +36,7 @@ Vec2 to_metres(b2Vec2 units) {
 }
 
 // Fixture user data: which material a contact involves.
-enum Material : std::uintptr_t { kWall = 1, kRobot = 2, kBall = 3 };
+enum Material : std::uintptr_t { kWall = 1, kRobot = 2, kBall = 3, kWheel = 4 };
 
 Material material_of(b2Fixture* fixture) {  // Box2D 2.4 has no const GetUserData
   return static_cast<Material>(fixture->GetUserData().pointer);
@@ -50,6 +51,10 @@ class PairMaterials : public b2ContactListener {
   void BeginContact(b2Contact* contact) override {
     Material a = material_of(contact->GetFixtureA());
     Material b = material_of(contact->GetFixtureB());
+    // A wheel is the robot, but for the ball's friction: rubber, not the body's plastic.
+    const bool wheel = a == kWheel || b == kWheel;
+    if (a == kWheel) a = kRobot;
+    if (b == kWheel) b = kRobot;
     if (a > b) std::swap(a, b);
     double restitution = s_.robot_robot_restitution;
     double friction = s_.robot_robot_friction;
@@ -58,10 +63,10 @@ class PairMaterials : public b2ContactListener {
       friction = s_.robot_wall_friction;
     } else if (a == kWall && b == kBall) {
       restitution = s_.ball_wall_restitution;
-      friction = s_.ball_friction;
+      friction = s_.ball_wall_friction;
     } else if (a == kRobot && b == kBall) {
       restitution = s_.ball_robot_restitution;
-      friction = s_.ball_friction;
+      friction = wheel ? s_.ball_wheel_friction : s_.ball_robot_friction;
     }
     contact->SetRestitution(static_cast<float>(restitution));
     contact->SetFriction(static_cast<float>(friction));
@@ -137,7 +142,7 @@ std::uint64_t fnv1a(std::uint64_t hash, float value) {
 
 struct PhysicsWorld::Impl {
   Impl(const FieldGeometry& f, const PhysicsSettings& s)
-      : field(f), settings(s), world(b2Vec2(0.0f, 0.0f)), materials(settings) {}
+      : field(f), settings(s), world(b2Vec2(0.0f, 0.0f)), materials(settings), drive(s.robot) {}
 
   FieldGeometry field;
   PhysicsSettings settings;
@@ -145,13 +150,22 @@ struct PhysicsWorld::Impl {
   PairMaterials materials;
   b2Body* walls = nullptr;
   std::vector<b2Body*> robots;  // blue 0..n-1, then yellow 0..n-1: the stepping and hash order
-  std::vector<WheelCommand> commands;
+  std::vector<WheelCommand> commands;  // as last set
+  // The commands on their way to the motors: command_delay_frames of them per robot, a ring
+  // whose slot `delay_slot` holds the oldest.
+  std::vector<WheelCommand> delay_line;
+  std::size_t delay_slot = 0;
+  std::vector<WheelCommand> due_commands;  // this frame's, kept to reuse the allocation
   b2Body* ball = nullptr;
   std::int64_t frames = 0;
+  WheelDrive drive;
+  std::vector<double> tipped_s;  // per robot, DriveState::tipped_s
 
-  // Drive model constants, SI.
-  double robot_inertia_kgm2 = 0.0;
-  double wheel_force_limit_n = 0.0;
+  // The ball's hop after a wall bounce: when it lands (seconds from now, negative when it is on
+  // the floor) and the wall's normal, pointing into the field.
+  double ball_lands_in_s = -1.0;
+  Vec2 ball_hop_normal;
+  double ball_hop_in_mps = 0.0;  // the normal speed it hit the wall with
 
   std::size_t index(TeamColor team, int id) const {
     const int n = settings.robots_per_team;
@@ -185,9 +199,6 @@ struct PhysicsWorld::Impl {
     }
 
     const RobotModel& r = settings.robot;
-    robot_inertia_kgm2 = r.mass_kg * (2.0 * r.size_m * r.size_m) / 12.0;  // uniform square
-    wheel_force_limit_n = std::min(r.max_wheel_torque_nm / r.wheel_radius_m,
-                                   r.traction_coefficient * r.mass_kg * r.gravity_mps2 / 2.0);
     const int n = settings.robots_per_team;
     for (int i = 0; i < 2 * n; ++i) {
       b2BodyDef def;
@@ -207,14 +218,30 @@ struct PhysicsWorld::Impl {
       fix.restitutionThreshold = to_units(settings.restitution_threshold_mps);
       fix.userData.pointer = kRobot;
       body->CreateFixture(&fix);
+      if (r.wheels_stick_out_m > 0.0) {
+        // The wheels' outer faces, past the body's sides: FIRASim's ball meets them first.
+        const float wheel_half_length = to_units(r.wheel_radius_m) - b2_polygonRadius;
+        const float wheel_half_width = to_units(r.wheels_stick_out_m / 2.0) - b2_polygonRadius;
+        const float centre_y = to_units((r.size_m + r.wheels_stick_out_m) / 2.0);
+        for (float side : {1.0f, -1.0f}) {
+          b2PolygonShape wheel;
+          wheel.SetAsBox(wheel_half_length, wheel_half_width, b2Vec2(0.0f, side * centre_y), 0.0f);
+          fix.shape = &wheel;
+          fix.userData.pointer = kWheel;
+          body->CreateFixture(&fix);
+        }
+      }
       b2MassData mass;
       mass.mass = static_cast<float>(r.mass_kg);
       mass.center.SetZero();
-      mass.I = static_cast<float>(robot_inertia_kgm2 * kUnitsPerMetre * kUnitsPerMetre);
+      mass.I = static_cast<float>(drive.inertia_kgm2() * kUnitsPerMetre * kUnitsPerMetre);
       body->SetMassData(&mass);
       robots.push_back(body);
     }
     commands.assign(robots.size(), WheelCommand{});
+    tipped_s.assign(robots.size(), 0.0);
+    delay_line.assign(robots.size() * static_cast<std::size_t>(settings.command_delay_frames),
+                      WheelCommand{});
 
     {  // The ball: a bullet, so neither a wall nor a robot lets it tunnel through.
       b2BodyDef def;
@@ -227,7 +254,7 @@ struct PhysicsWorld::Impl {
       b2FixtureDef fix;
       fix.shape = &circle;
       fix.density = 1.0f;
-      fix.friction = static_cast<float>(settings.ball_friction);
+      fix.friction = static_cast<float>(settings.ball_wall_friction);
       fix.restitution = static_cast<float>(settings.ball_wall_restitution);
       fix.restitutionThreshold = to_units(settings.restitution_threshold_mps);
       fix.userData.pointer = kBall;
@@ -236,47 +263,112 @@ struct PhysicsWorld::Impl {
       mass.mass = static_cast<float>(settings.ball_mass_kg);
       mass.center.SetZero();
       const double radius_units = settings.ball_radius_m * kUnitsPerMetre;
-      mass.I = static_cast<float>(0.4 * settings.ball_mass_kg * radius_units * radius_units);
+      mass.I = static_cast<float>(settings.ball_spin_inertia_factor * settings.ball_mass_kg *
+                                  radius_units * radius_units);
       ball->SetMassData(&mass);
     }
   }
 
   // The differential drive of one robot for one substep, applied as a velocity change.
-  void drive(b2Body* body, WheelCommand cmd, double dt_s) {
-    const RobotModel& r = settings.robot;
+  void drive_robot(std::size_t i, WheelCommand cmd, double dt_s) {
+    b2Body* body = robots[i];
     const double angle = body->GetAngle();
     const double c = std::cos(angle), s = std::sin(angle);
     const Vec2 v = to_metres(body->GetLinearVelocity());
-    double forward_mps = v.x * c + v.y * s;
-    double spin_radps = body->GetAngularVelocity();
-    // Wheels cannot slide sideways: the lateral velocity is dropped, which an impulse at the
-    // centre does exactly since both wheels sit on the axle through it.
-    const auto wheel_force_n = [&](double wheel_radps, double ground_mps) {
-      const double drive =
-          std::clamp(r.drive_stiffness_n_per_mps * (wheel_radps * r.wheel_radius_m - ground_mps),
-                     -wheel_force_limit_n, wheel_force_limit_n);
-      return drive - r.wheel_loss_n_per_mps2 * ground_mps * std::abs(ground_mps);
-    };
-    const double left_n = wheel_force_n(cmd.left_radps, forward_mps - spin_radps * r.half_track_m);
-    const double right_n =
-        wheel_force_n(cmd.right_radps, forward_mps + spin_radps * r.half_track_m);
-    forward_mps += (left_n + right_n) / r.mass_kg * dt_s;
-    spin_radps += (right_n - left_n) * r.half_track_m / robot_inertia_kgm2 * dt_s;
-    body->SetLinearVelocity(to_units(Vec2{forward_mps * c, forward_mps * s}));
-    body->SetAngularVelocity(static_cast<float>(spin_radps));
+    const DriveState next = drive.step(
+        {v.x * c + v.y * s, static_cast<double>(body->GetAngularVelocity()), tipped_s[i]}, cmd,
+        dt_s);
+    // The wheels' sideways grip takes out the lateral velocity, all of it unless it is more than
+    // the grip can stop in a substep; an impulse at the centre does that exactly since both
+    // wheels sit on the axle through it.
+    const double lateral_mps = -v.x * s + v.y * c;
+    const double lateral_left_mps =
+        std::abs(lateral_mps) <= settings.robot.sideways_grip_mps2 * dt_s
+            ? 0.0
+            : lateral_mps - std::copysign(settings.robot.sideways_grip_mps2 * dt_s, lateral_mps);
+    if (settings.robot.drive == DriveModel::kStiffnessAndLoss) {  // legacy, bit for bit
+      body->SetLinearVelocity(to_units(Vec2{next.forward_mps * c, next.forward_mps * s}));
+    } else {
+      // Box2D moves the body along this velocity while it turns it by w dt: along the heading
+      // halfway through the substep, the robot follows its arc instead of drifting outwards.
+      const Vec2 ahead = Vec2::from_polar(1.0, angle + next.turn_radps * dt_s / 2.0);
+      body->SetLinearVelocity(to_units(ahead * next.forward_mps + Vec2{-s, c} * lateral_left_mps));
+    }
+    body->SetAngularVelocity(static_cast<float>(next.turn_radps));
+    tipped_s[i] = next.tipped_s;
   }
 
-  // Rolling resistance as a constant deceleration, never reversing the ball.
+  // The command that drives robot `i` in this frame, `command_delay_frames` frames old; the one
+  // just set takes its place in the line. Call once per robot per frame, then advance_delay().
+  WheelCommand command_due(std::size_t i) {
+    const auto d = static_cast<std::size_t>(settings.command_delay_frames);
+    if (d == 0) return commands[i];
+    WheelCommand& slot = delay_line[i * d + delay_slot];
+    const WheelCommand due = slot;
+    slot = commands[i];
+    return due;
+  }
+  void advance_delay() {
+    const auto d = static_cast<std::size_t>(settings.command_delay_frames);
+    if (d > 0) delay_slot = (delay_slot + 1) % d;
+  }
+
+  // Rolling resistance as a constant deceleration, never reversing the ball; below the stop
+  // speed it stops.
   void roll_ball(double dt_s) {
     const b2Vec2 v = ball->GetLinearVelocity();
     const double speed_mps = to_metres(v.Length());
     const double loss_mps = settings.ball_rolling_decel_mps2 * dt_s;
-    const float keep =
-        speed_mps <= loss_mps ? 0.0f : static_cast<float>((speed_mps - loss_mps) / speed_mps);
+    const float keep = speed_mps <= loss_mps + settings.ball_stop_speed_mps
+                           ? 0.0f
+                           : static_cast<float>((speed_mps - loss_mps) / speed_mps);
     ball->SetLinearVelocity(keep * v);
     // Spin about the vertical axis is negligible on a real golf ball; in 2D it would only soak up
     // contact friction.
     ball->SetAngularVelocity(0.0f);
+  }
+
+  bool ball_lands_differently() const {
+    return settings.ball_wall_rolling_restitution != settings.ball_wall_restitution ||
+           settings.ball_wall_landing_tangential_keep != 1.0;
+  }
+
+  // After a Box2D step that began with the ball at `before` (units): a wall bounce starts a hop,
+  // and a hop that is over lands (its rolling spin fights the rebound).
+  void hop_ball(b2Vec2 before, double dt_s) {
+    for (b2ContactEdge* edge = ball->GetContactList(); edge != nullptr; edge = edge->next) {
+      b2Contact* contact = edge->contact;
+      if (!contact->IsTouching() || edge->other != walls) continue;
+      b2WorldManifold manifold;
+      contact->GetWorldManifold(&manifold);
+      // Box2D's normal points from fixture A to fixture B; into the field is away from the wall.
+      const bool ball_is_a = material_of(contact->GetFixtureA()) == kBall;
+      const b2Vec2 normal = ball_is_a ? -manifold.normal : manifold.normal;
+      const Vec2 into_field{normal.x, normal.y};  // a unit vector: no unit conversion
+      const double in_mps = -to_metres(before).dot(into_field);
+      const double out_mps = to_metres(ball->GetLinearVelocity()).dot(into_field);
+      if (in_mps <= settings.restitution_threshold_mps || out_mps <= 0.0) continue;
+      if (ball_lands_in_s >= 0.0) land_ball();  // a second wall before landing (a corner)
+      ball_hop_normal = into_field;
+      ball_lands_in_s = settings.ball_wall_hop_s_per_mps *
+                        std::max(0.0, in_mps - settings.ball_wall_hop_above_mps);
+      ball_hop_in_mps = in_mps;
+    }
+    if (ball_lands_in_s < 0.0) return;
+    ball_lands_in_s -= dt_s;
+    if (ball_lands_in_s < 0.0) land_ball();
+  }
+
+  void land_ball() {
+    ball_lands_in_s = -1.0;
+    const Vec2 v = to_metres(ball->GetLinearVelocity());
+    const double normal_mps = v.dot(ball_hop_normal);
+    if (normal_mps <= 0.0) return;  // something else sent it back since
+    const Vec2 along = v - ball_hop_normal * normal_mps;
+    const double rolling_normal_mps =
+        std::min(normal_mps, settings.ball_wall_rolling_restitution * ball_hop_in_mps);
+    ball->SetLinearVelocity(to_units(along * settings.ball_wall_landing_tangential_keep +
+                                     ball_hop_normal * rolling_normal_mps));
   }
 
   // Box2D's angle grows without bound, and a float angle of thousands of radians rounds each step
@@ -309,8 +401,10 @@ struct PhysicsWorld::Impl {
 
 PhysicsWorld::PhysicsWorld(const FieldGeometry& field, const PhysicsSettings& settings)
     : impl_(std::make_unique<Impl>(field, settings)) {
-  if (settings.substeps < 1 || settings.robots_per_team < 0 || !(settings.frame_dt_s > 0.0)) {
-    throw std::invalid_argument("PhysicsSettings: substeps >= 1, robots_per_team >= 0, dt > 0");
+  if (settings.substeps < 1 || settings.robots_per_team < 0 || !(settings.frame_dt_s > 0.0) ||
+      settings.command_delay_frames < 0) {
+    throw std::invalid_argument(
+        "PhysicsSettings: substeps >= 1, robots_per_team >= 0, dt > 0, command delay >= 0");
   }
   impl_->build();
   set_kickoff_positions(true);
@@ -321,11 +415,14 @@ PhysicsWorld::PhysicsWorld(PhysicsWorld&&) noexcept = default;
 PhysicsWorld& PhysicsWorld::operator=(PhysicsWorld&&) noexcept = default;
 
 void PhysicsWorld::place_robot(TeamColor team, int id, Pose pose) {
-  impl_->teleport(impl_->robots[impl_->index(team, id)], pose.position_m, pose.heading_rad, {});
+  const std::size_t i = impl_->index(team, id);
+  impl_->teleport(impl_->robots[i], pose.position_m, pose.heading_rad, {});
+  impl_->tipped_s[i] = 0.0;  // placed on its wheels
 }
 
 void PhysicsWorld::place_ball(Vec2 position_m, Vec2 velocity_mps) {
   impl_->teleport(impl_->ball, position_m, 0.0, velocity_mps);
+  impl_->ball_lands_in_s = -1.0;  // placed rolling
 }
 
 void PhysicsWorld::set_command(TeamColor team, int id, WheelCommand cmd) {
@@ -341,11 +438,18 @@ WheelCommand PhysicsWorld::command(TeamColor team, int id) const {
 void PhysicsWorld::step() {
   Impl& w = *impl_;
   const double dt_s = w.settings.substep_dt_s();
+  std::vector<WheelCommand>& due = w.due_commands;
+  due.resize(w.robots.size());
+  for (std::size_t i = 0; i < w.robots.size(); ++i) due[i] = w.command_due(i);
+  w.advance_delay();
+  const bool hops = w.ball_lands_differently();
   for (int sub = 0; sub < w.settings.substeps; ++sub) {
-    for (std::size_t i = 0; i < w.robots.size(); ++i) w.drive(w.robots[i], w.commands[i], dt_s);
+    for (std::size_t i = 0; i < w.robots.size(); ++i) w.drive_robot(i, due[i], dt_s);
     w.roll_ball(dt_s);
+    const b2Vec2 ball_before = w.ball->GetLinearVelocity();
     w.world.Step(static_cast<float>(dt_s), w.settings.velocity_iterations,
                  w.settings.position_iterations);
+    if (hops) w.hop_ball(ball_before, dt_s);
   }
   w.wrap_angles();
   ++w.frames;

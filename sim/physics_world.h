@@ -35,9 +35,10 @@ class PhysicsWorld {
   // Teleports with zero velocity. `id` in [0, robots_per_team); std::out_of_range otherwise.
   void place_robot(TeamColor team, int id, Pose pose);
   void place_ball(Vec2 position_m, Vec2 velocity_mps = {});
-  // Persists until changed, as in FIRASim (no timeout). Non-finite speeds count as zero.
+  // Persists until changed, as in FIRASim (no timeout). Non-finite speeds count as zero. The
+  // wheels first respond command_delay_frames step() calls later (PhysicsSettings).
   void set_command(TeamColor team, int id, WheelCommand cmd);
-  WheelCommand command(TeamColor team, int id) const;
+  WheelCommand command(TeamColor team, int id) const;  // the one last set
 
   // One camera frame: `substeps` Box2D steps, each preceded by the wheel and rolling forces.
   void step();

@@ -11,6 +11,7 @@
 #include "replay/match_log_reader.h"
 #include "replay/match_log_writer.h"
 #include "sim/match_recording.h"
+#include "sim/physics_profile.h"
 #include "tests/support/temp_dir.h"
 
 namespace vsss::reports::testing {
@@ -46,6 +47,11 @@ inline const std::string& simulated_log_path() {
     s.yellow = s.blue = "vsss";
     s.yellow_config = std::make_shared<const TeamConfig>(load_team_config("config", s.field));
     s.blue_config = s.yellow_config;
+    // The figures need RRT trees on both sides: the strategy, tuned to the simulator before its
+    // FIRASim calibration, grows them in these 12 s with that physics (with the calibrated one
+    // one team grows none yet). Reports are the subject here, not physics.
+    s.physics = sim::physics_profile("legacy");
+    s.physics_profile = "legacy";
     replay::MatchLogWriter log(p, sim::match_metadata(s));
     StagedGoal goal(log);
     sim::MatchLogRecorder recorder(log, &goal);

@@ -9,6 +9,7 @@
 
 #include "replay/replay.h"
 #include "sim/match_recording.h"
+#include "sim/physics_profile.h"
 #include "tests/support/temp_dir.h"
 
 namespace vsss::replay {
@@ -29,6 +30,12 @@ class ReexecutionTest : public ::testing::Test {
     s.yellow = s.blue = "vsss";
     s.yellow_config = std::make_shared<const TeamConfig>(load_team_config("config", s.field));
     s.blue_config = s.yellow_config;
+    // These tests need both teams to grow RRT trees well into the match. The strategy, tuned to
+    // the simulator before its FIRASim calibration, does so in these 20 s with that physics; with
+    // the calibrated one it plans fewer detours (one team grows none). Replay is the subject here,
+    // not physics, so the match keeps the physics it was chosen with.
+    s.physics = sim::physics_profile("legacy");
+    s.physics_profile = "legacy";
     SteadyClock clock;
     frames_ = sim::record_match(s, sim::match_metadata(s), path(), clock).frames;
   }

@@ -1,4 +1,6 @@
-// The ball: goals, rolling resistance, bounces off walls (slow ones too) and off robots.
+// The ball of the default ("firasim") profile: goals, FIRASim's rolling resistance and stop,
+// its two-stage wall bounce (slow ones too) and bounces off robots. legacy_profile_test.cpp has
+// the figures of the model before the calibration.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -36,8 +38,8 @@ TEST_F(Ball, ShotAtTheRightGoalEndsInTheRightPocket) {
   EXPECT_GT(world_.ball().pose.position_m.x, 0.75 + 0.0215);
   // 0.47 m to cross at about 2 m/s: a quarter of a second.
   EXPECT_NEAR(frames / 60.0, 0.24, 0.03);
-  // The pocket's back wall returns it (restitution 0.6): a hard shot is in for a few frames only,
-  // so a referee must look at every frame.
+  // The pocket's back wall returns it: a hard shot is in for a few frames only, so a referee must
+  // look at every frame.
   int frames_inside = 1;
   while (world_.ball_in_goal() == 1 && frames_inside < 60) {
     world_.step();
@@ -53,7 +55,7 @@ TEST_F(Ball, ShotAtTheLeftGoalEndsInTheLeftPocket) {
 }
 
 TEST_F(Ball, GentleShotStaysInThePocket) {
-  EXPECT_EQ(shoot(world_, {0.65, 0.1}, {0.4, 0.0}).first, 1);
+  EXPECT_EQ(shoot(world_, {0.65, 0.1}, {0.3, 0.0}).first, 1);
   run_frames(world_, 240);
   EXPECT_EQ(world_.ball_in_goal(), 1);  // bounced off the back, rolled to a stop inside
   EXPECT_EQ(world_.ball().velocity_mps, (Vec2{}));
@@ -72,37 +74,66 @@ TEST_F(Ball, ShotBesideTheGoalBouncesOffTheEndWall) {
     }
   }
   ASSERT_LT(after, 0.0) << "never bounced";
-  // The wall's restitution, less one frame of rolling resistance.
+  // The wall's restitution, less one frame of rolling resistance: in the air after a hit at
+  // 1 m/s, it does not feel its spin yet.
   EXPECT_NEAR(-after / before, world_.settings().ball_wall_restitution, 0.03);
   EXPECT_NEAR(world_.ball().velocity_mps.y, 0.0, 1e-3);
+  // Landed 0.06 s later, its spin has taken the rebound down (FIRASim C8: 0.28 x the speed in).
+  run_frames(world_, 8);
+  EXPECT_NEAR(-world_.ball().velocity_mps.x / before,
+              world_.settings().ball_wall_rolling_restitution, 0.02);
 }
 
-TEST_F(Ball, SlowBallStillBounces) {
+TEST_F(Ball, SlowBallStillBouncesAndLandsAtOnce) {
   // Meets the top wall at 0.08 m/s: above the 0.05 m/s restitution threshold, below the 0.1 m/s
-  // that Box2D's default would give at this scale.
+  // that Box2D's default would give at this scale; too slow to hop, so it comes back at the
+  // rolling restitution from the first frame (FIRASim C11).
   world_.place_ball({0.0, 0.65 - 0.0215 - 0.001}, {0.0, 0.085});
-  run_frames(world_, 3);
-  EXPECT_LT(world_.ball().velocity_mps.y, -0.03);
+  for (int i = 0; i < 3 && world_.ball().velocity_mps.y > 0.0; ++i) world_.step();
+  // Less up to a frame of rolling resistance either side of the bounce.
+  EXPECT_NEAR(-world_.ball().velocity_mps.y / 0.085,
+              world_.settings().ball_wall_rolling_restitution, 0.03);
 }
 
 TEST_F(Ball, RollsToAStopAtTheConfiguredDeceleration) {
-  const double v0 = 0.5, decel = world_.settings().ball_rolling_decel_mps2;
+  const double v0 = 0.3, decel = world_.settings().ball_rolling_decel_mps2;
+  ASSERT_NEAR(decel, 0.0756, 1e-9);  // FIRASim, C1..C11
   world_.place_ball({-0.4, 0.2}, {v0, 0.0});
   run_frames(world_, 30);  // 0.5 s
-  EXPECT_NEAR(world_.ball().velocity_mps.x, v0 - decel * 0.5, 0.005);
-  run_frames(world_, 120);
+  EXPECT_NEAR(world_.ball().velocity_mps.x, v0 - decel * 0.5, 0.001);
+  run_frames(world_, 240);                       // 4.5 s in all; it stops after 3.9 s
   EXPECT_EQ(world_.ball().velocity_mps.x, 0.0);  // exactly at rest, not creeping
   const double rolled = world_.ball().pose.position_m.x + 0.4;
   EXPECT_NEAR(rolled, v0 * v0 / (2.0 * decel), 0.01);
   EXPECT_NEAR(world_.ball().pose.position_m.y, 0.2, 1e-6);
 }
 
-TEST_F(Ball, BouncesOffARobotAndPushesIt) {
+TEST_F(Ball, StopsAtOnceBelowOneCentimetrePerSecond) {
+  world_.place_ball({-0.4, 0.2}, {0.0105, 0.0});
+  world_.step();
+  EXPECT_EQ(world_.ball().velocity_mps, (Vec2{}));  // FIRASim zeroes it below 0.01 m/s
+}
+
+// FIRASim's robot is much heavier than the ball: a ball fired at a standing robot comes back
+// slowly and the robot hardly moves.
+TEST_F(Ball, BouncesOffAHeavyRobot) {
   world_.place_robot(TeamColor::Blue, 0, Pose{{0.2, 0.2}, 0.0});  // facing the ball's path
   world_.place_ball({-0.1, 0.2}, {1.5, 0.0});
   run_frames(world_, 30);
-  EXPECT_LT(world_.ball().velocity_mps.x, -0.1);                       // came back
-  EXPECT_GT(world_.robot(TeamColor::Blue, 0).pose.position_m.x, 0.2);  // took some momentum
+  EXPECT_LT(world_.ball().velocity_mps.x, -0.05);  // came back
+  EXPECT_GT(world_.ball().velocity_mps.x, -0.3);   // slowly
+  EXPECT_LT(std::abs(world_.robot(TeamColor::Blue, 0).pose.position_m.x - 0.2), 0.002);
+}
+
+// A driving robot catches the ball it hit and pushes it at its own speed (FIRASim D2).
+TEST_F(Ball, ADrivingRobotPushesTheBallAtItsOwnSpeed) {
+  world_.place_robot(TeamColor::Blue, 0, Pose{{-0.6, 0.2}, 0.0});
+  world_.place_ball({-0.4, 0.2});
+  world_.set_command(TeamColor::Blue, 0, {30.0, 30.0});
+  run_frames(world_, 60);
+  EXPECT_NEAR(world_.ball().velocity_mps.x, 0.6, 0.03);
+  EXPECT_LT(world_.ball().pose.position_m.x - world_.robot(TeamColor::Blue, 0).pose.position_m.x,
+            0.1);
 }
 
 TEST_F(Ball, InFieldIsNoGoal) {

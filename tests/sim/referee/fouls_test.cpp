@@ -75,18 +75,21 @@ TEST(FreeBallClean, BallStillFor4Point9SecondsIsNoFoul) {
 
 TEST(FreeBallClean, SlowBallAboveTheThresholdIsNoFoulAndTheClockRestartsWhenItSlows) {
   Match m = playing({-0.35, -0.3});
-  // 0.12 m/s kept up for 6 s (the rolling loss takes 0.005 m/s a frame, never below 0.1).
+  // 0.12 m/s kept up for 6 s (the rolling loss takes a fraction of 0.02 m/s a frame, never
+  // below 0.1).
   for (int i = 0; i < 360; ++i) {
     m.world.place_ball(m.world.ball().pose.position_m, {0.12, 0.0});
     ASSERT_EQ(m.tick().foul, Foul::GameOn) << "frame " << i;
     ASSERT_GT(m.world.ball().velocity_mps.norm(), 0.1);
   }
   EXPECT_TRUE(m.events().empty());
-  // Left alone it falls below 0.1 m/s within a few frames (0.3 m/s^2) and rests: the free ball
-  // comes 5 s after it first went slow, in the quadrant where it stopped.
-  const int frames = frames_to_foul(m, 400);
-  EXPECT_GE(frames, 301);
-  EXPECT_LE(frames, 306);
+  // Left alone it falls below 0.1 m/s once its rolling resistance has taken 0.02 m/s (a quarter
+  // of a second at FIRASim's 0.0756 m/s^2): the free ball comes 5 s after it first went slow, in
+  // the quadrant where it stopped.
+  const double slow_after_frames = 0.02 / m.world.settings().ball_rolling_decel_mps2 * 60.0;
+  const int frames = frames_to_foul(m, 600);
+  EXPECT_GE(frames, 300 + slow_after_frames - 2);
+  EXPECT_LE(frames, 300 + slow_after_frames + 3);
   EXPECT_EQ(m.referee.command().foul, Foul::FreeBall);
   EXPECT_EQ(m.referee.command().quadrant, Quadrant::Q4);
 }
