@@ -3,6 +3,8 @@
 find_package(box2d REQUIRED)
 
 add_library(vsss_sim STATIC
+  calibration_comparison.cpp
+  calibration_trial.cpp
   physics_profile.cpp
   physics_world.cpp
   referee.cpp
