@@ -1,5 +1,5 @@
-add_executable(vsss bench_command.cpp main.cpp replay_command.cpp run_app.cpp simulate_command.cpp
-                    tree_command.cpp)
+add_executable(vsss bench_command.cpp main.cpp physics_command.cpp replay_command.cpp run_app.cpp
+                    simulate_command.cpp tree_command.cpp)
 target_link_libraries(vsss PRIVATE vsss_core vsss_sim vsss_replay CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 
 # Subcommands of modules that land one at a time (root CMakeLists.txt): a module's commands are

@@ -11,6 +11,8 @@ using Runner = std::function<int()>;
 void add_tree_command(CLI::App& app, Runner& run);
 void add_bench_command(CLI::App& app, Runner& run);
 void add_simulate_command(CLI::App& app, Runner& run);
+// cli/physics_command.cpp: `vsss physics compare`.
+void add_physics_command(CLI::App& app, Runner& run);
 // Adds `info`, `inspect`, ... to `vsss replay`; returns that subcommand for others to extend.
 CLI::App& add_replay_command(CLI::App& app, Runner& run);
 // cli/report_command.cpp: `report` (in vsss-report).

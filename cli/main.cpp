@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   vsss::cli::add_tree_command(app, run);
   vsss::cli::add_bench_command(app, run);
   vsss::cli::add_simulate_command(app, run);
+  vsss::cli::add_physics_command(app, run);
   [[maybe_unused]] CLI::App& replay = vsss::cli::add_replay_command(app, run);
 #ifdef VSSS_HAVE_REPORTS
   vsss::cli::add_drawing_commands(app, replay, run, argc, argv);

@@ -3,5 +3,7 @@ add_test(NAME cli.tree_validate COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tree_validat
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME cli.simulate COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/simulate_test.sh $<TARGET_FILE:vsss>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+add_test(NAME cli.physics_compare COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/physics_compare_test.sh $<TARGET_FILE:vsss>
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME cli.replay COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/replay_test.sh $<TARGET_FILE:vsss>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
