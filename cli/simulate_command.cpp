@@ -11,6 +11,8 @@
 #include "core/version.h"
 #include "replay/match_log_writer.h"
 #include "sim/match_recording.h"
+#include "sim/physics_jitter.h"
+#include "sim/physics_profile.h"
 
 namespace vsss::cli {
 
@@ -23,9 +25,14 @@ struct SimulateOptions {
   std::string yellow_config = "config", blue_config = "config";
   std::string noise;
   int substeps = 4;
+  std::string physics = "firasim";
+  double physics_jitter = 0.0;
   std::string out;
   bool json = false;
 };
+
+// The most frames of camera latency --noise takes: 10 frames is 0.17 s, past any real setup.
+constexpr int kMaxLatencyFrames = 10;
 
 // "position=0.002,angle=0.01,drop=0.02,latency=1" -> VisionNoise.
 sim::VisionNoise parse_noise(const std::string& text) {
@@ -43,16 +50,25 @@ sim::VisionNoise parse_noise(const std::string& text) {
     } catch (const std::exception&) {
       throw std::runtime_error("--noise: '" + v + "' is not a number");
     }
-    if (k == "position")
+    const auto bad = [&](const std::string& what) {
+      return std::runtime_error("--noise: " + k + "=" + v + " " + what);
+    };
+    if (k == "position") {
+      if (!(value >= 0.0)) throw bad("is negative (a standard deviation in metres)");
       n.position_sigma_m = value;
-    else if (k == "angle")
+    } else if (k == "angle") {
+      if (!(value >= 0.0)) throw bad("is negative (a standard deviation in radians)");
       n.angle_sigma_rad = value;
-    else if (k == "drop")
+    } else if (k == "drop") {
+      if (!(value >= 0.0 && value <= 1.0)) throw bad("is not a probability in 0..1");
       n.drop_probability = value;
-    else if (k == "latency")
+    } else if (k == "latency") {
+      if (!(value >= 0.0 && value <= kMaxLatencyFrames) || value != static_cast<int>(value))
+        throw bad(fmt::format("is not a whole number of frames in 0..{}", kMaxLatencyFrames));
       n.latency_frames = static_cast<int>(value);
-    else
+    } else {
       throw std::runtime_error("--noise: unknown key '" + k + "' (position, angle, drop, latency)");
+    }
   }
   return n;
 }
@@ -89,8 +105,21 @@ void add_simulate_command(CLI::App& app, Runner& run) {
   cmd->add_option("--yellow-config", o->yellow_config,
                   "Configuration directory of a vsss yellow team");
   cmd->add_option("--blue-config", o->blue_config, "Configuration directory of a vsss blue team");
-  cmd->add_option("--noise", o->noise,
-                  "Vision noise: position=SIGMA_M,angle=SIGMA_RAD,drop=P,latency=FRAMES");
+  cmd->add_option(
+      "--noise", o->noise,
+      fmt::format("Vision noise: position=SIGMA_M,angle=SIGMA_RAD,drop=P,latency=FRAMES "
+                  "(0..{})",
+                  kMaxLatencyFrames));
+  std::string profiles;
+  for (const std::string& n : sim::physics_profile_names())
+    profiles += (profiles.empty() ? "" : " | ") + n;
+  cmd->add_option("--physics", o->physics, "Physics profile: " + profiles + " (docs/physics.md)");
+  cmd->add_option("--physics-jitter", o->physics_jitter,
+                  fmt::format("Per-match physics variation, 0 (none) to {}; 1 = motor +-15 %, "
+                              "braking +-20 %, robot mass +-15 %, ball rolling +-15 %, ball "
+                              "restitution +-0.1 (docs/physics.md)",
+                              sim::PhysicsJitter::kMaxScale))
+      ->check(CLI::Range(0.0, sim::PhysicsJitter::kMaxScale));
   cmd->add_option("--substeps", o->substeps, "Physics substeps per frame")
       ->check(CLI::Range(1, 64));
   cmd->add_option("--out", o->out, "Match log to write (.vsslog)")->required();
@@ -103,6 +132,9 @@ void add_simulate_command(CLI::App& app, Runner& run) {
       s.yellow = o->yellow;
       s.blue = o->blue;
       s.noise = parse_noise(o->noise);
+      s.physics = sim::physics_profile(o->physics);
+      s.physics_profile = o->physics;
+      s.physics_jitter = o->physics_jitter;
       s.physics.substeps = o->substeps;
       if (o->yellow == "vsss")
         s.yellow_config =

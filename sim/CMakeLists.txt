@@ -5,6 +5,7 @@ find_package(box2d REQUIRED)
 add_library(vsss_sim STATIC
   calibration_comparison.cpp
   calibration_trial.cpp
+  physics_jitter.cpp
   physics_profile.cpp
   physics_world.cpp
   referee.cpp

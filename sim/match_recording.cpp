@@ -4,6 +4,8 @@
 
 #include <tuple>
 
+#include "sim/physics_jitter.h"
+
 namespace vsss::sim {
 
 replay::MatchMetadata match_metadata(const MatchSettings& s) {
@@ -14,6 +16,8 @@ replay::MatchMetadata match_metadata(const MatchSettings& s) {
   meta.extra["duration_s"] = fmt::format("{}", s.duration_s);
   meta.extra["substeps"] = std::to_string(s.physics.substeps);
   meta.extra["physics_profile"] = s.physics_profile;
+  meta.extra["physics_jitter"] = fmt::format("{}", s.physics_jitter);
+  meta.extra["physics_jitter_draw"] = PhysicsJitter::draw(s.physics_jitter, s.seed).to_string();
   meta.extra["blue_on_left"] = s.referee.blue_on_left ? "true" : "false";
   for (const auto& [color, kind, config] :
        {std::tuple{TeamColor::Yellow, s.yellow, s.yellow_config},

@@ -13,8 +13,8 @@
 namespace vsss::sim {
 
 // Seed, field, sides (`extra.blue_on_left`, as replay/reexecution.h reads it), the physics
-// profile (`extra.physics_profile`), and each team's kind, name ("vsss (<config directory>)" for
-// the strategy) and configuration files.
+// (`extra.physics_profile`, `physics_jitter` and the jitter's `physics_jitter_draw`), and each
+// team's kind, name ("vsss (<config directory>)" for the strategy) and configuration files.
 replay::MatchMetadata match_metadata(const MatchSettings& settings);
 
 // Every frame, referee command, trace and event to `log` (whose add_* copy and return at once),

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "sim/physics_jitter.h"
 #include "sim/physics_world.h"
 
 namespace vsss::sim {
@@ -17,7 +18,8 @@ std::vector<std::pair<int, Pose>> to_pairs(const std::vector<PlacedRobot>& place
 MatchSummary run_match(const MatchSettings& s, MatchObserver* observer, const Clock& clock) {
   MatchObserver none;
   MatchObserver& obs = observer ? *observer : none;
-  PhysicsWorld physics(s.field, s.physics);
+  PhysicsWorld physics(s.field,
+                       PhysicsJitter::draw(s.physics_jitter, s.seed).applied_to(s.physics));
   RefereeSettings ref_settings = s.referee;
   ref_settings.half_duration_s = s.duration_s / std::max(1, ref_settings.halves);
   Referee referee(s.field, ref_settings);

@@ -22,8 +22,9 @@ struct MatchSettings {
   std::shared_ptr<const TeamConfig> yellow_config;  // for a "vsss" team
   std::shared_ptr<const TeamConfig> blue_config;
   VisionNoise noise;                        // off by default
-  PhysicsSettings physics;                  // a profile (sim/physics_profile.h)
+  PhysicsSettings physics;                  // a profile (sim/physics_profile.h), unjittered
   std::string physics_profile = "firasim";  // the name `physics` came from, for the log
+  double physics_jitter = 0.0;              // PhysicsJitter's scale, drawn from `seed`
   RefereeSettings referee;                  // half_duration_s is set from duration_s
   FieldGeometry field;
 };

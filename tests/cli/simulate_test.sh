@@ -18,4 +18,22 @@ if command -v sqlite3 >/dev/null; then
   [ "$frames" = 1200 ] || { echo "log holds $frames frames, not 1200"; exit 1; }
 fi
 "$vsss" simulate --yellow nobody --duration 1 --out "$dir/c.vsslog" 2>/dev/null && { echo "unknown team accepted"; exit 1; }
+# The physics: a profile and a jitter, both in the log's metadata with the drawn values; another
+# profile or jitter gives another match; an unknown profile or a bad latency is an error that says
+# what is wrong.
+l=$("$vsss" simulate --seed 5 --duration 20 --physics legacy --json --out "$dir/l.vsslog") || { echo "legacy failed"; exit 1; }
+j=$("$vsss" simulate --seed 5 --duration 20 --physics-jitter 1 --noise latency=4 --json --out "$dir/j.vsslog") || { echo "jitter failed"; exit 1; }
+[ "$(hash_of "$l")" != "$(hash_of "$a")" ] || { echo "the legacy physics gave the same match"; exit 1; }
+[ "$(hash_of "$j")" != "$(hash_of "$a")" ] || { echo "the jittered physics gave the same match"; exit 1; }
+if command -v sqlite3 >/dev/null; then
+  meta=$(sqlite3 "$dir/j.vsslog" "select * from meta" 2>/dev/null)
+  for key in physics_profile physics_jitter physics_jitter_draw motor= braking= robot_mass= ball_rolling= ball_restitution=; do
+    echo "$meta" | grep -qF "$key" || { echo "no $key in the log's metadata: $meta"; exit 1; }
+  done
+fi
+err=$("$vsss" simulate --physics ode --duration 1 --out "$dir/d.vsslog" 2>&1) && { echo "unknown physics accepted"; exit 1; }
+echo "$err" | grep -qF "unknown physics profile 'ode' (known: firasim, legacy)" || { echo "unclear error: $err"; exit 1; }
+err=$("$vsss" simulate --noise latency=11 --duration 1 --out "$dir/e.vsslog" 2>&1) && { echo "latency 11 accepted"; exit 1; }
+echo "$err" | grep -qF "latency=11 is not a whole number of frames in 0..10" || { echo "unclear error: $err"; exit 1; }
+"$vsss" simulate --physics-jitter 5 --duration 1 --out "$dir/f.vsslog" 2>/dev/null && { echo "jitter 5 accepted"; exit 1; }
 echo ok

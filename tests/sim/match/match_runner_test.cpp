@@ -48,6 +48,19 @@ TEST(MatchRunner, SameSettingsGiveTheSameMatchBitForBit) {
   EXPECT_NE(a.final_state_hash, c.final_state_hash);
 }
 
+// The physics jitter is drawn from the match seed: the same jittered match twice is the same
+// match, and another than without the jitter.
+TEST(MatchRunner, AJitteredMatchIsTheSameMatchTwice) {
+  SteadyClock clock;
+  MatchSettings s = settings("vsss", "chaser", 10.0);
+  s.physics_jitter = 1.0;
+  const MatchSummary a = run_match(s, nullptr, clock);
+  const MatchSummary b = run_match(s, nullptr, clock);
+  EXPECT_EQ(a.final_state_hash, b.final_state_hash);
+  EXPECT_NE(a.final_state_hash,
+            run_match(settings("vsss", "chaser", 10.0), nullptr, clock).final_state_hash);
+}
+
 TEST(MatchRunner, ReportsEveryFrameTraceAndRefereeChange) {
   SteadyClock clock;
   Counting seen;

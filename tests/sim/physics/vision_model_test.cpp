@@ -116,6 +116,25 @@ TEST(VisionModel, DropsDetectionsAtTheConfiguredRate) {
 }
 
 TEST(VisionModel, LatencyDeliversOldDetectionsWithTheCurrentStamp) {
+  for (const int latency : {1, 3, 4, 10}) {
+    VisionModel model({.latency_frames = latency, .seed = 0});
+    for (int n = 0; n < 20; ++n) {
+      const Frame seen = model.process(synthetic_frame(n));
+      EXPECT_EQ(seen.number, n);
+      EXPECT_DOUBLE_EQ(seen.time_s, n / 60.0);
+      if (n < latency) {
+        EXPECT_FALSE(seen.ball.seen) << n;  // nothing has arrived yet
+        EXPECT_EQ(seen.yellow[2].id, 2);
+      } else {
+        ASSERT_TRUE(seen.ball.seen) << latency << " " << n;
+        EXPECT_EQ(seen.ball.position_m, synthetic_frame(n - latency).ball.position_m) << n;
+        EXPECT_EQ(seen.yellow[2].pose, synthetic_frame(n - latency).yellow[2].pose) << n;
+      }
+    }
+  }
+}
+
+TEST(VisionModel, LatencyOfThreeFramesInDetail) {
   VisionModel model({.latency_frames = 3, .seed = 0});
   for (int n = 0; n < 20; ++n) {
     const Frame seen = model.process(synthetic_frame(n));
