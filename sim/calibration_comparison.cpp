@@ -303,17 +303,23 @@ int one_second(const TrialRun& run) {
 
 std::string number(double v) {
   if (std::isnan(v)) return "-";
+  if (std::abs(v) < 1e-6) return "0";  // and no "-0"
   if (v != 0.0 && std::abs(v) < 0.0005) return fmt::format("{:.1e}", v);
   return fmt::format("{:.3g}", v);
 }
 
+bool is_position_error(const Figure& f) {
+  return f.name.find("err 1s") != std::string::npos;
+}
+
 std::string cell(const FigureComparison& c) {
   if (std::isnan(c.recorded_mean) && std::isnan(c.ours.value)) return "";
+  const char* mark = !c.judged ? "" : c.pass ? " ok" : c.excused.empty() ? " FAIL" : " known";
+  if (is_position_error(c.ours)) return number(c.ours.value) + mark;  // recorded: 0 by definition
   std::string recorded = number(c.recorded_mean);
   const double spread = c.recorded_max - c.recorded_min;
   if (spread > 0.01 * std::max(std::abs(c.recorded_mean), 1e-3))
     recorded += " (" + number(c.recorded_min) + ".." + number(c.recorded_max) + ")";
-  const char* mark = !c.judged ? "" : c.pass ? " ok" : c.excused.empty() ? " FAIL" : " known";
   return recorded + " / " + number(c.ours.value) + mark;
 }
 
@@ -386,7 +392,7 @@ std::vector<TrialComparison> compare_with_recordings(const std::vector<TrialRun>
     for (std::size_t i = 0; i < figures.size(); ++i) {
       FigureComparison c;
       c.ours = figures[i];
-      const bool is_error = figures[i].name.find("err 1s") != std::string::npos;
+      const bool is_error = is_position_error(figures[i]);
       double lo = std::numeric_limits<double>::infinity(), hi = -lo, sum = 0;
       int count = 0;
       for (const std::vector<Figure>& t : theirs) {
@@ -437,13 +443,18 @@ std::string format_comparison(const std::vector<TrialComparison>& trials, bool m
         rows.push_back(&t);
     }
     if (rows.empty()) continue;
-    // The columns: every figure of the group that some trial has.
+    // The columns: every figure of the group that some trial has, in the order measured.
     std::vector<std::string> columns;
     for (const TrialComparison* t : rows)
       for (const FigureComparison& f : t->figures)
-        if (!cell(f).empty() &&
-            std::find(columns.begin(), columns.end(), f.ours.name) == columns.end())
+        if (std::find(columns.begin(), columns.end(), f.ours.name) == columns.end())
           columns.push_back(f.ours.name);
+    std::erase_if(columns, [&](const std::string& name) {
+      for (const TrialComparison* t : rows)
+        for (const FigureComparison& f : t->figures)
+          if (f.ours.name == name && !cell(f).empty()) return false;
+      return true;
+    });
     std::vector<std::vector<std::string>> table;
     std::vector<std::string> header = {"trial"};
     for (const std::string& c : columns) {
@@ -503,9 +514,9 @@ std::string format_comparison(const std::vector<TrialComparison>& trials, bool m
     text += "\n";
   }
   text += fmt::format(
-      "Cells: recorded mean (min..max over the repetitions when they differ) / ours; ok, FAIL or "
-      "known (a known deviation, below) on each judged figure.\n{} of {} trials pass, {} of {} "
-      "checks.\n",
+      "Cells: recorded mean (min..max over the repetitions when they differ) / ours, but for the "
+      "position errors after 1 s (ours to the nearest repetition); ok, FAIL or known (a known "
+      "deviation, below) on each judged figure.\n{} of {} trials pass, {} of {} checks.\n",
       trials_passed, trials.size(), passed, checks);
   if (!excuses.empty()) text += markdown ? "\nKnown deviations:\n\n" : "\nKnown deviations:\n";
   for (const std::string& e : excuses) text += (markdown ? "- " : "  ") + e + "\n";

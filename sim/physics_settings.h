@@ -118,7 +118,9 @@ struct PhysicsSettings {
   double ball_wall_friction = 0.5;       // enough to stick (C6, C7)
   double ball_robot_friction = 0.25;     // D5: which way a spinning robot's front flings the ball
   double ball_wheel_friction = 0.30;     // D4: which way a spinning robot's wheel flings it
-  double robot_wall_friction = 0.20;   // not measured (E2 turns flush whatever it is)
+  // E2 turns flush with 0.05..0.35; with none it slides along the wall at 45 degrees, from 0.4
+  // the corner sticks and it stays at about 60.
+  double robot_wall_friction = 0.20;
   double robot_robot_friction = 0.30;  // not measured
   // Impacts slower than this (m/s) do not bounce. Box2D's default (1 m/s at its own scale) would
   // stop slow bounces off the walls.

@@ -37,6 +37,8 @@ Vec2 to_metres(b2Vec2 units) {
 
 // Fixture user data: which material a contact involves.
 enum Material : std::uintptr_t { kWall = 1, kRobot = 2, kBall = 3, kWheel = 4 };
+// Collision categories: everything is the default but the wheels and the ball that meets them.
+constexpr std::uint16_t kWheelCategory = 0x0002, kBallCategory = 0x0004;
 
 Material material_of(b2Fixture* fixture) {  // Box2D 2.4 has no const GetUserData
   return static_cast<Material>(fixture->GetUserData().pointer);
@@ -219,7 +221,9 @@ struct PhysicsWorld::Impl {
       fix.userData.pointer = kRobot;
       body->CreateFixture(&fix);
       if (r.wheels_stick_out_m > 0.0) {
-        // The wheels' outer faces, past the body's sides: FIRASim's ball meets them first.
+        // The wheels' outer faces, past the body's sides: FIRASim's ball meets them first. They
+        // touch the ball only: against walls and robots the body decides, within 5 mm, and
+        // three fixtures a robot in every robot-robot pair would cost 40 % of the physics' time.
         const float wheel_half_length = to_units(r.wheel_radius_m) - b2_polygonRadius;
         const float wheel_half_width = to_units(r.wheels_stick_out_m / 2.0) - b2_polygonRadius;
         const float centre_y = to_units((r.size_m + r.wheels_stick_out_m) / 2.0);
@@ -228,6 +232,8 @@ struct PhysicsWorld::Impl {
           wheel.SetAsBox(wheel_half_length, wheel_half_width, b2Vec2(0.0f, side * centre_y), 0.0f);
           fix.shape = &wheel;
           fix.userData.pointer = kWheel;
+          fix.filter.categoryBits = kWheelCategory;
+          fix.filter.maskBits = kBallCategory;
           body->CreateFixture(&fix);
         }
       }
@@ -258,6 +264,7 @@ struct PhysicsWorld::Impl {
       fix.restitution = static_cast<float>(settings.ball_wall_restitution);
       fix.restitutionThreshold = to_units(settings.restitution_threshold_mps);
       fix.userData.pointer = kBall;
+      fix.filter.categoryBits = kBallCategory;
       ball->CreateFixture(&fix);
       b2MassData mass;
       mass.mass = static_cast<float>(settings.ball_mass_kg);
