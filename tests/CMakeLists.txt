@@ -11,13 +11,23 @@ function(vsss_add_test name)
 endfunction()
 
 # Every test folder, in the order of the modules they test.
-foreach(dir
+set(vsss_test_dirs
     core/bt core/control core/determinism core/geometry core/planning core/positioning core/team
     core/world
-    sim/physics sim/referee sim/match
+    sim/physics sim/calibration sim/referee sim/match
     replay/log replay/replay replay/step
     analysis reports
     live/codec live/loop live/feeder
     cli build)
+foreach(dir ${vsss_test_dirs})
   add_subdirectory(${dir})
+endforeach()
+# A test folder missing from the list above would be silently left out: refuse to configure.
+file(GLOB_RECURSE vsss_test_lists RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
+foreach(list ${vsss_test_lists})
+  get_filename_component(dir ${list} DIRECTORY)
+  if(NOT dir IN_LIST vsss_test_dirs)
+    message(FATAL_ERROR "tests/${dir} has a CMakeLists.txt but is not listed in tests/CMakeLists.txt")
+  endif()
 endforeach()

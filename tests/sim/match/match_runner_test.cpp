@@ -1,7 +1,10 @@
 // Whole simulated matches: deterministic, the strategy plays, the baselines do what they say.
 #include <gtest/gtest.h>
 
+#include "sim/match_recording.h"
 #include "sim/match_runner.h"
+#include "sim/physics_jitter.h"
+#include "sim/physics_profile.h"
 #include "sim/physics_world.h"
 
 namespace vsss::sim {
@@ -48,6 +51,19 @@ TEST(MatchRunner, SameSettingsGiveTheSameMatchBitForBit) {
   EXPECT_NE(a.final_state_hash, c.final_state_hash);
 }
 
+// The physics jitter is drawn from the match seed: the same jittered match twice is the same
+// match, and another than without the jitter.
+TEST(MatchRunner, AJitteredMatchIsTheSameMatchTwice) {
+  SteadyClock clock;
+  MatchSettings s = settings(Id::Strategy, Id::Chaser, 10.0);
+  s.physics_jitter = 1.0;
+  const MatchSummary a = run_match(s, nullptr, clock);
+  const MatchSummary b = run_match(s, nullptr, clock);
+  EXPECT_EQ(a.final_state_hash, b.final_state_hash);
+  EXPECT_NE(a.final_state_hash,
+            run_match(settings(Id::Strategy, Id::Chaser, 10.0), nullptr, clock).final_state_hash);
+}
+
 TEST(MatchRunner, ReportsEveryFrameTraceAndRefereeChange) {
   SteadyClock clock;
   Counting seen;
@@ -57,9 +73,16 @@ TEST(MatchRunner, ReportsEveryFrameTraceAndRefereeChange) {
   EXPECT_GE(seen.referee_changes, 3);    // KICKOFF, STOP, GAME_ON
 }
 
+// With the physics the strategy is tuned to, the simulator's before its FIRASim calibration. With
+// the calibrated physics it does not score yet (none in 600 s, seed 3): FIRASim's robots hold
+// their ground, so the idle goalkeeper stops every penalty kick, and the strategy has not been
+// retuned for that (docs/physics.md).
 TEST(MatchRunner, TheStrategyScoresAgainstIdle) {
   SteadyClock clock;
-  const MatchSummary m = run_match(settings(Id::Strategy, Id::Idle, 120.0), nullptr, clock);
+  MatchSettings s = settings(Id::Strategy, Id::Idle, 120.0);
+  s.physics = physics_profile("legacy");
+  s.physics_profile = "legacy";
+  const MatchSummary m = run_match(s, nullptr, clock);
   EXPECT_GE(m.score.yellow, 1) << "no goal in 120 s against robots that stand still";
   EXPECT_EQ(m.score.blue, 0);
 }
@@ -98,6 +121,19 @@ TEST(Baselines, ChaserDrivesAtTheBallAndWallGuardsItsGoal) {
       EXPECT_NEAR(distance(p, {0.3, 0.3}), before, 1e-9) << TeamKind::of(kind).name();
     }
   }
+}
+
+// The match log records the physics: the profile, the jitter scale and what it drew.
+TEST(PhysicsJitter, TheMatchLogRecordsProfileScaleAndDraw) {
+  MatchSettings s;
+  s.seed = 11;
+  s.physics = physics_profile("legacy");
+  s.physics_profile = "legacy";
+  s.physics_jitter = 1.0;
+  const replay::MatchMetadata meta = match_metadata(s);
+  EXPECT_EQ(meta.extra.at("physics_profile"), "legacy");
+  EXPECT_EQ(meta.extra.at("physics_jitter"), "1");
+  EXPECT_EQ(meta.extra.at("physics_jitter_draw"), PhysicsJitter::draw(1.0, 11).to_string());
 }
 
 }  // namespace

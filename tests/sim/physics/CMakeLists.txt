@@ -4,5 +4,8 @@ vsss_add_test(test_sim_physics
     ball_test.cpp
     containment_test.cpp
     determinism_test.cpp
+    legacy_profile_test.cpp
+    physics_jitter_test.cpp
+    physics_profile_test.cpp
     vision_model_test.cpp
-  LIBS vsss_sim)
+  LIBS vsss_sim_physics)
