@@ -1,5 +1,7 @@
 // Determinism as a tested property: the same inputs give the same state bit for bit, twice in
-// one process and in two separate processes (this test binary re-runs itself).
+// one process and in two separate processes (this test binary re-runs itself); and the physics
+// pinned, as Box2D pins its EXPECTED_HASH: a scripted 600 s input ends in a state whose hash is
+// fixed below, so any change to the physics shows at once.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -65,6 +67,17 @@ TEST(PhysicsDeterminism, SameInputsSameBitsInAnotherProcess) {
   ASSERT_NE(at, std::string::npos) << output;
   const std::uint64_t child_hash = std::stoull(output.substr(at + 5, 16), nullptr, 16);
   EXPECT_EQ(child_hash, scenario_hash(7, 3000));
+}
+
+// A whole match's worth of frames (36,000, 600 s at 60 Hz) of random wheel speeds and kicks under
+// the default profile. The hash is that of this build (g++ 12, Debian 12, x86-64,
+// -ffp-contract=off); another compiler or maths library may round differently. A change to the
+// physics changes it on purpose: re-pin it then, and say why in the commit message.
+TEST(PhysicsDeterminism, AScriptedMatchEndsInItsPinnedState) {
+  constexpr std::uint64_t kExpectedHash = 0xffce8f2f568bfefbull;
+  const std::uint64_t hash = scenario_hash(2026, 36'000);
+  EXPECT_EQ(hash, kExpectedHash) << "state hash " << std::hex << hash
+                                 << ": the physics changed (re-pin only if it was meant to)";
 }
 
 }  // namespace
