@@ -1,6 +1,6 @@
 // The match log's writer on the tick's thread (architecture.md, contract 4: recording never
 // blocks the tick): how long add_trace takes to hand one realistic team tick's trace over,
-// median and tail; and what the background thread spends encoding and decoding one.
+// median and tail; and what the background thread spends encoding and decoding one, and a frame.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -130,5 +130,37 @@ void BM_DecodeTrace(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_DecodeTrace);
+
+// What the writer's thread spends to encode one frame's robots blob.
+void BM_EncodeFrame(benchmark::State& state) {
+  const Pool& p = pool();
+  detail::BitWriter w;
+  detail::FrameColumns cols;
+  std::size_t i = 0, bytes = 0;
+  for (auto _ : state) {
+    detail::encode_frame(p.frames[i++ % p.frames.size()], cols, w);
+    bytes += w.bytes().size();
+  }
+  state.counters["blob_bytes"] = static_cast<double>(bytes) / static_cast<double>(i);
+}
+BENCHMARK(BM_EncodeFrame);
+
+// What a reader spends to decode one.
+void BM_DecodeFrame(benchmark::State& state) {
+  const Pool& p = pool();
+  std::vector<std::pair<detail::FrameColumns, std::string>> blobs;
+  detail::BitWriter w;
+  for (const auto& f : p.frames) {
+    detail::FrameColumns cols;
+    detail::encode_frame(f, cols, w);
+    blobs.emplace_back(cols, w.bytes());
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto& [cols, blob] = blobs[i++ % blobs.size()];
+    benchmark::DoNotOptimize(detail::decode_frame(0, cols, blob));
+  }
+}
+BENCHMARK(BM_DecodeFrame);
 
 }  // namespace
