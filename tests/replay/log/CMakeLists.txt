@@ -4,6 +4,7 @@ vsss_add_test(test_replay_log
     test_damage.cpp
     test_kill.cpp
     test_metadata.cpp
+    test_reencode.cpp
     test_round_trip.cpp
     test_size.cpp
-  LIBS vsss_replay SQLite::SQLite3)
+  LIBS vsss_replay vsss_sim_recording SQLite::SQLite3)
