@@ -4,6 +4,7 @@ add_library(vsss_replay STATIC
   frame_inspection.cpp
   inspection_json.cpp
   inspection_text.cpp
+  bit_stream.cpp
   log_codec.cpp
   log_schema.cpp
   log_sqlite.cpp

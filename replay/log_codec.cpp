@@ -1,8 +1,6 @@
 #include "replay/log_codec.h"
 
 #include <bit>
-#include <cmath>
-#include <cstring>
 #include <limits>
 
 namespace vsss::replay::detail {
@@ -16,38 +14,11 @@ u64 bits_of(double v) {
   return std::bit_cast<u64>(v);
 }
 
-bool same_bits(Vec2 a, Vec2 b) {
-  return bits_of(a.x) == bits_of(b.x) && bits_of(a.y) == bits_of(b.y);
-}
-
 bool all_zero_bits(std::initializer_list<double> values) {
   for (double v : values)
     if (bits_of(v) != 0) return false;
   return true;
 }
-
-u64 zigzag(i64 v) {
-  return (static_cast<u64>(v) << 1) ^ static_cast<u64>(v >> 63);
-}
-
-i64 unzigzag(u64 v) {
-  return static_cast<i64>(v >> 1) ^ -static_cast<i64>(v & 1);
-}
-
-u64 low_mask(int n) {
-  return n >= 64 ? ~u64{0} : (u64{1} << n) - 1;
-}
-
-// Double codes: a prefix for the exponent, '1' = typical, '01' = typical + 1, '001' = typical - 1,
-// each followed by sign and mantissa; '000' then an exp-Golomb (order 1) code: 0 = signed zero,
-// 1 = a float32 divided by a scale (what Box2D in decimetres, float metres or float millimetres
-// give), 2 + zigzag(typical - exponent) = sign and mantissa of anything else.
-constexpr u64 kDoubleZero = 0, kDoubleScaledFloat = 1, kDoubleFull = 2;
-constexpr double kFloatScales[4] = {1.0, 10.0, 100.0, 1000.0};
-constexpr i64 kMaxExponentDistance = 4096;
-
-// Vec2 tags (2 bits): a literal (remembered), (+0, +0), a back-reference to a literal.
-constexpr u64 kVec2Literal = 0, kVec2Zero = 1, kVec2BackRef = 2;
 
 void check_status(u64 v) {
   if (v > 2) throw DecodeError("bad node status");
@@ -105,255 +76,6 @@ RobotObservation decode_robot(BitReader& r) {
 constexpr std::size_t kMinRobotBits = 6;
 
 }  // namespace
-
-// ---------------------------------------------------------------------------------------------
-
-void BitWriter::clear() {
-  buf_.clear();
-  acc_ = 0;
-  acc_bits_ = 0;
-  flushed_ = false;
-  history_.clear();
-}
-
-const std::string& BitWriter::bytes() {
-  if (!flushed_ && acc_bits_ > 0) buf_.push_back(static_cast<char>(acc_ & 0xff));
-  acc_ = 0;
-  acc_bits_ = 0;
-  flushed_ = true;
-  return buf_;
-}
-
-void BitWriter::bits(u64 v, int n) {
-  if (flushed_) throw std::logic_error("BitWriter: write after bytes()");
-  // At most 56 bits at a time, so that the accumulator (fewer than 8 bits pending) never
-  // overflows.
-  while (n > 0) {
-    const int take = n < 56 ? n : 56;
-    acc_ |= (v & low_mask(take)) << acc_bits_;
-    acc_bits_ += take;
-    v = take >= 64 ? 0 : v >> take;
-    n -= take;
-    while (acc_bits_ >= 8) {
-      buf_.push_back(static_cast<char>(acc_ & 0xff));
-      acc_ >>= 8;
-      acc_bits_ -= 8;
-    }
-  }
-}
-
-void BitWriter::eg(u64 v, int k) {
-  // w = v + 2^k takes up to 65 bits; n - k - 1 zeros, a one (w's top bit), w's other n - 1 bits.
-  const unsigned __int128 w =
-      static_cast<unsigned __int128>(v) + (static_cast<unsigned __int128>(1) << k);
-  const u64 hi = static_cast<u64>(w >> 64);
-  const int n = hi ? 65 : 64 - std::countl_zero(static_cast<u64>(w));
-  bits(0, n - k - 1);
-  bits(1, 1);
-  bits(static_cast<u64>(w) & low_mask(n - 1), n - 1);
-}
-
-void BitWriter::count(std::size_t n, int k, std::size_t max) {
-  if (n > max)
-    throw std::length_error("match log: " + std::to_string(n) +
-                            " items exceed the format's limit of " + std::to_string(max));
-  eg(n, k);
-}
-
-void BitWriter::se(i64 v, int k) {
-  eg(zigzag(v), k);
-}
-
-void BitWriter::f64(double v, int typical_exponent) {
-  const u64 b = bits_of(v);
-  if ((b << 1) == 0) {
-    bits(0, 3);
-    eg(kDoubleZero, 1);
-    bits(b >> 63, 1);
-    return;
-  }
-  for (int s = 0; s < 4; ++s) {
-    const double scaled = v * kFloatScales[s];
-    // Converting a finite double beyond float's range is undefined: skip those.
-    if (std::isfinite(scaled) && std::abs(scaled) > std::numeric_limits<float>::max()) continue;
-    const float f = static_cast<float>(scaled);
-    if (bits_of(static_cast<double>(f) / kFloatScales[s]) == b) {
-      bits(0, 3);
-      eg(kDoubleScaledFloat, 1);
-      bits(static_cast<u64>(s), 2);
-      bits(std::bit_cast<std::uint32_t>(f), 32);
-      return;
-    }
-  }
-  const i64 e = static_cast<i64>((b >> 52) & 0x7ff);
-  if (e == typical_exponent) {
-    bits(1, 1);
-  } else if (e == typical_exponent + 1) {
-    bits(0b10, 2);
-  } else if (e == typical_exponent - 1) {
-    bits(0b100, 3);
-  } else {
-    bits(0, 3);
-    eg(kDoubleFull + zigzag(typical_exponent - e), 1);
-  }
-  bits(b >> 63, 1);
-  bits(b & low_mask(52), 52);
-}
-
-void BitWriter::text(std::string_view s) {
-  count(s.size(), 3, limit::kTextBytes);
-  for (char c : s) bits(static_cast<unsigned char>(c), 8);
-}
-
-void BitWriter::vec2(Vec2 v, int typical_exponent) {
-  if (bits_of(v.x) == 0 && bits_of(v.y) == 0) {
-    bits(kVec2Zero, 2);
-    return;
-  }
-  const std::size_t n = history_.size();
-  for (std::size_t k = 0; k < n && k < kVec2Window; ++k) {
-    if (same_bits(history_[n - 1 - k], v)) {
-      bits(kVec2BackRef, 2);
-      eg(k, 1);
-      return;
-    }
-  }
-  bits(kVec2Literal, 2);
-  f64(v.x, typical_exponent);
-  f64(v.y, typical_exponent);
-  history_.push_back(v);
-}
-
-// ---------------------------------------------------------------------------------------------
-
-u64 BitReader::peek(int n) const {
-  // Up to 8 bytes from the current one, never past the end; n <= 56 so the shift fits.
-  const std::size_t byte = pos_ >> 3;
-  const std::size_t size_bytes = size_bits_ / 8;
-  u64 word = 0;
-  if (std::endian::native == std::endian::little && byte + 8 <= size_bytes) {
-    std::memcpy(&word, data_ + byte, 8);  // the common case, away from the blob's end
-  } else {
-    for (std::size_t i = 0; i < 8 && byte + i < size_bytes; ++i)
-      word |= static_cast<u64>(data_[byte + i]) << (8 * i);
-  }
-  return (word >> (pos_ & 7)) & low_mask(n);
-}
-
-u64 BitReader::bits(int n) {
-  if (static_cast<std::size_t>(n) > remaining_bits()) throw DecodeError("blob ends early");
-  if (n > 56) {
-    const u64 low = bits(32);
-    return low | bits(n - 32) << 32;
-  }
-  const u64 v = peek(n);
-  pos_ += static_cast<std::size_t>(n);
-  return v;
-}
-
-u64 BitReader::eg(int k) {
-  int zeros = 0;
-  for (;;) {
-    const int n = static_cast<int>(std::min<std::size_t>(56, remaining_bits()));
-    if (n == 0) throw DecodeError("blob ends early");
-    const u64 window = peek(n);
-    if (window == 0) {
-      zeros += n;
-      pos_ += static_cast<std::size_t>(n);
-    } else {
-      const int z = std::countr_zero(window);
-      zeros += z;
-      pos_ += static_cast<std::size_t>(z) + 1;  // the zeros and the one that ends them
-      break;
-    }
-    if (zeros > 64 - k) break;
-  }
-  if (zeros > 64 - k) throw DecodeError("exp-Golomb code longer than 64 bits");
-  const int n = zeros + k + 1;
-  const unsigned __int128 w = (static_cast<unsigned __int128>(1) << (n - 1)) | bits(n - 1);
-  const unsigned __int128 v = w - (static_cast<unsigned __int128>(1) << k);
-  if (v > std::numeric_limits<u64>::max()) throw DecodeError("exp-Golomb code overflows");
-  return static_cast<u64>(v);
-}
-
-i64 BitReader::se(int k) {
-  return unzigzag(eg(k));
-}
-
-double BitReader::f64(int typical_exponent) {
-  i64 e;
-  if (bits(1)) {
-    e = typical_exponent;
-  } else if (bits(1)) {
-    e = typical_exponent + 1;
-  } else if (bits(1)) {
-    e = typical_exponent - 1;
-  } else {
-    const u64 code = eg(1);
-    if (code == kDoubleZero) return std::bit_cast<double>(bits(1) << 63);
-    if (code == kDoubleScaledFloat) {
-      const double scale = kFloatScales[bits(2)];
-      const auto f = std::bit_cast<float>(static_cast<std::uint32_t>(bits(32)));
-      return static_cast<double>(f) / scale;
-    }
-    const i64 distance = unzigzag(code - kDoubleFull);
-    if (distance < -kMaxExponentDistance || distance > kMaxExponentDistance)
-      throw DecodeError("bad double exponent");
-    e = typical_exponent - distance;
-  }
-  if (e < 0 || e > 0x7ff) throw DecodeError("bad double exponent");
-  const u64 sign = bits(1);
-  const u64 mantissa = bits(52);
-  return std::bit_cast<double>(sign << 63 | static_cast<u64>(e) << 52 | mantissa);
-}
-
-std::string BitReader::text() {
-  const std::size_t n = count(3, 8, limit::kTextBytes);
-  std::string s(n, '\0');
-  for (auto& c : s) c = static_cast<char>(bits(8));
-  return s;
-}
-
-Vec2 BitReader::vec2(int typical_exponent) {
-  const u64 tag = bits(2);
-  if (tag == kVec2Zero) return {};
-  if (tag == kVec2Literal) {
-    Vec2 v;
-    v.x = f64(typical_exponent);
-    v.y = f64(typical_exponent);
-    history_.push_back(v);
-    return v;
-  }
-  if (tag != kVec2BackRef) throw DecodeError("bad vector tag");
-  const u64 k = eg(1);
-  if (k >= history_.size() || k >= kVec2Window) throw DecodeError("bad vector back-reference");
-  return history_[history_.size() - 1 - k];
-}
-
-std::size_t BitReader::count(int k, std::size_t min_bits, std::size_t max) {
-  const u64 n = eg(k);
-  if (n > max) throw DecodeError("count exceeds the format's limit");
-  if (n > remaining_bits() / (min_bits ? min_bits : 1)) throw DecodeError("count exceeds the blob");
-  return static_cast<std::size_t>(n);
-}
-
-i64 BitReader::se_in(int k, i64 lo, i64 hi, const char* what) {
-  const i64 v = se(k);
-  if (v < lo || v > hi) throw DecodeError(std::string(what) + " out of range");
-  return v;
-}
-
-u64 BitReader::eg_max(int k, u64 hi, const char* what) {
-  const u64 v = eg(k);
-  if (v > hi) throw DecodeError(std::string(what) + " out of range");
-  return v;
-}
-
-void BitReader::expect_end() {
-  const std::size_t left = remaining_bits();
-  if (left >= 8 || (left > 0 && bits(static_cast<int>(left)) != 0))
-    throw DecodeError("trailing data after the blob's content");
-}
 
 // ---------------------------------------------------------------------------------------------
 
@@ -488,10 +210,10 @@ void encode_trace(const TickTrace& t, std::uint64_t match_seed, const StringInte
     for (std::size_t k = 0; k < r.rrt_calls.size(); ++k) {
       const RrtCall& c = r.rrt_calls[k];
       w.eg(intern(c.purpose), 0);
-      w.vec2(c.start_m);
-      w.vec2(c.goal_m);
-      w.vec2(c.start_used_m);
-      w.vec2(c.goal_used_m);
+      w.vec2(c.start_m, exponent::kPosition);
+      w.vec2(c.goal_m, exponent::kPosition);
+      w.vec2(c.start_used_m, exponent::kPosition);
+      w.vec2(c.goal_used_m, exponent::kPosition);
       const bool standard_seed =
           c.seed == standard_rrt_seed(match_seed, t.frame_number, r.robot_id, static_cast<int>(k));
       w.bits(standard_seed, 1);
@@ -504,9 +226,9 @@ void encode_trace(const TickTrace& t, std::uint64_t match_seed, const StringInte
       w.se(static_cast<i64>(c.tree_vertices) - c.tree_edges, 0);
       w.se(c.duration_ns, 14);
       w.count(c.path_m.size(), 2, limit::kPathPoints);
-      for (const auto& p : c.path_m) w.vec2(p);
+      for (const auto& p : c.path_m) w.vec2(p, exponent::kPosition);
     }
-    w.vec2(r.target_m);
+    w.vec2(r.target_m, exponent::kPosition);
     w.se(r.tree_ns, 14);
     w.se(r.control_ns, 10);
   }
@@ -604,10 +326,10 @@ TickTrace decode_trace(std::int64_t frame, const TickColumns& cols, std::string_
         c.purpose = std::string(1, '?');  // not = "?": GCC 12 warns falsely (bug 105329)
         ++missing_strings;
       }
-      c.start_m = r.vec2();
-      c.goal_m = r.vec2();
-      c.start_used_m = r.vec2();
-      c.goal_used_m = r.vec2();
+      c.start_m = r.vec2(exponent::kPosition);
+      c.goal_m = r.vec2(exponent::kPosition);
+      c.start_used_m = r.vec2(exponent::kPosition);
+      c.goal_used_m = r.vec2(exponent::kPosition);
       c.seed = r.bits(1) ? standard_rrt_seed(match_seed, frame, rt.robot_id, static_cast<int>(k))
                          : r.bits(64);
       c.max_iterations = static_cast<std::int32_t>(r.se_in(8, kI32Min, kI32Max, "max_iterations"));
@@ -619,9 +341,9 @@ TickTrace decode_trace(std::int64_t frame, const TickColumns& cols, std::string_
       c.tree_edges = static_cast<std::int32_t>(edges);
       c.duration_ns = r.se(14);
       c.path_m.resize(r.count(2, 2, limit::kPathPoints));
-      for (auto& p : c.path_m) p = r.vec2();
+      for (auto& p : c.path_m) p = r.vec2(exponent::kPosition);
     }
-    rt.target_m = r.vec2();
+    rt.target_m = r.vec2(exponent::kPosition);
     rt.tree_ns = r.se(14);
     rt.control_ns = r.se(10);
   }

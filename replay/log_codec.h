@@ -1,8 +1,6 @@
 // The binary encodings of the match log's blobs (docs/log-format.md, "Blob encoding"): a frame's
-// robots and a team tick's trace, as bit streams of exp-Golomb integers and exactly reversible
-// double codes. Writers append to a BitWriter; readers decode with a BitReader that checks every
-// read and count against what is left, so a damaged blob throws DecodeError and never reads past
-// its end.
+// robots and a team tick's trace, as bit streams (replay/bit_stream.h). A damaged blob throws
+// DecodeError.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -14,18 +12,10 @@
 
 #include "core/trace/tick_trace.h"
 #include "core/world/frame.h"
+#include "replay/bit_stream.h"
 #include "replay/log_schema.h"
 
 namespace vsss::replay::detail {
-
-class DecodeError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// Vec2 values a blob refers back to instead of repeating them (a path starts where its call
-// starts, a target is often a path point): this many most recent literals are searchable.
-inline constexpr std::size_t kVec2Window = 32;
 
 // The typical binary exponent of each kind of double (IEEE biased: 1023 is [1, 2)). A double
 // near it codes in fewer bits; any double codes exactly whatever its magnitude.
@@ -48,59 +38,7 @@ inline constexpr std::size_t kNodes = 65536;  // per robot and tick
 inline constexpr std::size_t kHalted = 65536;
 inline constexpr std::size_t kRrtCalls = 4096;
 inline constexpr std::size_t kPathPoints = 1 << 20;
-inline constexpr std::size_t kTextBytes = 1 << 20;
 }  // namespace limit
-
-class BitWriter {
- public:
-  void clear();
-  // The bytes written so far, the last one padded with zero bits.
-  const std::string& bytes();
-
-  void bits(std::uint64_t v, int n);                  // n <= 64 bits, least significant first
-  void eg(std::uint64_t v, int k);                    // exp-Golomb of order k
-  void count(std::size_t n, int k, std::size_t max);  // eg(), refusing n > max
-  void se(std::int64_t v, int k);                     // zigzag, then exp-Golomb
-  void f64(double v, int typical_exponent);
-  void text(std::string_view s);
-  void vec2(Vec2 v, int typical_exponent = exponent::kPosition);
-
- private:
-  std::string buf_;
-  std::uint64_t acc_ = 0;
-  int acc_bits_ = 0;
-  bool flushed_ = false;
-  std::vector<Vec2> history_;
-};
-
-class BitReader {
- public:
-  explicit BitReader(std::string_view data)
-      : data_(reinterpret_cast<const unsigned char*>(data.data())), size_bits_(data.size() * 8) {}
-
-  std::size_t remaining_bits() const { return size_bits_ - pos_; }
-  std::uint64_t bits(int n);
-  std::uint64_t eg(int k);
-  std::int64_t se(int k);
-  double f64(int typical_exponent);
-  std::string text();
-  Vec2 vec2(int typical_exponent = exponent::kPosition);
-  // A count of at most `max` items each taking at least `min_bits`: a larger count, or one
-  // larger than what is left, is damage; refusing it keeps garbage from allocating gigabytes.
-  std::size_t count(int k, std::size_t min_bits, std::size_t max);
-  std::int64_t se_in(int k, std::int64_t lo, std::int64_t hi, const char* what);
-  std::uint64_t eg_max(int k, std::uint64_t hi, const char* what);
-  // Only the zero bits padding the last byte may be left.
-  void expect_end();
-
- private:
-  std::uint64_t peek(int n) const;
-
-  const unsigned char* data_;
-  std::size_t size_bits_;
-  std::size_t pos_ = 0;
-  std::vector<Vec2> history_;
-};
 
 // The plain columns of a frames row.
 struct FrameColumns {
