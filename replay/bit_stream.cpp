@@ -29,10 +29,6 @@ i64 unzigzag(u64 v) {
   return static_cast<i64>(v >> 1) ^ -static_cast<i64>(v & 1);
 }
 
-u64 low_mask(int n) {
-  return n >= 64 ? ~u64{0} : (u64{1} << n) - 1;
-}
-
 // Double codes: a prefix for the exponent, '1' = typical, '01' = typical + 1, '001' = typical - 1,
 // each followed by sign and mantissa; '000' then an exp-Golomb (order 1) code: 0 = signed zero,
 // 1 = a float32 divided by a scale (what Box2D in decimetres, float metres or float millimetres
@@ -64,44 +60,27 @@ const std::string& BitWriter::bytes() {
   return buf_;
 }
 
-void BitWriter::bits(u64 v, int n) {
+void BitWriter::bits_in_parts(u64 v, int n) {
   if (flushed_) throw std::logic_error("BitWriter: write after bytes()");
-  // At most 56 bits at a time, so that the accumulator (fewer than 8 bits pending) never
-  // overflows.
-  while (n > 0) {
-    const int take = n < 56 ? n : 56;
-    acc_ |= (v & low_mask(take)) << acc_bits_;
-    acc_bits_ += take;
-    v = take >= 64 ? 0 : v >> take;
-    n -= take;
-    while (acc_bits_ >= 8) {
-      buf_.push_back(static_cast<char>(acc_ & 0xff));
-      acc_ >>= 8;
-      acc_bits_ -= 8;
-    }
-  }
+  const int low = n / 2;
+  bits(v & low_bits(low), low);
+  bits(low >= 64 ? 0 : v >> low, n - low);
 }
 
-void BitWriter::eg(u64 v, int k) {
-  // w = v + 2^k takes up to 65 bits; n - k - 1 zeros, a one (w's top bit), w's other n - 1 bits.
+void BitWriter::eg_long(u64 v, int k) {
+  // w = v + 2^k takes up to 65 bits.
   const unsigned __int128 w =
       static_cast<unsigned __int128>(v) + (static_cast<unsigned __int128>(1) << k);
   const u64 hi = static_cast<u64>(w >> 64);
   const int n = hi ? 65 : 64 - std::countl_zero(static_cast<u64>(w));
   bits(0, n - k - 1);
   bits(1, 1);
-  bits(static_cast<u64>(w) & low_mask(n - 1), n - 1);
+  bits(static_cast<u64>(w) & low_bits(n - 1), n - 1);
 }
 
-void BitWriter::count(std::size_t n, int k, std::size_t max) {
-  if (n > max)
-    throw std::length_error("match log: " + std::to_string(n) +
-                            " items exceed the format's limit of " + std::to_string(max));
-  eg(n, k);
-}
-
-void BitWriter::se(i64 v, int k) {
-  eg(zigzag(v), k);
+void BitWriter::refuse_count(std::size_t n, std::size_t max) {
+  throw std::length_error("match log: " + std::to_string(n) +
+                          " items exceed the format's limit of " + std::to_string(max));
 }
 
 void BitWriter::f64(double v, int typical_exponent) {
@@ -137,7 +116,7 @@ void BitWriter::f64(double v, int typical_exponent) {
     eg(kDoubleFull + zigzag(typical_exponent - e), 1);
   }
   bits(b >> 63, 1);
-  bits(b & low_mask(52), 52);
+  bits(b & low_bits(52), 52);
 }
 
 void BitWriter::text(std::string_view s) {
@@ -166,32 +145,20 @@ void BitWriter::vec2(Vec2 v, int typical_exponent) {
 
 // ---------------------------------------------------------------------------------------------
 
-u64 BitReader::peek(int n) const {
-  // Up to 8 bytes from the current one, never past the end; n <= 56 so the shift fits.
-  const std::size_t byte = pos_ >> 3;
-  const std::size_t size_bytes = size_bits_ / 8;
+u64 BitReader::last_bytes(std::size_t byte) const {
   u64 word = 0;
-  if (std::endian::native == std::endian::little && byte + 8 <= size_bytes) {
-    std::memcpy(&word, data_ + byte, 8);  // the common case, away from the blob's end
-  } else {
-    for (std::size_t i = 0; i < 8 && byte + i < size_bytes; ++i)
-      word |= static_cast<u64>(data_[byte + i]) << (8 * i);
-  }
-  return (word >> (pos_ & 7)) & low_mask(n);
+  for (std::size_t i = 0; i < 8 && byte + i < size_bits_ / 8; ++i)
+    word |= static_cast<u64>(data_[byte + i]) << (8 * i);
+  return word;
 }
 
-u64 BitReader::bits(int n) {
+u64 BitReader::bits_in_parts(int n) {
   if (static_cast<std::size_t>(n) > remaining_bits()) throw DecodeError("blob ends early");
-  if (n > 56) {
-    const u64 low = bits(32);
-    return low | bits(n - 32) << 32;
-  }
-  const u64 v = peek(n);
-  pos_ += static_cast<std::size_t>(n);
-  return v;
+  const u64 low = bits(32);
+  return low | bits(n - 32) << 32;
 }
 
-u64 BitReader::eg(int k) {
+u64 BitReader::eg_long(int k) {
   int zeros = 0;
   for (;;) {
     const int n = static_cast<int>(std::min<std::size_t>(56, remaining_bits()));
@@ -214,10 +181,6 @@ u64 BitReader::eg(int k) {
   const unsigned __int128 v = w - (static_cast<unsigned __int128>(1) << k);
   if (v > std::numeric_limits<u64>::max()) throw DecodeError("exp-Golomb code overflows");
   return static_cast<u64>(v);
-}
-
-i64 BitReader::se(int k) {
-  return unzigzag(eg(k));
 }
 
 double BitReader::f64(int typical_exponent) {
@@ -277,16 +240,8 @@ std::size_t BitReader::count(int k, std::size_t min_bits, std::size_t max) {
   return static_cast<std::size_t>(n);
 }
 
-i64 BitReader::se_in(int k, i64 lo, i64 hi, const char* what) {
-  const i64 v = se(k);
-  if (v < lo || v > hi) throw DecodeError(std::string(what) + " out of range");
-  return v;
-}
-
-u64 BitReader::eg_max(int k, u64 hi, const char* what) {
-  const u64 v = eg(k);
-  if (v > hi) throw DecodeError(std::string(what) + " out of range");
-  return v;
+void BitReader::out_of_range(const char* what) {
+  throw DecodeError(std::string(what) + " out of range");
 }
 
 void BitReader::expect_end() {
