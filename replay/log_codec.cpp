@@ -1,7 +1,11 @@
 #include "replay/log_codec.h"
 
 #include <bit>
+#include <concepts>
+#include <initializer_list>
 #include <limits>
+#include <string>
+#include <vector>
 
 namespace vsss::replay::detail {
 
@@ -10,74 +14,317 @@ namespace {
 using u64 = std::uint64_t;
 using i64 = std::int64_t;
 
-u64 bits_of(double v) {
-  return std::bit_cast<u64>(v);
-}
-
 bool all_zero_bits(std::initializer_list<double> values) {
   for (double v : values)
-    if (bits_of(v) != 0) return false;
+    if (std::bit_cast<u64>(v) != 0) return false;
   return true;
 }
 
-void check_status(u64 v) {
-  if (v > 2) throw DecodeError("bad node status");
+// ---------------------------------------------------------------------------------------------
+// The blobs, field by field in blob order (docs/log-format.md, "Frame blob" and "Trace blob").
+// Each function serves both directions: `Stream` is the Encoder or the Decoder below. A flag
+// the writer derives from the values (a group of doubles all +0.0, a value the columns cannot
+// keep) is computed before s.flag(), which writes it, or reads it over what was computed.
+
+// The time and the ball of a frame, from the row's columns (decode only).
+void take_columns(const FrameColumns& cols, Frame& f) {
+  if (cols.any_null) throw DecodeError("a frame column is NULL");
+  f.time_s = cols.time_s;
+  f.ball.seen = cols.ball_seen;
+  f.ball.position_m = {cols.ball_x, cols.ball_y};
+  f.ball.has_velocity = cols.ball_has_velocity;
+  f.ball.velocity_mps = {cols.ball_vx, cols.ball_vy};
 }
 
-Role role_from(u64 v) {
-  const auto r = role_from_code(static_cast<i64>(v));
-  if (!r) throw DecodeError("bad role");
-  return *r;
+bool columns_exact(const FrameColumns& cols) {
+  return column_exact(cols.time_s) && column_exact(cols.ball_x) && column_exact(cols.ball_y) &&
+         column_exact(cols.ball_vx) && column_exact(cols.ball_vy);
 }
 
-void encode_robot(const RobotObservation& r, BitWriter& w) {
-  w.se(r.id, 0);
-  const bool pose = !all_zero_bits({r.pose.position_m.x, r.pose.position_m.y, r.pose.heading_rad});
-  const bool velocity = !all_zero_bits({r.velocity_mps.x, r.velocity_mps.y});
-  const bool angular = !all_zero_bits({r.angular_velocity_radps});
-  w.bits(r.seen, 1);
-  w.bits(r.has_velocity, 1);
-  w.bits(pose, 1);
-  w.bits(velocity, 1);
-  w.bits(angular, 1);
+template <class Stream>
+void observation_fields(Stream& s, RobotObservation& r) {
+  s.se(r.id, order::kRobotId, "robot id");
+  s.flag(r.seen);
+  s.flag(r.has_velocity);
+  // A group all +0.0 (a robot never seen, one without velocity) is its 0 flag alone.
+  bool pose = !all_zero_bits({r.pose.position_m.x, r.pose.position_m.y, r.pose.heading_rad});
+  bool velocity = !all_zero_bits({r.velocity_mps.x, r.velocity_mps.y});
+  bool angular = !all_zero_bits({r.angular_velocity_radps});
+  s.flag(pose);
+  s.flag(velocity);
+  s.flag(angular);
   if (pose) {
-    w.f64(r.pose.position_m.x, exponent::kPosition);
-    w.f64(r.pose.position_m.y, exponent::kPosition);
-    w.f64(r.pose.heading_rad, exponent::kHeading);
+    s.f64(r.pose.position_m.x, exponent::kPosition);
+    s.f64(r.pose.position_m.y, exponent::kPosition);
+    s.f64(r.pose.heading_rad, exponent::kHeading);
   }
   if (velocity) {
-    w.f64(r.velocity_mps.x, exponent::kSpeed);
-    w.f64(r.velocity_mps.y, exponent::kSpeed);
+    s.f64(r.velocity_mps.x, exponent::kSpeed);
+    s.f64(r.velocity_mps.y, exponent::kSpeed);
   }
-  if (angular) w.f64(r.angular_velocity_radps, exponent::kAngularSpeed);
+  if (angular) s.f64(r.angular_velocity_radps, exponent::kAngularSpeed);
 }
 
-RobotObservation decode_robot(BitReader& r) {
-  RobotObservation o;
-  o.id = static_cast<int>(
-      r.se_in(0, std::numeric_limits<int>::min(), std::numeric_limits<int>::max(), "robot id"));
-  o.seen = r.bits(1);
-  o.has_velocity = r.bits(1);
-  const bool pose = r.bits(1), velocity = r.bits(1), angular = r.bits(1);
-  if (pose) {
-    o.pose.position_m.x = r.f64(exponent::kPosition);
-    o.pose.position_m.y = r.f64(exponent::kPosition);
-    o.pose.heading_rad = r.f64(exponent::kHeading);
+// `cols` are the row's plain columns, which encode_frame filled from `f`.
+template <class Stream>
+void frame_fields(Stream& s, Frame& f, const FrameColumns& cols) {
+  // The columns serve SQL; the rare value a REAL column cannot keep sends all of them here.
+  bool inline_ball = !columns_exact(cols);
+  s.flag(inline_ball);
+  if (inline_ball) {
+    s.raw(f.time_s);
+    s.flag(f.ball.seen);
+    s.flag(f.ball.has_velocity);
+    s.raw(f.ball.position_m.x);
+    s.raw(f.ball.position_m.y);
+    s.raw(f.ball.velocity_mps.x);
+    s.raw(f.ball.velocity_mps.y);
+  } else if constexpr (Stream::kReading) {
+    take_columns(cols, f);
   }
-  if (velocity) {
-    o.velocity_mps.x = r.f64(exponent::kSpeed);
-    o.velocity_mps.y = r.f64(exponent::kSpeed);
-  }
-  if (angular) o.angular_velocity_radps = r.f64(exponent::kAngularSpeed);
-  return o;
+  for (RobotObservation& r : s.list(f.yellow, count::kFrameRobots)) observation_fields(s, r);
+  for (RobotObservation& r : s.list(f.blue, count::kFrameRobots)) observation_fields(s, r);
 }
 
-// The fewest bits an encoded robot observation takes: id and five flags.
-constexpr std::size_t kMinRobotBits = 6;
+template <class Stream>
+void switch_fields(Stream& s, RoleSwitch& sw) {
+  s.se(sw.robot_id, order::kRobotId, "switch robot");
+  s.code(sw.from, kRoleCode);
+  s.code(sw.to, kRoleCode);
+  s.text(sw.reason);
+  for (RoleCosts& c : s.list(sw.costs, count::kCosts)) {
+    s.se(c.robot_id, order::kRobotId, "cost robot");
+    s.f64(c.to_ball_s, exponent::kCost);
+    s.f64(c.to_own_goal_m, exponent::kCost);
+  }
+}
+
+// `standard_seed`: the seed the core gives this call (standard_rrt_seed()).
+template <class Stream>
+void rrt_call_fields(Stream& s, RrtCall& c, u64 standard_seed) {
+  s.string_id(c.purpose);
+  s.vec2(c.start_m);
+  s.vec2(c.goal_m);
+  s.vec2(c.start_used_m);
+  s.vec2(c.goal_used_m);
+  s.usually(c.seed, standard_seed);
+  s.se(c.max_iterations, order::kRrtIterations, "max_iterations");
+  s.se(c.iterations, order::kRrtIterations, "iterations");
+  s.flag(c.solved);
+  s.se(c.tree_vertices, order::kRrtTreeVertices, "tree vertices");
+  // RRTConnect's two trees give edges = vertices - 2: the difference is a few bits.
+  s.below(c.tree_edges, c.tree_vertices, order::kRrtEdgeShortfall, "tree edges");
+  s.se(c.duration_ns, order::kRrtDuration, "RRT duration");
+  for (Vec2& p : s.list(c.path_m, count::kPathPoints)) s.vec2(p);
+}
+
+// A robot's tick after its id and role.
+template <class Stream>
+void robot_fields(Stream& s, RobotTrace& r, u64 match_seed, i64 frame) {
+  s.flag(r.present);
+  s.code(r.root_status, kStatusCode);
+  s.f64(r.command.left_radps, exponent::kWheel);
+  s.f64(r.command.right_radps, exponent::kWheel);
+  i64 previous = -1;  // ids count from the one before the first
+  for (NodeTick& n : s.list(r.nodes, count::kNodes)) {
+    s.delta(n.node_id, previous, order::kNodeIdStep, "node id");
+    s.code(n.status, kStatusCode);
+    s.eg(n.duration_ns, order::kNodeDuration, "node duration");
+  }
+  previous = -1;
+  for (std::uint16_t& id : s.list(r.halted, count::kHalted))
+    s.delta(id, previous, order::kNodeIdStep, "halted node id");
+  std::vector<RrtCall>& calls = s.list(r.rrt_calls, count::kRrtCalls);
+  for (std::size_t k = 0; k < calls.size(); ++k)
+    rrt_call_fields(s, calls[k],
+                    standard_rrt_seed(match_seed, frame, r.robot_id, static_cast<int>(k)));
+  s.vec2(r.target_m);
+  s.se(r.tree_ns, order::kTreeDuration, "tree_ns");
+  s.se(r.control_ns, order::kControlDuration, "control_ns");
+}
+
+// A robot's id and role from the row's columns (decode only).
+void take_slot(const TickColumns::Slot& slot, RobotTrace& r) {
+  if (!slot.present) throw DecodeError("robot column is NULL");
+  if (slot.robot_id < std::numeric_limits<int>::min() ||
+      slot.robot_id > std::numeric_limits<int>::max())
+    throw DecodeError("robot column out of range");
+  r.robot_id = static_cast<int>(slot.robot_id);
+  const auto role = role_from_code(slot.role);
+  if (!role) throw DecodeError("bad role column");
+  r.role = *role;
+}
+
+// `cols` are the row's plain columns, which encode_trace filled from `t`.
+template <class Stream>
+void trace_fields(Stream& s, TickTrace& t, const TickColumns& cols, u64 match_seed) {
+  bool inline_time = !column_exact(cols.time_s);
+  s.flag(inline_time);
+  if (inline_time) {
+    s.raw(t.time_s);
+  } else if constexpr (Stream::kReading) {
+    if (cols.time_null) throw DecodeError("the tick's time_s is NULL");
+    t.time_s = cols.time_s;
+  }
+  for (RoleSwitch& sw : s.list(t.switches, count::kSwitches)) switch_fields(s, sw);
+  std::vector<RobotTrace>& robots = s.list(t.robots, count::kTraceRobots);
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    // The first robots' ids and roles are the row's columns.
+    if (i >= static_cast<std::size_t>(kRobotColumnSlots)) {
+      s.se(robots[i].robot_id, order::kRobotId, "robot id");
+      s.code(robots[i].role, kRoleCode);
+    } else if constexpr (Stream::kReading) {
+      take_slot(cols.slots[i], robots[i]);
+    }
+    robot_fields(s, robots[i], match_seed, t.frame_number);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The two directions: the same calls (log_codec.h lists them), one writing, one reading.
+
+// Writes each field it is given.
+class Encoder {
+ public:
+  static constexpr bool kReading = false;
+
+  explicit Encoder(BitWriter& w, const StringInterner* intern = nullptr) : w_(w), intern_(intern) {}
+
+  // u(1)
+  void flag(bool b) { w_.bits(b, 1); }
+  // u(c.bits)
+  template <class Enum>
+  void code(Enum e, const EnumCode& c) {
+    w_.bits(static_cast<u64>(e), c.bits);
+  }
+  // se(k), eg(k)
+  template <std::signed_integral Int>
+  void se(Int v, int k, const char* /*what*/) {
+    w_.se(v, k);
+  }
+  template <std::unsigned_integral Int>
+  void eg(Int v, int k, const char* /*what*/) {
+    w_.eg(v, k);
+  }
+  // se(k) of v - previous - 1 (0 when v follows previous); previous becomes v.
+  template <std::integral Int>
+  void delta(Int v, i64& previous, int k, const char* /*what*/) {
+    w_.se(static_cast<i64>(v) - previous - 1, k);
+    previous = v;
+  }
+  // se(k) of base - v.
+  template <std::integral Int>
+  void below(Int v, Int base, int k, const char* /*what*/) {
+    w_.se(static_cast<i64>(base) - v, k);
+  }
+  // f64(T), u(64) of the IEEE bits, vec2, text
+  void f64(double v, int typical_exponent) { w_.f64(v, typical_exponent); }
+  void raw(double v) { w_.bits(std::bit_cast<u64>(v), 64); }
+  void vec2(Vec2 v) { w_.vec2(v, exponent::kPosition); }
+  void text(const std::string& s) { w_.text(s); }
+  // eg(order::kStringId) of the text's id in the strings table.
+  void string_id(const std::string& s) { w_.eg((*intern_)(s), order::kStringId); }
+  // u(1) v == expected; if not, u(64) v.
+  void usually(u64 v, u64 expected) {
+    w_.bits(v == expected, 1);
+    if (v != expected) w_.bits(v, 64);
+  }
+  // count(c.order), refusing more than c.max; the caller then gives each item.
+  template <class T>
+  std::vector<T>& list(std::vector<T>& items, const CountCode& c) {
+    w_.count(items.size(), c.order, c.max);
+    return items;
+  }
+
+ private:
+  BitWriter& w_;
+  const StringInterner* intern_;
+};
+
+// Reads each field it is given, and checks it: a value out of its field's range or beyond its
+// code's limit, and a count beyond what is left, throw DecodeError.
+class Decoder {
+ public:
+  static constexpr bool kReading = true;
+
+  explicit Decoder(std::string_view blob, const StringLookup* lookup = nullptr,
+                   int* missing_strings = nullptr)
+      : r_(blob), lookup_(lookup), missing_strings_(missing_strings) {}
+
+  void flag(bool& b) { b = r_.bits(1); }
+  template <class Enum>
+  void code(Enum& e, const EnumCode& c) {
+    const u64 v = r_.bits(c.bits);
+    if (v > c.max) throw DecodeError(c.damage);
+    e = static_cast<Enum>(v);
+  }
+  template <std::signed_integral Int>
+  void se(Int& v, int k, const char* what) {
+    v = static_cast<Int>(r_.se_in(k, Limits<Int>::min(), Limits<Int>::max(), what));
+  }
+  template <std::unsigned_integral Int>
+  void eg(Int& v, int k, const char* what) {
+    v = static_cast<Int>(r_.eg_max(k, Limits<Int>::max(), what));
+  }
+  // The difference is read within what any two values of the type can differ by, so that the
+  // sum cannot overflow; then the value within the type.
+  template <std::integral Int>
+  void delta(Int& v, i64& previous, int k, const char* what) {
+    static_assert(sizeof(Int) <= 4, "the difference must fit an int64");
+    constexpr i64 lo = Limits<Int>::min(), hi = Limits<Int>::max();
+    v = in_range<Int>(previous + 1 + r_.se_in(k, lo - hi - 1, hi - lo, what), what);
+    previous = v;
+  }
+  template <std::integral Int>
+  void below(Int& v, Int base, int k, const char* what) {
+    static_assert(sizeof(Int) <= 4, "the difference must fit an int64");
+    constexpr i64 lo = Limits<Int>::min(), hi = Limits<Int>::max();
+    v = in_range<Int>(base - r_.se_in(k, lo - hi, hi - lo, what), what);
+  }
+  void f64(double& v, int typical_exponent) { v = r_.f64(typical_exponent); }
+  void raw(double& v) { v = std::bit_cast<double>(r_.bits(64)); }
+  void vec2(Vec2& v) { v = r_.vec2(exponent::kPosition); }
+  void text(std::string& s) { s = r_.text(); }
+  // A string the strings table does not have reads "?", and is counted.
+  void string_id(std::string& s) {
+    if (const std::string* text = (*lookup_)(r_.eg(order::kStringId))) {
+      s = *text;
+    } else {
+      s = std::string(1, '?');  // not = "?": GCC 12 warns falsely (bug 105329)
+      ++*missing_strings_;
+    }
+  }
+  void usually(u64& v, u64 expected) { v = r_.bits(1) ? expected : r_.bits(64); }
+  // Sized to the count; the caller then reads each item.
+  template <class T>
+  std::vector<T>& list(std::vector<T>& items, const CountCode& c) {
+    items.resize(r_.count(c.order, c.min_item_bits, c.max));
+    return items;
+  }
+  // Only the zero bits padding the last byte may be left.
+  void expect_end() { r_.expect_end(); }
+
+ private:
+  template <class Int>
+  using Limits = std::numeric_limits<Int>;
+
+  template <class Int>
+  static Int in_range(i64 v, const char* what) {
+    if (v < Limits<Int>::min() || v > Limits<Int>::max())
+      throw DecodeError(std::string(what) + " out of range");
+    return static_cast<Int>(v);
+  }
+
+  BitReader r_;
+  const StringLookup* lookup_;
+  int* missing_strings_;
+};
 
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
+// A description takes its value by non-const reference, so that one function serves both
+// directions: encode_* hand it the value they must not change, which an Encoder only reads.
 
 void encode_frame(const Frame& f, FrameColumns& cols, BitWriter& w) {
   w.clear();
@@ -89,54 +336,18 @@ void encode_frame(const Frame& f, FrameColumns& cols, BitWriter& w) {
   cols.ball_has_velocity = f.ball.has_velocity;
   cols.ball_vx = f.ball.velocity_mps.x;
   cols.ball_vy = f.ball.velocity_mps.y;
-  // The columns serve SQL; the rare value a REAL column cannot keep sends all of them here.
-  const bool exact = column_exact(cols.time_s) && column_exact(cols.ball_x) &&
-                     column_exact(cols.ball_y) && column_exact(cols.ball_vx) &&
-                     column_exact(cols.ball_vy);
-  w.bits(!exact, 1);
-  if (!exact) {
-    w.bits(bits_of(f.time_s), 64);
-    w.bits(f.ball.seen, 1);
-    w.bits(f.ball.has_velocity, 1);
-    for (double v :
-         {f.ball.position_m.x, f.ball.position_m.y, f.ball.velocity_mps.x, f.ball.velocity_mps.y})
-      w.bits(bits_of(v), 64);
-  }
-  w.count(f.yellow.size(), 1, limit::kRobots);
-  for (const auto& r : f.yellow) encode_robot(r, w);
-  w.count(f.blue.size(), 1, limit::kRobots);
-  for (const auto& r : f.blue) encode_robot(r, w);
+  Encoder s(w);
+  frame_fields(s, const_cast<Frame&>(f), cols);
 }
 
 Frame decode_frame(std::int64_t number, const FrameColumns& cols, std::string_view blob) {
-  BitReader r(blob);
+  Decoder s(blob);
   Frame f;
   f.number = number;
-  if (r.bits(1)) {
-    f.time_s = std::bit_cast<double>(r.bits(64));
-    f.ball.seen = r.bits(1);
-    f.ball.has_velocity = r.bits(1);
-    f.ball.position_m.x = std::bit_cast<double>(r.bits(64));
-    f.ball.position_m.y = std::bit_cast<double>(r.bits(64));
-    f.ball.velocity_mps.x = std::bit_cast<double>(r.bits(64));
-    f.ball.velocity_mps.y = std::bit_cast<double>(r.bits(64));
-  } else {
-    if (cols.any_null) throw DecodeError("a frame column is NULL");
-    f.time_s = cols.time_s;
-    f.ball.seen = cols.ball_seen;
-    f.ball.position_m = {cols.ball_x, cols.ball_y};
-    f.ball.has_velocity = cols.ball_has_velocity;
-    f.ball.velocity_mps = {cols.ball_vx, cols.ball_vy};
-  }
-  f.yellow.resize(r.count(1, kMinRobotBits, limit::kRobots));
-  for (auto& o : f.yellow) o = decode_robot(r);
-  f.blue.resize(r.count(1, kMinRobotBits, limit::kRobots));
-  for (auto& o : f.blue) o = decode_robot(r);
-  r.expect_end();
+  frame_fields(s, f, cols);
+  s.expect_end();
   return f;
 }
-
-// ---------------------------------------------------------------------------------------------
 
 std::uint64_t standard_rrt_seed(std::uint64_t match_seed, std::int64_t frame, int robot_id,
                                 int call_index) {
@@ -161,193 +372,22 @@ void encode_trace(const TickTrace& t, std::uint64_t match_seed, const StringInte
   cols.world_ns = t.world_ns;
   cols.coach_ns = t.coach_ns;
   cols.total_ns = t.total_ns;
-  const bool time_inline = !column_exact(t.time_s);
-  w.bits(time_inline, 1);
-  if (time_inline) w.bits(bits_of(t.time_s), 64);
-
-  w.count(t.switches.size(), 0, limit::kSwitches);
-  for (const auto& s : t.switches) {
-    w.se(s.robot_id, 0);
-    w.bits(static_cast<u64>(s.from), 2);
-    w.bits(static_cast<u64>(s.to), 2);
-    w.text(s.reason);
-    w.count(s.costs.size(), 1, limit::kCosts);
-    for (const auto& c : s.costs) {
-      w.se(c.robot_id, 0);
-      w.f64(c.to_ball_s, exponent::kCost);
-      w.f64(c.to_own_goal_m, exponent::kCost);
-    }
-  }
-
-  w.count(t.robots.size(), 1, limit::kRobots);
-  for (std::size_t i = 0; i < t.robots.size(); ++i) {
-    const RobotTrace& r = t.robots[i];
-    if (i < static_cast<std::size_t>(kRobotColumnSlots)) {
-      cols.slots[i] = {true, r.robot_id, static_cast<i64>(r.role)};
-    } else {
-      w.se(r.robot_id, 0);
-      w.bits(static_cast<u64>(r.role), 2);
-    }
-    w.bits(r.present, 1);
-    w.bits(static_cast<u64>(r.root_status), 2);
-    w.f64(r.command.left_radps, exponent::kWheel);
-    w.f64(r.command.right_radps, exponent::kWheel);
-    w.count(r.nodes.size(), 3, limit::kNodes);
-    i64 prev = -1;
-    for (const auto& n : r.nodes) {
-      w.se(static_cast<i64>(n.node_id) - prev - 1, 0);
-      w.bits(static_cast<u64>(n.status), 2);
-      w.eg(n.duration_ns, 10);
-      prev = n.node_id;
-    }
-    w.count(r.halted.size(), 0, limit::kHalted);
-    prev = -1;
-    for (auto id : r.halted) {
-      w.se(static_cast<i64>(id) - prev - 1, 0);
-      prev = id;
-    }
-    w.count(r.rrt_calls.size(), 0, limit::kRrtCalls);
-    for (std::size_t k = 0; k < r.rrt_calls.size(); ++k) {
-      const RrtCall& c = r.rrt_calls[k];
-      w.eg(intern(c.purpose), 0);
-      w.vec2(c.start_m, exponent::kPosition);
-      w.vec2(c.goal_m, exponent::kPosition);
-      w.vec2(c.start_used_m, exponent::kPosition);
-      w.vec2(c.goal_used_m, exponent::kPosition);
-      const bool standard_seed =
-          c.seed == standard_rrt_seed(match_seed, t.frame_number, r.robot_id, static_cast<int>(k));
-      w.bits(standard_seed, 1);
-      if (!standard_seed) w.bits(c.seed, 64);
-      w.se(c.max_iterations, 8);
-      w.se(c.iterations, 8);
-      w.bits(c.solved, 1);
-      w.se(c.tree_vertices, 8);
-      // RRTConnect's two trees give edges = vertices - 2: the difference is a few bits.
-      w.se(static_cast<i64>(c.tree_vertices) - c.tree_edges, 0);
-      w.se(c.duration_ns, 14);
-      w.count(c.path_m.size(), 2, limit::kPathPoints);
-      for (const auto& p : c.path_m) w.vec2(p, exponent::kPosition);
-    }
-    w.vec2(r.target_m, exponent::kPosition);
-    w.se(r.tree_ns, 14);
-    w.se(r.control_ns, 10);
-  }
+  for (std::size_t i = 0; i < t.robots.size() && i < cols.slots.size(); ++i)
+    cols.slots[i] = {true, t.robots[i].robot_id, static_cast<i64>(t.robots[i].role)};
+  Encoder s(w, &intern);
+  trace_fields(s, const_cast<TickTrace&>(t), cols, match_seed);
 }
 
 TickTrace decode_trace(std::int64_t frame, const TickColumns& cols, std::string_view blob,
                        std::uint64_t match_seed, const StringLookup& lookup, int& missing_strings) {
-  constexpr i64 kIntMin = std::numeric_limits<int>::min();
-  constexpr i64 kIntMax = std::numeric_limits<int>::max();
-  constexpr i64 kI32Min = std::numeric_limits<std::int32_t>::min();
-  constexpr i64 kI32Max = std::numeric_limits<std::int32_t>::max();
-  constexpr i64 kNodeIdMax = std::numeric_limits<std::uint16_t>::max();
-  BitReader r(blob);
+  Decoder s(blob, &lookup, &missing_strings);
   TickTrace t;
   t.frame_number = frame;
   t.world_ns = cols.world_ns;
   t.coach_ns = cols.coach_ns;
   t.total_ns = cols.total_ns;
-  if (r.bits(1)) {
-    t.time_s = std::bit_cast<double>(r.bits(64));
-  } else {
-    if (cols.time_null) throw DecodeError("the tick's time_s is NULL");
-    t.time_s = cols.time_s;
-  }
-
-  // A switch takes at least robot, from, to, reason length and cost count: 11 bits.
-  t.switches.resize(r.count(0, 11, limit::kSwitches));
-  for (auto& s : t.switches) {
-    s.robot_id = static_cast<int>(r.se_in(0, kIntMin, kIntMax, "switch robot"));
-    s.from = role_from(r.bits(2));
-    s.to = role_from(r.bits(2));
-    s.reason = r.text();
-    s.costs.resize(r.count(1, 7, limit::kCosts));
-    for (auto& c : s.costs) {
-      c.robot_id = static_cast<int>(r.se_in(0, kIntMin, kIntMax, "cost robot"));
-      c.to_ball_s = r.f64(exponent::kCost);
-      c.to_own_goal_m = r.f64(exponent::kCost);
-    }
-  }
-
-  // A robot takes at least 24 bits: flags, two commands, counts, target, durations.
-  t.robots.resize(r.count(1, 24, limit::kRobots));
-  for (std::size_t i = 0; i < t.robots.size(); ++i) {
-    RobotTrace& rt = t.robots[i];
-    if (i < static_cast<std::size_t>(kRobotColumnSlots)) {
-      const auto& slot = cols.slots[i];
-      if (!slot.present) throw DecodeError("robot column is NULL");
-      if (slot.robot_id < kIntMin || slot.robot_id > kIntMax)
-        throw DecodeError("robot column out of range");
-      rt.robot_id = static_cast<int>(slot.robot_id);
-      const auto role = role_from_code(slot.role);
-      if (!role) throw DecodeError("bad role column");
-      rt.role = *role;
-    } else {
-      rt.robot_id = static_cast<int>(r.se_in(0, kIntMin, kIntMax, "robot id"));
-      rt.role = role_from(r.bits(2));
-    }
-    rt.present = r.bits(1);
-    const u64 root = r.bits(2);
-    check_status(root);
-    rt.root_status = static_cast<bt::Status>(root);
-    rt.command.left_radps = r.f64(exponent::kWheel);
-    rt.command.right_radps = r.f64(exponent::kWheel);
-
-    // A node takes at least id delta, status and duration: 14 bits.
-    rt.nodes.resize(r.count(3, 14, limit::kNodes));
-    i64 prev = -1;
-    for (auto& n : rt.nodes) {
-      const i64 id = prev + 1 + r.se_in(0, -kNodeIdMax - 1, kNodeIdMax, "node id");
-      if (id < 0 || id > kNodeIdMax) throw DecodeError("node id out of range");
-      n.node_id = static_cast<std::uint16_t>(id);
-      const u64 status = r.bits(2);
-      check_status(status);
-      n.status = static_cast<bt::Status>(status);
-      n.duration_ns = static_cast<std::uint32_t>(
-          r.eg_max(10, std::numeric_limits<std::uint32_t>::max(), "node duration"));
-      prev = id;
-    }
-    rt.halted.resize(r.count(0, 1, limit::kHalted));
-    prev = -1;
-    for (auto& h : rt.halted) {
-      const i64 id = prev + 1 + r.se_in(0, -kNodeIdMax - 1, kNodeIdMax, "halted node id");
-      if (id < 0 || id > kNodeIdMax) throw DecodeError("halted node id out of range");
-      h = static_cast<std::uint16_t>(id);
-      prev = id;
-    }
-    // A call takes at least 24 bits: purpose, four vector tags, seed flag, counts and more.
-    rt.rrt_calls.resize(r.count(0, 24, limit::kRrtCalls));
-    for (std::size_t k = 0; k < rt.rrt_calls.size(); ++k) {
-      RrtCall& c = rt.rrt_calls[k];
-      const u64 sid = r.eg(0);
-      if (const std::string* s = lookup(sid)) {
-        c.purpose = *s;
-      } else {
-        c.purpose = std::string(1, '?');  // not = "?": GCC 12 warns falsely (bug 105329)
-        ++missing_strings;
-      }
-      c.start_m = r.vec2(exponent::kPosition);
-      c.goal_m = r.vec2(exponent::kPosition);
-      c.start_used_m = r.vec2(exponent::kPosition);
-      c.goal_used_m = r.vec2(exponent::kPosition);
-      c.seed = r.bits(1) ? standard_rrt_seed(match_seed, frame, rt.robot_id, static_cast<int>(k))
-                         : r.bits(64);
-      c.max_iterations = static_cast<std::int32_t>(r.se_in(8, kI32Min, kI32Max, "max_iterations"));
-      c.iterations = static_cast<std::int32_t>(r.se_in(8, kI32Min, kI32Max, "iterations"));
-      c.solved = r.bits(1);
-      c.tree_vertices = static_cast<std::int32_t>(r.se_in(8, kI32Min, kI32Max, "tree vertices"));
-      const i64 edges = c.tree_vertices - r.se_in(0, -(i64{1} << 33), i64{1} << 33, "tree edges");
-      if (edges < kI32Min || edges > kI32Max) throw DecodeError("tree edges out of range");
-      c.tree_edges = static_cast<std::int32_t>(edges);
-      c.duration_ns = r.se(14);
-      c.path_m.resize(r.count(2, 2, limit::kPathPoints));
-      for (auto& p : c.path_m) p = r.vec2(exponent::kPosition);
-    }
-    rt.target_m = r.vec2(exponent::kPosition);
-    rt.tree_ns = r.se(14);
-    rt.control_ns = r.se(10);
-  }
-  r.expect_end();
+  trace_fields(s, t, cols, match_seed);
+  s.expect_end();
   return t;
 }
 

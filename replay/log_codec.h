@@ -1,14 +1,47 @@
 // The binary encodings of the match log's blobs (docs/log-format.md, "Blob encoding"): a frame's
-// robots and a team tick's trace, as bit streams (replay/bit_stream.h). A damaged blob throws
-// DecodeError.
+// robots and a team tick's trace, as bit streams (replay/bit_stream.h).
+//
+// Each blob is described once, in log_codec.cpp, by functions that name its fields in blob order,
+// each with its code:
+//
+//   template <class Stream>
+//   void rrt_call_fields(Stream& s, RrtCall& c, std::uint64_t standard_seed) {
+//     s.string_id(c.purpose);
+//     ...
+//     s.se(c.iterations, order::kRrtIterations, "iterations");
+//     s.flag(c.solved);
+//     ...
+//     for (Vec2& p : s.list(c.path_m, count::kPathPoints)) s.vec2(p);
+//   }
+//
+// The same function writes and reads: `Stream` is an Encoder, whose calls write the field, or a
+// Decoder, whose calls read it into the field and check it. So the order of the fields, their
+// codes and their limits are written once, and the writer and the reader cannot drift apart. The
+// codes are the named constants below. The calls, in the notation of docs/log-format.md, and what
+// the Decoder checks (`what` names the field in its DecodeError):
+//
+//   flag(b)                        u(1)
+//   code(e, EnumCode)              u(bits); at most max
+//   se(v, k, what), eg(v, k, what) se(k), eg(k); within the range of v's type
+//   delta(id, previous, k, what)   se(k) of id - previous - 1, then previous = id; id as se()
+//   below(v, base, k, what)        se(k) of base - v; v as se()
+//   f64(v, T), raw(v)              f64(T); u(64) of the IEEE bits
+//   vec2(v), text(s)               vec2, text
+//   string_id(s)                   eg(order::kStringId) of s's id in the strings table
+//   usually(v, expected)           u(1) v == expected; if not, u(64) v
+//   list(items, CountCode)         count(order); within the limits and what is left. Returns
+//                                  `items` (sized by the Decoder), for the caller to give each
+//
+// The only places that look at the direction (`Stream::kReading`) are where the blob meets the
+// row's plain columns: encode_* fill the columns before the blob, and the description takes
+// values from them only when reading.
 #pragma once
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
-#include <stdexcept>
 #include <string>
 #include <string_view>
-#include <vector>
 
 #include "core/trace/tick_trace.h"
 #include "core/world/frame.h"
@@ -17,10 +50,10 @@
 
 namespace vsss::replay::detail {
 
-// The typical binary exponent of each kind of double (IEEE biased: 1023 is [1, 2)). A double
-// near it codes in fewer bits; any double codes exactly whatever its magnitude.
+// The typical binary exponent of each kind of double, for f64() (IEEE biased: 1023 is [1, 2)). A
+// double near it codes in fewer bits; any double codes exactly whatever its magnitude.
 namespace exponent {
-inline constexpr int kPosition = 1021;  // [0.25, 0.5) m
+inline constexpr int kPosition = 1021;  // [0.25, 0.5) m; every vec2 too
 inline constexpr int kHeading = 1023;   // [1, 2) rad
 inline constexpr int kSpeed = 1021;     // [0.25, 0.5) m/s
 inline constexpr int kAngularSpeed = 1024;
@@ -28,17 +61,59 @@ inline constexpr int kWheel = 1027;  // [16, 32) rad/s
 inline constexpr int kCost = 1023;
 }  // namespace exponent
 
-// Format limits, far beyond any real tick: a reader treats larger counts as damage (and so never
-// allocates for them), a writer refuses them (std::length_error).
-namespace limit {
-inline constexpr std::size_t kRobots = 255;  // per team, in a frame or a tick
-inline constexpr std::size_t kSwitches = 255;
-inline constexpr std::size_t kCosts = 255;
-inline constexpr std::size_t kNodes = 65536;  // per robot and tick
-inline constexpr std::size_t kHalted = 65536;
-inline constexpr std::size_t kRrtCalls = 4096;
-inline constexpr std::size_t kPathPoints = 1 << 20;
-}  // namespace limit
+// The exp-Golomb order of each integer field, for se() and eg(): order k codes a value below 2^k
+// in k + 1 bits, and each doubling beyond costs two more, so k is about log2 of a typical value.
+namespace order {
+inline constexpr int kRobotId = 0;
+inline constexpr int kNodeIdStep = 0;        // ticked and halted nodes: ids mostly count up by one
+inline constexpr int kNodeDuration = 10;     // ns: about a microsecond
+inline constexpr int kRrtIterations = 8;     // max_iterations and iterations: a few hundred
+inline constexpr int kRrtTreeVertices = 8;   // about the iterations
+inline constexpr int kRrtEdgeShortfall = 0;  // vertices - edges: 2 for RRTConnect's two trees
+inline constexpr int kRrtDuration = 14;      // ns: tens of microseconds
+inline constexpr int kTreeDuration = 14;     // ns, a robot's whole tree tick
+inline constexpr int kControlDuration = 10;  // ns
+inline constexpr int kStringId = 0;          // an id in the strings table
+}  // namespace order
+
+// A count of items, for list(): the order of its exp-Golomb code, the fewest bits one item takes,
+// and the format's limit, far beyond any real tick. A reader treats a count beyond the limit, or
+// beyond what the bits left could hold, as damage (and so never allocates for it); a writer
+// refuses it (std::length_error).
+struct CountCode {
+  int order;
+  std::size_t min_item_bits;
+  std::size_t max;
+};
+
+namespace count {
+// Robot observations of one team: id and five flags.
+inline constexpr CountCode kFrameRobots{.order = 1, .min_item_bits = 6, .max = 255};
+// Role switches: robot, from, to, reason length and cost count.
+inline constexpr CountCode kSwitches{.order = 0, .min_item_bits = 11, .max = 255};
+inline constexpr CountCode kCosts{.order = 1, .min_item_bits = 7, .max = 255};
+// A tick's robots: flags, two commands, counts, target, durations.
+inline constexpr CountCode kTraceRobots{.order = 1, .min_item_bits = 24, .max = 255};
+// Ticked nodes of one robot: id step, status and duration.
+inline constexpr CountCode kNodes{.order = 3, .min_item_bits = 14, .max = 65536};
+inline constexpr CountCode kHalted{.order = 0, .min_item_bits = 1, .max = 65536};
+// RRT calls of one robot: purpose, four vector tags, seed flag, counts and more.
+inline constexpr CountCode kRrtCalls{.order = 0, .min_item_bits = 24, .max = 4096};
+// Points of one path: a vector tag each.
+inline constexpr CountCode kPathPoints{.order = 2, .min_item_bits = 2, .max = 1 << 20};
+}  // namespace count
+
+// An enumeration as a fixed-width unsigned field, for code(): its width in bits, the largest
+// value a reader accepts, and what the reader says of a larger one.
+struct EnumCode {
+  int bits;
+  std::uint64_t max;
+  const char* damage;
+};
+
+inline constexpr EnumCode kRoleCode{.bits = 2, .max = kRoleCount - 1, .damage = "bad role"};
+inline constexpr EnumCode kStatusCode{
+    .bits = 2, .max = static_cast<std::uint64_t>(bt::Status::Running), .damage = "bad node status"};
 
 // The plain columns of a frames row.
 struct FrameColumns {
