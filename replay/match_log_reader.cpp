@@ -164,6 +164,14 @@ struct MatchLogReader::Impl {
   template <class F>
   void scan(const std::string& table, const std::string& columns, F&& row,
             std::int64_t from = -kMaxKey, std::int64_t to = kMaxKey);
+  // After reading the row at or after `next` failed with `error`: notes the damage, and gives
+  // the key to go on from, or nothing when no row after it can be read. `from` is the scan's.
+  std::optional<std::int64_t> skip_damage(const std::string& table, std::int64_t from,
+                                          std::int64_t next, std::int64_t to,
+                                          const std::string& error);
+  // The first key in (`next`, `to`] from which a seek works again, when one from `next` fails.
+  std::optional<std::int64_t> end_of_damage(const std::string& table, std::int64_t next,
+                                            std::int64_t to);
 
   const std::string* lookup_string(std::uint64_t id) const {
     auto it = strings.find(id);
@@ -252,48 +260,61 @@ void MatchLogReader::Impl::scan(const std::string& table, const std::string& col
     } catch (const SqliteError& e) {
       error = e.what();
     }
-    // The row at or after `next` could not be read. If a seek still finds it, only that row
-    // is bad; otherwise find the first key after the damaged pages, doubling the step, then
-    // narrowing it down.
-    std::int64_t found = 0;
-    const Probe p = probe(table, next, to, found);
-    if (p == Probe::End) return;
-    if (p == Probe::Row) {
-      note(table + ": " + key_text(table, found) + " unreadable (" + error + ")");
-      if (found >= to) return;
-      next = found + 1;
-      continue;
-    }
-    std::int64_t bad = next, step = 1;
-    std::optional<std::int64_t> good;
-    for (;;) {
-      const std::int64_t at = to - next <= step ? to : next + step;  // the last probe is `to`
-      if (probe(table, at, to, found) != Probe::Error) {
-        good = at;
-        break;
-      }
-      bad = at;
-      if (at == to) break;
-      step *= 2;
-    }
-    if (!good) {
-      note(table +
-           (next == from ? std::string(": unreadable")
-                         : ": unreadable from " + key_text(table, next) + " on") +
-           " (" + error + ")");
-      return;
-    }
-    while (*good - bad > 1) {
-      const std::int64_t mid = bad + (*good - bad) / 2;
-      if (probe(table, mid, to, found) != Probe::Error)
-        good = mid;
-      else
-        bad = mid;
-    }
-    note(table + ": " + key_text(table, next) + " to " + key_text(table, *good - 1) +
-         " unreadable (" + error + ")");
-    next = *good;
+    const auto resume = skip_damage(table, from, next, to, error);
+    if (!resume) return;
+    next = *resume;
   }
+}
+
+std::optional<std::int64_t> MatchLogReader::Impl::skip_damage(const std::string& table,
+                                                              std::int64_t from, std::int64_t next,
+                                                              std::int64_t to,
+                                                              const std::string& error) {
+  // If a seek still finds the row, only that row is bad.
+  std::int64_t found = 0;
+  const Probe p = probe(table, next, to, found);
+  if (p == Probe::End) return std::nullopt;
+  if (p == Probe::Row) {
+    note(table + ": " + key_text(table, found) + " unreadable (" + error + ")");
+    if (found >= to) return std::nullopt;
+    return found + 1;
+  }
+  const auto good = end_of_damage(table, next, to);
+  if (!good) {
+    note(table +
+         (next == from ? std::string(": unreadable")
+                       : ": unreadable from " + key_text(table, next) + " on") +
+         " (" + error + ")");
+    return std::nullopt;
+  }
+  note(table + ": " + key_text(table, next) + " to " + key_text(table, *good - 1) +
+       " unreadable (" + error + ")");
+  return good;
+}
+
+std::optional<std::int64_t> MatchLogReader::Impl::end_of_damage(const std::string& table,
+                                                                std::int64_t next,
+                                                                std::int64_t to) {
+  // Steps doubling from `next` until a seek works, then halving between the last failure and it.
+  std::int64_t bad = next, good = 0, step = 1, found = 0;
+  for (;;) {
+    const std::int64_t at = to - next <= step ? to : next + step;  // the last probe is `to`
+    if (probe(table, at, to, found) != Probe::Error) {
+      good = at;
+      break;
+    }
+    bad = at;
+    if (at == to) return std::nullopt;
+    step *= 2;
+  }
+  while (good - bad > 1) {
+    const std::int64_t mid = bad + (good - bad) / 2;
+    if (probe(table, mid, to, found) != Probe::Error)
+      good = mid;
+    else
+      bad = mid;
+  }
+  return good;
 }
 
 void MatchLogReader::Impl::load_meta() {
