@@ -156,64 +156,75 @@ TickTrace SyntheticMatch::trace(TeamColor team) {
   TickTrace t;
   t.frame_number = frame_.number;
   t.time_s = frame_.time_s;
+  add_role_switches(ti, t);
+  for (int i = 0; i < n; ++i) t.robots.push_back(robot_trace(ti, i));
+  add_rrt_calls(team, t);
+  t.world_ns = uniform_int(2000, 20000);
+  t.coach_ns = uniform_int(1000, 10000);
+  t.total_ns = t.world_ns + t.coach_ns;
+  for (const auto& r : t.robots) t.total_ns += r.tree_ns + r.control_ns;
+  return t;
+}
 
+void SyntheticMatch::add_role_switches(int ti, TickTrace& t) {
   // Now and then the coach swaps two robots' roles, and says why with the costs it weighed.
-  if (options_.robots_per_team >= 2 && chance(1.0 / 120)) {
-    const int a = uniform_int(0, options_.robots_per_team - 1);
-    const int b = (a + uniform_int(1, options_.robots_per_team - 1)) % options_.robots_per_team;
-    std::vector<RoleCosts> costs;
-    for (int i = 0; i < options_.robots_per_team; ++i)
-      costs.push_back({i, uniform(0.1, 3.0), uniform(0.05, 1.5)});
-    if (options_.edge_cases) costs.back().to_ball_s = std::numeric_limits<double>::infinity();
-    for (auto [from, to] : {std::pair{a, b}, std::pair{b, a}}) {
-      RoleSwitch s;
-      s.robot_id = from;
-      s.from = roles_[ti][from];
-      s.to = roles_[ti][to];
-      s.reason = "robot " + std::to_string(from) + " takes over as " + to_string(s.to) +
-                 ": it reaches the ball sooner";
-      s.costs = costs;
-      t.switches.push_back(std::move(s));
-    }
-    std::swap(roles_[ti][a], roles_[ti][b]);
+  if (options_.robots_per_team < 2 || !chance(1.0 / 120)) return;
+  const int a = uniform_int(0, options_.robots_per_team - 1);
+  const int b = (a + uniform_int(1, options_.robots_per_team - 1)) % options_.robots_per_team;
+  std::vector<RoleCosts> costs;
+  for (int i = 0; i < options_.robots_per_team; ++i)
+    costs.push_back({i, uniform(0.1, 3.0), uniform(0.05, 1.5)});
+  if (options_.edge_cases) costs.back().to_ball_s = std::numeric_limits<double>::infinity();
+  for (auto [from, to] : {std::pair{a, b}, std::pair{b, a}}) {
+    RoleSwitch s;
+    s.robot_id = from;
+    s.from = roles_[ti][from];
+    s.to = roles_[ti][to];
+    s.reason = "robot " + std::to_string(from) + " takes over as " + to_string(s.to) +
+               ": it reaches the ball sooner";
+    s.costs = costs;
+    t.switches.push_back(std::move(s));
   }
+  std::swap(roles_[ti][a], roles_[ti][b]);
+}
 
-  const auto& observed = frame_.team(team);
-  for (int i = 0; i < n; ++i) {
-    RobotTrace r;
-    r.robot_id = i;
-    r.role = i < options_.robots_per_team ? roles_[ti][i] : Role::Assistant;
-    r.present = !(options_.edge_cases && chance(0.03));
-    if (r.present) {
-      const int nodes = uniform_int(8, 12);
-      std::uint16_t id = 0;
-      for (int k = 0; k < nodes; ++k) {
-        NodeTick nt;
-        nt.node_id = id;
-        nt.status = static_cast<bt::Status>(uniform_int(0, 2));
-        nt.duration_ns =
-            static_cast<std::uint32_t>(k == 0 ? uniform_int(5000, 400000) : uniform_int(80, 4000));
-        r.nodes.push_back(nt);
-        id = static_cast<std::uint16_t>(id + (chance(0.3) ? uniform_int(2, 6) : 1));
-      }
-      r.root_status = r.nodes.front().status;
-      if (chance(0.1))
-        for (int k = uniform_int(1, 2); k > 0; --k)
-          r.halted.push_back(static_cast<std::uint16_t>(uniform_int(1, 30)));
-      std::sort(r.halted.begin(), r.halted.end());
+RobotTrace SyntheticMatch::robot_trace(int ti, int i) {
+  RobotTrace r;
+  r.robot_id = i;
+  r.role = i < options_.robots_per_team ? roles_[ti][i] : Role::Assistant;
+  r.present = !(options_.edge_cases && chance(0.03));
+  if (r.present) {
+    const int nodes = uniform_int(8, 12);
+    std::uint16_t id = 0;
+    for (int k = 0; k < nodes; ++k) {
+      NodeTick nt;
+      nt.node_id = id;
+      nt.status = static_cast<bt::Status>(uniform_int(0, 2));
+      nt.duration_ns =
+          static_cast<std::uint32_t>(k == 0 ? uniform_int(5000, 400000) : uniform_int(80, 4000));
+      r.nodes.push_back(nt);
+      id = static_cast<std::uint16_t>(id + (chance(0.3) ? uniform_int(2, 6) : 1));
     }
-    r.target_m = field_point();
-    r.command.left_radps = chance(0.1) ? kMaxWheelRadps : uniform(-kMaxWheelRadps, kMaxWheelRadps);
-    r.command.right_radps = uniform(-kMaxWheelRadps, kMaxWheelRadps);
-    if (options_.edge_cases && chance(0.05)) r.command.left_radps = -0.0;
-    if (options_.edge_cases && chance(0.03))
-      r.command.right_radps = std::numeric_limits<double>::quiet_NaN();
-    r.tree_ns = uniform_int(5000, 400000);
-    r.control_ns = uniform_int(200, 3000);
-    t.robots.push_back(std::move(r));
+    r.root_status = r.nodes.front().status;
+    if (chance(0.1))
+      for (int k = uniform_int(1, 2); k > 0; --k)
+        r.halted.push_back(static_cast<std::uint16_t>(uniform_int(1, 30)));
+    std::sort(r.halted.begin(), r.halted.end());
   }
+  r.target_m = field_point();
+  r.command.left_radps = chance(0.1) ? kMaxWheelRadps : uniform(-kMaxWheelRadps, kMaxWheelRadps);
+  r.command.right_radps = uniform(-kMaxWheelRadps, kMaxWheelRadps);
+  if (options_.edge_cases && chance(0.05)) r.command.left_radps = -0.0;
+  if (options_.edge_cases && chance(0.03))
+    r.command.right_radps = std::numeric_limits<double>::quiet_NaN();
+  r.tree_ns = uniform_int(5000, 400000);
+  r.control_ns = uniform_int(200, 3000);
+  return r;
+}
 
+void SyntheticMatch::add_rrt_calls(TeamColor team, TickTrace& t) {
   // 0 to 4 RRT calls a tick, mostly by the main robot, from where the robot is to behind the ball.
+  const auto& observed = frame_.team(team);
   const int calls = uniform_int(0, 4);
   for (int k = 0; k < calls && !t.robots.empty(); ++k) {
     int who = 0;
@@ -249,12 +260,6 @@ TickTrace SyntheticMatch::trace(TeamColor team) {
     if (c.path_m.size() >= 2) r.target_m = c.path_m[1];
     r.rrt_calls.push_back(std::move(c));
   }
-
-  t.world_ns = uniform_int(2000, 20000);
-  t.coach_ns = uniform_int(1000, 10000);
-  t.total_ns = t.world_ns + t.coach_ns;
-  for (const auto& r : t.robots) t.total_ns += r.tree_ns + r.control_ns;
-  return t;
 }
 
 }  // namespace vsss::replay

@@ -37,6 +37,10 @@ class SyntheticMatch {
   int uniform_int(int lo, int hi);
   bool chance(double p);
   Vec2 field_point();
+  // The parts of a tick's trace, drawn in this order; `ti` is the team's index in roles_.
+  void add_role_switches(int ti, TickTrace& t);
+  RobotTrace robot_trace(int ti, int robot);
+  void add_rrt_calls(TeamColor team, TickTrace& t);
 
   SyntheticMatchOptions options_;
   std::mt19937_64 rng_;
