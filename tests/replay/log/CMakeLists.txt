@@ -4,6 +4,7 @@ vsss_add_test(test_replay_log
     damage_test.cpp
     kill_test.cpp
     metadata_test.cpp
+    reencode_test.cpp
     round_trip_test.cpp
     size_test.cpp
-  LIBS vsss_replay SQLite::SQLite3)
+  LIBS vsss_replay vsss_sim_recording SQLite::SQLite3)
