@@ -39,7 +39,7 @@ std::string thirty_node_tree() {
 template <class ClockT>
 void BM_TracedTick30Nodes(benchmark::State& state) {
   Factory<Env> f;
-  f.register_leaf<Fixed>({"Fixed", NodeKind::Action, {{"status", ParamType::Int, ""}}, ""});
+  f.register_leaf<Fixed>({"Fixed", NodeKind::Action, {{"status", ParamType::Int, "", ""}}, ""});
   const LoadResult r = f.load_text(thirty_node_tree(), "bench.xml");
   if (!r.ok()) {
     state.SkipWithError(r.error_text().c_str());

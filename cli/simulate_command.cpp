@@ -37,12 +37,21 @@ struct SimulateOptions {
 // The most frames of camera latency --noise takes: 10 frames is 0.17 s, past any real setup.
 constexpr int kMaxLatencyFrames = 10;
 
-// "position=0.002,angle=0.01,drop=0.02,latency=1" -> VisionNoise.
+// "position=0.002,angle=0.01,drop=0.02,latency=1" -> VisionNoise; "camera" stands for a real
+// VSSS camera pipeline's position, angle and drop figures (sim::VisionNoise::camera()), and keys
+// after it override them ("camera,latency=2").
 sim::VisionNoise parse_noise(const std::string& text) {
   sim::VisionNoise n;
   std::stringstream ss(text);
   std::string item;
   while (std::getline(ss, item, ',')) {
+    if (item == "camera") {
+      const sim::VisionNoise camera = sim::VisionNoise::camera();
+      n.position_sigma_m = camera.position_sigma_m;
+      n.angle_sigma_rad = camera.angle_sigma_rad;
+      n.drop_probability = camera.drop_probability;
+      continue;
+    }
     const auto eq = item.find('=');
     if (eq == std::string::npos)
       throw std::runtime_error("--noise: expected key=value, got '" + item + "'");
@@ -111,7 +120,8 @@ void add_simulate_command(CLI::App& app, Runner& run) {
   cmd->add_option(
       "--noise", o->noise,
       fmt::format("Vision noise: position=SIGMA_M,angle=SIGMA_RAD,drop=P,latency=FRAMES "
-                  "(0..{})",
+                  "(0..{}); camera stands for 2 mm, 0.02 rad, 2 % drops, and takes overrides "
+                  "(camera,latency=2)",
                   kMaxLatencyFrames));
   std::string profiles;
   for (const std::string& n : sim::physics_profile_names())

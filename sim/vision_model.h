@@ -18,6 +18,12 @@ struct VisionNoise {
   int latency_frames = 0;         // camera frames between capture and delivery
   std::uint64_t seed = 0;
 
+  // What a real VSSS camera pipeline gives (overhead camera at 60 Hz, colour-blob detection):
+  // 2 mm of position noise, 0.02 rad of heading noise, 2 % of detections missing (occlusions,
+  // blobs lost at the field's edge). No latency: real pipelines have 1 to 4 frames, which the
+  // caller sets.
+  static VisionNoise camera() { return {0.002, 0.02, 0.02, 0, 0}; }
+
   bool enabled() const {
     return position_sigma_m > 0.0 || angle_sigma_rad > 0.0 || drop_probability > 0.0 ||
            latency_frames > 0;

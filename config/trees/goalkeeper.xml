@@ -6,13 +6,33 @@
 <root BTCPP_format="4" main_tree_to_execute="Goalkeeper">
   <BehaviorTree ID="Goalkeeper">
     <Sequence name="Goalkeeper">
+      <!-- Not in the source design: a keeper that makes no progress backs off and tries again. -->
+      <Fallback name="Recover">
+        <Inverter><Stuck/></Inverter>
+        <BackOff/>
+      </Fallback>
       <Fallback name="Get Back to Goal">
         <RobotInGoal/>
         <GetBackToGoal/>
       </Fallback>
+      <!-- Not in the source design: a ball in the own goal area must be out of it within 3 s
+           (docs/vsss-rules.md), whoever stands near it; only a ball coming fast at the goal is
+           caught first. -->
+      <Fallback name="Goal Clear">
+        <Inverter><BallInAllyGoalArea/></Inverter>
+        <Sequence name="Fast at the goal">
+          <BallFast/>
+          <BallTowardOwnGoal/>
+        </Sequence>
+        <GoalClear/>
+      </Fallback>
+      <!-- Ball far: centred, unless it comes fast at the goal (then Goal Predict). -->
       <Fallback name="Goal Center">
-        <BallFast/>
         <Inverter><BallFar/></Inverter>
+        <Sequence name="Fast at the goal">
+          <BallFast/>
+          <BallTowardOwnGoal/>
+        </Sequence>
         <GoalCenter/>
       </Fallback>
       <Fallback name="Goal Predict">
@@ -20,9 +40,14 @@
         <Inverter><BallTowardOwnGoal/></Inverter>
         <GoalPredict/>
       </Fallback>
+      <!-- Spin near the ball, unless an opponent is near it too; but never hold the ball in the
+           own goal area. -->
       <Fallback name="Goal Spin">
         <Inverter><BallNearRobot/></Inverter>
-        <OpponentNearBall/>
+        <Sequence name="Opponent near, outside the area">
+          <OpponentNearBall/>
+          <Inverter><BallInAllyGoalArea/></Inverter>
+        </Sequence>
         <GoalSpin/>
       </Fallback>
       <GoalCatch name="Goal Catch"/>

@@ -4,6 +4,11 @@
 <root BTCPP_format="4" main_tree_to_execute="Main">
   <BehaviorTree ID="Main">
     <Fallback name="Main">
+      <!-- Not in the source design: a robot that makes no progress backs off and tries again. -->
+      <Sequence name="Recover">
+        <Stuck/>
+        <BackOff/>
+      </Sequence>
       <Sequence name="Wait for Ball to leave Ally Goalie Area">
         <BallInAllyGoalArea/>
         <WaitForBallToLeaveAllyGoalieArea/>
@@ -11,6 +16,7 @@
       <Sequence name="Attack">
         <Inverter><FreeBallRestart/></Inverter>
         <Inverter><BallInCornerQuadrant/></Inverter>
+        <Inverter><BallAgainstSideWall/></Inverter>
         <Inverter><BallInDefence/></Inverter>
         <RRTToBallAimingEnemyGoal/>
         <PredictiveRRTToBall/>
@@ -21,8 +27,13 @@
         <FreeBallRestart/>
         <FreeBallFoulFollowLine/>
       </Sequence>
+      <!-- The design spins the ball out of a corner; a ball pinned against a side wall is played
+           the same way. -->
       <Sequence name="Spin">
-        <BallInCornerQuadrant/>
+        <Fallback name="Corner or side wall">
+          <BallInCornerQuadrant/>
+          <BallAgainstSideWall/>
+        </Fallback>
         <SpinPrincipal/>
       </Sequence>
       <Sequence name="Clear">

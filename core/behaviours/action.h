@@ -1,6 +1,7 @@
 // The base of the strategy's action leaves: the robot's context and the leaf's parameters; an
 // action that returns RUNNING has set this tick's motion.
 #pragma once
+#include <cstdint>
 #include <functional>
 
 #include "core/behaviours/robot_context.h"
@@ -20,10 +21,21 @@ class StrategyAction : public bt::ActionNode {
     ctx_.motion = std::move(m);
     return bt::Status::Running;
   }
+  // A leaf's own test with hysteresis (as the conditions have, conditions.cpp): whether `now`
+  // held at the previous frame is what the caller passes to its test. Call once per tick.
+  bool latch(const std::function<bool(bool held)>& test) {
+    const std::int64_t frame = ctx_.world->frame;
+    const bool held = latched_ && frame == latched_frame_ + 1;
+    latched_ = test(held);
+    latched_frame_ = frame;
+    return latched_;
+  }
 
  private:
   bt::Params params_;
   RobotContext& ctx_;
+  bool latched_ = false;
+  std::int64_t latched_frame_ = -2;
 };
 
 // Registers action `Leaf`, constructible as Leaf(params, ctx, extra...).
@@ -37,8 +49,10 @@ void register_action(bt::Factory<RobotContext>& f, std::string name,
       });
 }
 
-inline bt::ParamSpec number_param(const char* name, const char* what) {
-  return {name, bt::ParamType::Double, what};
+// A number parameter; `fallback` (as text) when configurations written before it existed may
+// lack it.
+inline bt::ParamSpec number_param(const char* name, const char* what, const char* fallback = "") {
+  return {name, bt::ParamType::Double, what, fallback};
 }
 
 }  // namespace vsss

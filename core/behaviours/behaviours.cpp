@@ -4,6 +4,7 @@
 #include "core/behaviours/conditions.h"
 #include "core/behaviours/goalkeeper_behaviours.h"
 #include "core/behaviours/main_behaviours.h"
+#include "core/behaviours/recovery_behaviours.h"
 
 namespace vsss {
 
@@ -13,6 +14,7 @@ bt::Factory<RobotContext> make_strategy_factory() {
   register_goalkeeper_behaviours(f);
   register_main_behaviours(f);
   register_assistant_behaviours(f);
+  register_recovery_behaviours(f);
   return f;
 }
 

@@ -78,20 +78,32 @@ bool aligned_with_ball(const RobotState& robot, const BallState& ball, Vec2 aim,
 
 namespace {
 
-// A condition whose check is a function of the context and its parameters.
+// A condition whose check is a function of the context, its parameters and whether it held at
+// the previous frame. Every threshold has hysteresis: a condition that holds is let go of only
+// beyond a margin, so that a robot rocking on a threshold (as on slow motors, with a frame or two
+// of dead time) does not flip between two behaviours from one frame to the next. The memory is
+// one frame long: a condition not checked at the previous frame starts afresh.
 class Predicate final : public bt::ConditionNode {
  public:
-  using Fn = std::function<bool(const RobotContext&, const bt::Params&)>;
+  using Fn = std::function<bool(const RobotContext&, const bt::Params&, bool held)>;
   Predicate(const bt::Params& p, RobotContext& ctx, Fn fn)
       : params_(p), ctx_(ctx), fn_(std::move(fn)) {}
 
  protected:
-  bool check() override { return fn_(ctx_, params_); }
+  bool check() override {
+    const std::int64_t frame = ctx_.world->frame;
+    const bool held = held_ && frame == last_frame_ + 1;
+    held_ = fn_(ctx_, params_, held);
+    last_frame_ = frame;
+    return held_;
+  }
 
  private:
   bt::Params params_;
   RobotContext& ctx_;
   Fn fn_;
+  bool held_ = false;
+  std::int64_t last_frame_ = -2;
 };
 
 void add(bt::Factory<RobotContext>& f, std::string name, std::vector<bt::ParamSpec> params,
@@ -103,90 +115,137 @@ void add(bt::Factory<RobotContext>& f, std::string name, std::vector<bt::ParamSp
       });
 }
 
-bt::ParamSpec num(const char* name, const char* what) {
-  return {name, ParamType::Double, what};
+bt::ParamSpec num(const char* name, const char* what, const char* fallback = "") {
+  return {name, ParamType::Double, what, fallback};
+}
+
+// The margin a condition that held keeps before it lets go ("hysteresis_m" and the like).
+double held_margin(const bt::Params& p, const char* name, bool held) {
+  return held ? p.get_double(name) : 0.0;
 }
 
 }  // namespace
 
 void register_conditions(bt::Factory<RobotContext>& f) {
-  add(f, "BallFar", {num("distance_m", "ball farther than this from the own goal centre")},
-      "the ball is far from the own goal", [](const RobotContext& c, const bt::Params& p) {
-        return c.ball().present && distance(c.ball().position_m, c.field().own_goal_centre()) >
-                                       p.get_double("distance_m");
+  const auto hyst_m = [](const char* fallback) {
+    return num("hysteresis_m", "once true, stays true until this far past the threshold", fallback);
+  };
+  add(f, "BallFar",
+      {num("distance_m", "ball farther than this from the own goal centre"), hyst_m("0.05")},
+      "the ball is far from the own goal",
+      [](const RobotContext& c, const bt::Params& p, bool held) {
+        return c.ball().present &&
+               distance(c.ball().position_m, c.field().own_goal_centre()) >
+                   p.get_double("distance_m") - held_margin(p, "hysteresis_m", held);
       });
-  add(f, "BallFast", {num("speed_mps", "ball faster than this")}, "the ball moves fast",
-      [](const RobotContext& c, const bt::Params& p) {
-        return c.ball().present && c.ball().velocity_mps.norm() > p.get_double("speed_mps");
+  add(f, "BallFast",
+      {num("speed_mps", "ball faster than this"),
+       num("hysteresis_mps", "once true, stays true until this much slower", "0.05")},
+      "the ball moves fast", [](const RobotContext& c, const bt::Params& p, bool held) {
+        return c.ball().present &&
+               c.ball().velocity_mps.norm() >
+                   p.get_double("speed_mps") - held_margin(p, "hysteresis_mps", held);
       });
-  add(f, "BallTowardOwnGoal", {num("margin_m", "beyond the goal posts that still counts")},
+  add(f, "BallTowardOwnGoal",
+      {num("margin_m", "beyond the goal posts that still counts"), hyst_m("0.03")},
       "the ball's line crosses the own goal line between the posts",
-      [](const RobotContext& c, const bt::Params& p) {
+      [](const RobotContext& c, const bt::Params& p, bool held) {
         const BallState& b = c.ball();
         if (!b.present) return false;
         const auto crossing =
             ball_line_crossing(b.position_m, b.velocity_mps, -c.field().half_length_m());
-        return crossing &&
-               std::abs(crossing->first) <= c.field().goal_width_m / 2 + p.get_double("margin_m");
+        return crossing && std::abs(crossing->first) <= c.field().goal_width_m / 2 +
+                                                            p.get_double("margin_m") +
+                                                            held_margin(p, "hysteresis_m", held);
       });
-  add(f, "BallNearRobot", {num("distance_m", "ball closer than this to the robot")},
-      "the ball is near this robot", [](const RobotContext& c, const bt::Params& p) {
+  add(f, "BallNearRobot", {num("distance_m", "ball closer than this to the robot"), hyst_m("0.02")},
+      "the ball is near this robot", [](const RobotContext& c, const bt::Params& p, bool held) {
         return c.ball().present &&
-               distance(c.ball().position_m, c.self().pose.position_m) < p.get_double("distance_m");
+               distance(c.ball().position_m, c.self().pose.position_m) <
+                   p.get_double("distance_m") + held_margin(p, "hysteresis_m", held);
       });
-  add(f, "OpponentNearBall", {num("distance_m", "an opponent closer than this to the ball")},
-      "an opponent is near the ball", [](const RobotContext& c, const bt::Params& p) {
+  add(f, "OpponentNearBall",
+      {num("distance_m", "an opponent closer than this to the ball"), hyst_m("0.03")},
+      "an opponent is near the ball", [](const RobotContext& c, const bt::Params& p, bool held) {
         if (!c.ball().present) return false;
+        const double d = p.get_double("distance_m") + held_margin(p, "hysteresis_m", held);
         for (const RobotState& o : c.world->opponents)
-          if (o.present &&
-              distance(o.pose.position_m, c.ball().position_m) < p.get_double("distance_m"))
-            return true;
+          if (o.present && distance(o.pose.position_m, c.ball().position_m) < d) return true;
         return false;
       });
-  add(f, "BallInAllyGoalArea", {num("margin_m", "grows the area")},
+  add(f, "BallInAllyGoalArea", {num("margin_m", "grows the area"), hyst_m("0.03")},
       "the ball is inside the own goal area (a second defender there is a penalty)",
-      [](const RobotContext& c, const bt::Params& p) {
+      [](const RobotContext& c, const bt::Params& p, bool held) {
         return c.ball().present &&
-               c.field().in_own_goal_area(c.ball().position_m, p.get_double("margin_m"));
+               c.field().in_own_goal_area(
+                   c.ball().position_m,
+                   p.get_double("margin_m") + held_margin(p, "hysteresis_m", held));
       });
   add(f, "BallInCornerQuadrant",
-      {num("depth_m", "from the end wall"), num("width_m", "from the side wall")},
+      {num("depth_m", "from the end wall"), num("width_m", "from the side wall"), hyst_m("0.03")},
       "the ball is in one of the four corners of the field",
-      [](const RobotContext& c, const bt::Params& p) {
+      [](const RobotContext& c, const bt::Params& p, bool held) {
         const Vec2 b = c.ball().position_m;
+        const double h = held_margin(p, "hysteresis_m", held);
         return c.ball().present &&
-               std::abs(b.x) > c.field().half_length_m() - p.get_double("depth_m") &&
-               std::abs(b.y) > c.field().half_width_m() - p.get_double("width_m");
+               std::abs(b.x) > c.field().half_length_m() - p.get_double("depth_m") - h &&
+               std::abs(b.y) > c.field().half_width_m() - p.get_double("width_m") - h;
       });
-  add(f, "BallInDefence", {num("line_x_m", "the ball is behind this line (team frame)")},
-      "the ball is in the team's defensive zone", [](const RobotContext& c, const bt::Params& p) {
-        return c.ball().present && c.ball().position_m.x < p.get_double("line_x_m");
+  add(f, "BallAgainstSideWall",
+      {num("distance_m", "ball centre at most this far from a side wall", "0.05"),
+       num("corner_m", "not within this of an end wall (a corner: BallInCornerQuadrant)", "0.15"),
+       hyst_m("0.02")},
+      "the ball is pinned against a side wall, away from the corners",
+      [](const RobotContext& c, const bt::Params& p, bool held) {
+        const Vec2 b = c.ball().position_m;
+        const FieldGeometry& f = c.field();
+        return c.ball().present &&
+               f.half_width_m() - std::abs(b.y) <
+                   p.get_double("distance_m") + held_margin(p, "hysteresis_m", held) &&
+               std::abs(b.x) < f.half_length_m() - p.get_double("corner_m");
+      });
+  add(f, "BallInDefence",
+      {num("line_x_m", "the ball is behind this line (team frame)"), hyst_m("0.05")},
+      "the ball is in the team's defensive zone",
+      [](const RobotContext& c, const bt::Params& p, bool held) {
+        return c.ball().present && c.ball().position_m.x < p.get_double("line_x_m") +
+                                                               held_margin(p, "hysteresis_m", held);
       });
   add(f, "RobotInGoal",
-      {num("depth_m", "from the own end wall"), num("margin_m", "beyond the goal posts")},
-      "the robot is in front of its own goal", [](const RobotContext& c, const bt::Params& p) {
+      {num("depth_m", "from the own end wall"), num("margin_m", "beyond the goal posts"),
+       hyst_m("0.02")},
+      "the robot is in front of its own goal",
+      [](const RobotContext& c, const bt::Params& p, bool held) {
         const Vec2 r = c.self().pose.position_m;
-        return r.x < -c.field().half_length_m() + p.get_double("depth_m") &&
-               std::abs(r.y) < c.field().goal_width_m / 2 + p.get_double("margin_m");
+        const double h = held_margin(p, "hysteresis_m", held);
+        return r.x < -c.field().half_length_m() + p.get_double("depth_m") + h &&
+               std::abs(r.y) < c.field().goal_width_m / 2 + p.get_double("margin_m") + h;
       });
   const std::vector<bt::ParamSpec> alignment = {
       num("angle_tolerance_rad", "heading off the aim line"),
       num("lateral_tolerance_m", "ball off the robot's line"),
-      num("max_distance_m", "robot at most this far behind the ball")};
+      num("max_distance_m", "robot at most this far behind the ball"),
+      // A shot once aligned goes on until it clearly fails: the robot is let go of only beyond
+      // these wider bounds (it rocks, and the ball moves, as the shot starts).
+      num("hold_angle_rad", "once aligned, heading off the aim line that still holds", "0.6"),
+      num("hold_lateral_m", "once aligned, ball off the robot's line that still holds", "0.06"),
+      num("hold_distance_m", "once aligned, distance behind the ball that still holds", "0.30")};
   for (const auto& [name, aim] :
        {std::pair{"AlignedWithBallAndGoal", Aim::EnemyGoal},
         std::pair{"AlignedWithBallAndFarFromAllyGoal", Aim::FarFromAllyGoal}}) {
     add(f, name, alignment, "behind the ball, facing the aim",
-        [aim = aim](const RobotContext& c, const bt::Params& p) {
+        [aim = aim](const RobotContext& c, const bt::Params& p, bool held) {
+          const char* angle = held ? "hold_angle_rad" : "angle_tolerance_rad";
+          const char* lateral = held ? "hold_lateral_m" : "lateral_tolerance_m";
+          const char* dist = held ? "hold_distance_m" : "max_distance_m";
           return c.ball().present &&
                  aligned_with_ball(c.self(), c.ball(), aim_direction(*c.world, aim),
-                                   p.get_double("angle_tolerance_rad"),
-                                   p.get_double("lateral_tolerance_m"),
-                                   p.get_double("max_distance_m"));
+                                   p.get_double(angle), p.get_double(lateral), p.get_double(dist));
         });
   }
   add(f, "FreeBallRestart", {num("window_s", "how long after GAME_ON the restart lasts")},
-      "play has just resumed after a FREE_BALL", [](const RobotContext& c, const bt::Params& p) {
+      "play has just resumed after a FREE_BALL",
+      [](const RobotContext& c, const bt::Params& p, bool) {
         const GameState& g = c.world->game;
         return g.foul == Foul::GameOn && g.last_set_piece == Foul::FreeBall &&
                g.since_command_s < p.get_double("window_s");

@@ -86,12 +86,13 @@ class GoalSpin final : public StrategyAction {
   }
 };
 
-// Goal Catch: otherwise follow the ball along the goal line. A ball resting in the own goal area
-// is the keeper's to clear (docs/vsss-rules.md: kept there it is a penalty, and the main may not
-// come in): the keeper comes to the ball's goal side, close enough for Goal Spin to take over. From
-// the field side it goes round the ball, planned: straight at the goal side it would push the
-// ball into its own goal.
-class GoalCatch final : public StrategyAction {
+// Goal Clear: a ball in the own goal area is the keeper's to clear (docs/vsss-rules.md: kept
+// there more than 3 s it is a penalty, and no other robot may come in), whoever stands near it. The
+// keeper comes round to the side of the ball that faces its goal, planned around the ball (straight
+// at it from the field side would push it into the goal), and spins once it touches, throwing the
+// ball away from the goal; a ball against the end wall has no room behind it and is thrown along
+// the wall, to the nearer side.
+class GoalClear final : public StrategyAction {
  public:
   using StrategyAction::StrategyAction;
 
@@ -100,24 +101,38 @@ class GoalCatch final : public StrategyAction {
     const BallState& b = ctx().ball();
     const FieldGeometry& f = ctx().field();
     const Vec2 me = ctx().self().pose.position_m;
-    if (f.in_own_goal_area(b.position_m) && b.velocity_mps.norm() < param("clear_speed_mps") &&
-        distance(me, b.position_m) > param("clear_distance_m")) {
-      const Vec2 toward_goal = (f.own_goal_centre() - b.position_m).normalized();
-      const Vec2 rel = me - b.position_m;
-      if (rel.dot(toward_goal) > 0.5 * rel.norm()) {
-        // On the goal side (within 60 degrees): straight in, kept inside the walls.
-        const double half = f.robot_size_m / 2;
-        Vec2 t = b.position_m + toward_goal * param("clear_distance_m");
-        t.x = std::max(t.x, -f.half_length_m() + half);
-        t.y = std::clamp(t.y, -f.half_width_m() + half, f.half_width_m() - half);
-        return run(MotionRequest::go_to(t));
-      }
-      ctx().plan_and_follow(
-          b.position_m + toward_goal * param("round_distance_m"), "GoalCatch",
-          {.avoid_ball = true, .avoid_own_goal_area = false, .final_heading_rad = {}});
-      return bt::Status::Running;
-    }
-    // Lead the ball a little: where it will be shortly, not where it was.
+    Vec2 push = (b.position_m - f.own_goal_centre()).normalized();
+    if (b.position_m.x < -f.half_length_m() + param("end_wall_m") || push == Vec2{})
+      push = {0.0, b.position_m.y >= 0.0 ? 1.0 : -1.0};
+    const double d = distance(me, b.position_m);
+    // From the goal side only (or beside the ball): a spin from the field side would throw the
+    // ball toward the goal.
+    const bool goal_side = (me - b.position_m).dot(push) < 0.0;
+    if (d < param("spin_distance_m") && goal_side)
+      return run(
+          MotionRequest::spin(spin_sign_toward(me, b.position_m, push) * param("spin_radps")));
+    const Vec2 contact = b.position_m - push * param("approach_m");
+    // Near the ball the planner, which keeps clear of it, cannot bring the keeper into reach:
+    // the last stretch is driven straight, slowly (against a wall the robot stops on it, close
+    // enough to spin).
+    if (d < param("direct_m") && goal_side)
+      return run(MotionRequest::go_to(contact, param("approach_speed_mps")));
+    ctx().plan_and_follow(
+        contact, "GoalClear",
+        {.avoid_ball = true, .avoid_own_goal_area = false, .final_heading_rad = push.angle_rad()});
+    return bt::Status::Running;
+  }
+};
+
+// Goal Catch: otherwise follow the ball along the goal line, leading it a little: where it will
+// be shortly, not where it was.
+class GoalCatch final : public StrategyAction {
+ public:
+  using StrategyAction::StrategyAction;
+
+ protected:
+  bt::Status tick(bt::TickRecorder*) override {
+    const BallState& b = ctx().ball();
     const double y = b.position_m.y + b.velocity_mps.y * param("lead_s");
     return run(on_goal_line(ctx(), param("line_offset_m"), y, param("max_y_m")));
   }
@@ -134,13 +149,17 @@ void register_goalkeeper_behaviours(bt::Factory<RobotContext>& f) {
   register_action<GoalPredict>(f, "GoalPredict", {line, max_y}, "to where the ball will cross");
   register_action<GoalSpin>(f, "GoalSpin", {number_param("spin_radps", "spin speed")},
                             "spin the ball away from the goal");
-  register_action<GoalCatch>(
-      f, "GoalCatch",
-      {line, max_y, number_param("lead_s", "look-ahead"),
-       number_param("clear_speed_mps", "a ball in the own goal area slower than this is cleared"),
-       number_param("clear_distance_m", "from the ball's centre, to clear it (spin reach)"),
-       number_param("round_distance_m", "from the ball's centre, going round it")},
-      "follow the ball along the goal line; clear a ball resting in the goal area");
+  register_action<GoalClear>(
+      f, "GoalClear",
+      {number_param("spin_distance_m", "spin once the ball is this close (it touches)", "0.08"),
+       number_param("spin_radps", "spin speed", "25"),
+       number_param("approach_m", "the point behind the ball, from its centre", "0.06"),
+       number_param("direct_m", "within this of the ball, the keeper drives straight", "0.15"),
+       number_param("approach_speed_mps", "speed of that last stretch", "0.3"),
+       number_param("end_wall_m", "a ball this close to the end wall is thrown along it", "0.05")},
+      "clear a ball out of the own goal area (the 3 s rule)");
+  register_action<GoalCatch>(f, "GoalCatch", {line, max_y, number_param("lead_s", "look-ahead")},
+                             "follow the ball along the goal line");
 }
 
 }  // namespace vsss

@@ -55,13 +55,21 @@ class RrtToBall final : public StrategyAction {
     const Vec2 aim = aim_direction(*ctx().world, aim_);
     const Vec2 behind = ctx().ball().position_m - aim * param("behind_m");
     const RobotState& me = ctx().self();
-    const bool near =
-        distance(me.pose.position_m, behind) < param("near_m") &&
-        (!near_needs_heading_ ||
-         axis_error_rad(me.pose.heading_rad, aim.angle_rad()) <= param("aligned_angle_rad"));
-    if (near || aligned_with_ball(me, ctx().ball(), aim, param("aligned_angle_rad"),
-                                  param("aligned_lateral_m"), param("behind_m") + param("near_m")))
-      return bt::Status::Success;
+    const bool arrived = latch([&](bool held) {
+      // Once there, the robot stays "there" while the shot that follows runs, unless it is
+      // clearly off: it rocks and the ball moves as the shot starts.
+      if (held)
+        return aligned_with_ball(me, ctx().ball(), aim, param("hold_angle_rad"),
+                                 param("hold_lateral_m"), param("hold_distance_m"));
+      const bool near =
+          distance(me.pose.position_m, behind) < param("near_m") &&
+          (!near_needs_heading_ ||
+           axis_error_rad(me.pose.heading_rad, aim.angle_rad()) <= param("aligned_angle_rad"));
+      return near ||
+             aligned_with_ball(me, ctx().ball(), aim, param("aligned_angle_rad"),
+                               param("aligned_lateral_m"), param("behind_m") + param("near_m"));
+    });
+    if (arrived) return bt::Status::Success;
     ctx().plan_and_follow(behind, purpose_,
                           {.avoid_ball = true, .final_heading_rad = aim.angle_rad()});
     return bt::Status::Running;
@@ -84,9 +92,13 @@ class PredictiveRrtToBall final : public StrategyAction {
     const RobotState& me = ctx().self();
     const BallState& b = ctx().ball();
     const Vec2 aim = aim_direction(*ctx().world, Aim::EnemyGoal);
-    if (aligned_with_ball(me, b, aim, param("aligned_angle_rad"), param("aligned_lateral_m"),
-                          param("max_distance_m")))
-      return bt::Status::Success;
+    const bool aligned = latch([&](bool held) {
+      return held ? aligned_with_ball(me, b, aim, param("hold_angle_rad"), param("hold_lateral_m"),
+                                      param("hold_distance_m"))
+                  : aligned_with_ball(me, b, aim, param("aligned_angle_rad"),
+                                      param("aligned_lateral_m"), param("max_distance_m"));
+    });
+    if (aligned) return bt::Status::Success;
     const double eta_s =
         std::min(param("max_horizon_s"),
                  distance(me.pose.position_m, b.position_m) / param("approach_speed_mps"));
@@ -154,17 +166,27 @@ void register_main_behaviours(bt::Factory<RobotContext>& f) {
   const auto near = number_param("near_m", "close enough to the point behind the ball");
   const auto a_angle = number_param("aligned_angle_rad", "heading tolerance of 'aligned'");
   const auto a_lat = number_param("aligned_lateral_m", "lateral tolerance of 'aligned'");
+  // Once arrived or aligned, it holds within these (hysteresis, conditions.cpp).
+  const auto h_angle =
+      number_param("hold_angle_rad", "once there, heading tolerance that still holds", "0.6");
+  const auto h_lat =
+      number_param("hold_lateral_m", "once there, lateral tolerance that still holds", "0.06");
+  const auto h_dist =
+      number_param("hold_distance_m", "once there, distance behind the ball that holds", "0.30");
   register_action<WaitForBallToLeaveAllyGoalieArea>(f, "WaitForBallToLeaveAllyGoalieArea", {},
                                                     "hold outside the own goal area");
-  register_action<RrtToBall>(f, "RRTToBallAimingEnemyGoal", {behind, near, a_angle, a_lat},
+  register_action<RrtToBall>(f, "RRTToBallAimingEnemyGoal",
+                             {behind, near, a_angle, a_lat, h_angle, h_lat, h_dist},
                              "get behind the ball, aiming at the enemy goal", Aim::EnemyGoal,
                              "RRTToBallAimingEnemyGoal", false);
-  register_action<RrtToBall>(f, "RRTToBallAimingFarFromAllyGoal", {behind, near, a_angle, a_lat},
+  register_action<RrtToBall>(f, "RRTToBallAimingFarFromAllyGoal",
+                             {behind, near, a_angle, a_lat, h_angle, h_lat, h_dist},
                              "get behind the ball, aiming away from the own goal",
                              Aim::FarFromAllyGoal, "RRTToBallAimingFarFromAllyGoal", true);
   register_action<PredictiveRrtToBall>(
       f, "PredictiveRRTToBall",
-      {behind, a_angle, a_lat, number_param("max_distance_m", "aligned at most this far"),
+      {behind, a_angle, a_lat, h_angle, h_lat, h_dist,
+       number_param("max_distance_m", "aligned at most this far"),
        number_param("approach_speed_mps", "for the time to reach the ball"),
        number_param("max_horizon_s", "longest prediction")},
       "get behind where the ball will be");

@@ -3,6 +3,7 @@
 #pragma once
 #include <cstdint>
 
+#include "core/behaviours/progress_monitor.h"
 #include "core/clock/clock.h"
 #include "core/control/motion_request.h"
 #include "core/planning/planning.h"
@@ -22,6 +23,7 @@ struct BehaviourSettings {
   // a margin); one found inside leaves to a point this much further out.
   double own_goal_area_keep_out_m = 0.08;
   double own_goal_area_exit_margin_m = 0.005;
+  ProgressSettings progress;    // when a robot counts as stuck, and how long it backs off
   bool keep_rrt_trees = false;  // replay: regenerate every vertex of every tree
 };
 
@@ -35,6 +37,7 @@ struct RobotContext {
   const DelaunayPositioning* main_wait_positions = nullptr;
   const Clock* clock = nullptr;
   const BehaviourSettings* settings = nullptr;
+  ProgressMonitor* progress = nullptr;  // this robot's, kept by the team across ticks
 
   // Outputs of this tick.
   MotionRequest motion;

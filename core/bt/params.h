@@ -19,6 +19,10 @@ struct ParamSpec {
   std::string name;
   ParamType type = ParamType::Double;
   std::string description;
+  // The value when neither the tree file nor the configuration's defaults give one (as text,
+  // parsed as `type`). A parameter added to a leaf after configurations were written has one, so
+  // that those configurations (and the match logs that keep them) still load; empty: required.
+  std::string fallback;
 };
 
 class Params {

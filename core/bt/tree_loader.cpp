@@ -372,6 +372,10 @@ class Loader {
           continue;
         }
       }
+      if (!spec.fallback.empty()) {
+        if (const auto v = parse_param(spec.type, spec.fallback)) node.params.set(spec.name, *v);
+        continue;
+      }
       if (require_all_params_)
         error(at, "missing parameter '" + spec.name + "' (" + to_string(spec.type) + ") of " +
                       leaf->name);

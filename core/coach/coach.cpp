@@ -153,6 +153,18 @@ std::vector<Role> Coach::assign(const WorldState& w, std::vector<RoleSwitch>& sw
     if (!before) reason = "initial assignment: " + reason;
     set_role(id, role, now, reason, costs, switches);
   }
+  // A robot the world model has lost gives its role up (the robots present share the roles
+  // above): shown as an assistant, the role without a duty, so that no role is held twice, and
+  // the switch is recorded both when it is lost and when it is back.
+  for (const RobotState& r : w.allies) {
+    const auto role = current(r.id);
+    if (r.present || !role || *role == Role::Assistant) continue;
+    set_role(r.id, Role::Assistant, now,
+             fmt::format("robot {} is lost (not seen for {} frames): its role goes to the robots "
+                         "present",
+                         r.id, r.frames_unseen),
+             costs, switches);
+  }
 
   std::vector<Role> out;
   for (const RobotState& r : w.allies) {

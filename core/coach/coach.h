@@ -23,7 +23,8 @@ class Coach {
  public:
   explicit Coach(CoachSettings settings) : settings_(std::move(settings)) {}
 
-  // One role per ally (world.allies order; absent robots keep theirs but are not counted);
+  // One role per ally (world.allies order; a robot the world model has lost gives its role up
+  // and is shown as an assistant);
   // switches made this tick are appended to `switches`.
   std::vector<Role> assign(const WorldState& world, std::vector<RoleSwitch>& switches);
 

@@ -44,6 +44,8 @@ void keep_out_of_own_goal_area(const FieldGeometry& f, const Pose& pose, const B
 struct Team::Robot {
   int id = 0;
   RobotContext ctx;
+  ProgressMonitor progress;
+  WheelCommand last_command;  // sent at the previous tick
   std::array<std::optional<bt::Tree>, kRoleCount> trees;
   std::optional<Role> role;
 };
@@ -123,6 +125,9 @@ const TickTrace& Team::tick(const Frame& frame, const RefereeCommand& referee) {
     ctx.main_wait_positions = config_->main_wait_positions.get();
     ctx.clock = &clock_;
     ctx.settings = &behaviour_;
+    ctx.progress = &slot.progress;
+    slot.progress.record(w.time_s, me.pose, slot.last_command, playing && me.present,
+                         behaviour_.progress);
     ctx.motion = MotionRequest::stop();
     ctx.trace = &rt;
     ctx.rrt_calls = 0;
@@ -143,6 +148,7 @@ const TickTrace& Team::tick(const Frame& frame, const RefereeCommand& referee) {
     rt.command =
         me.present ? follow(me.pose, ctx.motion, config_->control, &rt.target_m) : WheelCommand{};
     rt.control_ns = clock_.now_ns() - t_control;
+    slot.last_command = rt.command;
     ctx.trace = nullptr;
     to_field_frame(rt);
   }

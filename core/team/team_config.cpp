@@ -257,6 +257,11 @@ TeamConfig team_config_from_files(const ConfigFiles& files, const std::string& o
     s.read("max_rrt_calls_per_robot", b.max_rrt_calls_per_robot);
     s.read("own_goal_area_keep_out_m", b.own_goal_area_keep_out_m);
     s.read("own_goal_area_exit_margin_m", b.own_goal_area_exit_margin_m);
+    s.read("stuck_window_s", b.progress.window_s);
+    s.read("stuck_travel_m", b.progress.max_travel_m);
+    s.read("stuck_drive_radps", b.progress.min_drive_radps);
+    s.read("stuck_driving_share", b.progress.min_driving_share);
+    s.read("recovery_s", b.progress.recovery_s);
   }
   {
     // The world model (core/world/world_model.h; the models, the numbers and the rules are in

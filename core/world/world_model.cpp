@@ -212,15 +212,15 @@ void WorldModel::update_game(const RefereeCommand& referee, double time_s) {
   // same command anew, and the time since the command must not restart with each packet.
   const bool same = has_command_ && same_command(last_command_, referee);
   if (!same) {
-    if (has_command_ && referee.foul == Foul::GameOn && last_command_.foul != Foul::GameOn) {
-      // Remember which set piece this GAME_ON restarts (STOP sits between a foul and GAME_ON).
-      if (is_set_piece(last_command_.foul)) {
-        g.last_set_piece = last_command_.foul;
-        g.last_set_piece_ours = last_command_.team == color_;
-      }
-    } else if (is_set_piece(referee.foul)) {
-      g.last_set_piece = referee.foul;
-      g.last_set_piece_ours = referee.team == color_;
+    // A set piece waits for its GAME_ON (a STOP may sit between them); that GAME_ON restarts it
+    // and uses it up, so a later STOP or HALT and GAME_ON restart nothing.
+    if (is_set_piece(referee.foul)) {
+      pending_set_piece_ = referee.foul;
+      pending_set_piece_ours_ = referee.team == color_;
+    } else if (referee.foul == Foul::GameOn) {
+      g.last_set_piece = pending_set_piece_;
+      g.last_set_piece_ours = pending_set_piece_ && pending_set_piece_ours_;
+      pending_set_piece_.reset();
     }
     last_command_ = referee;
     command_time_s_ = time_s;

@@ -16,6 +16,7 @@
 // docs/world-model.md gives the models, the numbers and the rules.
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -147,6 +148,8 @@ class WorldModel {
   bool has_previous_ = false;
   double step_s_ = 1.0 / 60.0;  // the last frame period, for the prediction ahead
   RefereeCommand last_command_;
+  std::optional<Foul> pending_set_piece_;  // given, its GAME_ON not yet come
+  bool pending_set_piece_ours_ = false;
   double command_time_s_ = 0.0;
   bool has_command_ = false;
 };

@@ -2,6 +2,7 @@
 // is at x = -L/2), with velocities estimated and lost objects predicted or marked absent.
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/geometry/field_geometry.h"
@@ -28,10 +29,12 @@ struct RobotState {
 
 // The referee's state as the team's strategy needs it, in its own frame.
 struct GameState {
-  Foul foul = Foul::Halt;               // the command in force
-  bool ours = false;                    // the command is for this team (we kick)
-  Quadrant quadrant = Quadrant::None;   // in the team's frame
-  Foul last_set_piece = Foul::Kickoff;  // the last command before the current GAME_ON
+  Foul foul = Foul::Halt;              // the command in force
+  bool ours = false;                   // the command is for this team (we kick)
+  Quadrant quadrant = Quadrant::None;  // in the team's frame
+  // The set piece the current GAME_ON restarts; nullopt when play resumed after a STOP or HALT
+  // that followed no set piece (or before the first GAME_ON).
+  std::optional<Foul> last_set_piece;
   bool last_set_piece_ours = false;
   double since_command_s = 0.0;  // time since the command in force was given
   Half half = Half::None;

@@ -17,7 +17,10 @@ cd "$dir"
 "$vsss" replay info format_1_0.vsslog --json > info.json || fail "info"
 diff "$OLDPWD/$data/format_1_0_info.json" info.json || fail "info --json differs from the release's"
 
-recorded() { grep -v "regenerated" "$1"; }
+# The recorded facts of inspect's text: without what re-execution regenerates, and with each
+# tree node's line cut to its id, name and recorded status (the parameters shown are those of
+# today's leaves, which may have gained some).
+recorded() { grep -v "regenerated" "$1" | sed -E 's/^( *\[[0-9]+\] [^ ]+).* (-> .*)$/\1 \2/'; }
 "$vsss" replay inspect format_1_0.vsslog --frame 900 > inspect.txt
 recorded inspect.txt > got.txt
 recorded "$OLDPWD/$data/format_1_0_inspect_900.txt" > expected.txt

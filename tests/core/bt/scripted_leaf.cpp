@@ -38,10 +38,10 @@ Factory<ScriptEnv> make_script_factory() {
   f.register_leaf<ScriptedAction>(
       {"Scripted",
        NodeKind::Action,
-       {{"label", ParamType::String, ""}, {"script", ParamType::String, ""}},
+       {{"label", ParamType::String, "", ""}, {"script", ParamType::String, "", ""}},
        "scripted results"});
   f.register_leaf<FlagCondition>(
-      {"Flag", NodeKind::Condition, {{"label", ParamType::String, ""}}, "reads a flag"});
+      {"Flag", NodeKind::Condition, {{"label", ParamType::String, "", ""}}, "reads a flag"});
   return f;
 }
 

@@ -160,7 +160,8 @@ TEST(TreeLoaderErrors, TypedParameterIsValidated) {
     Dummy(const Params&, ScriptEnv&) {}
     Status tick(TickRecorder*) override { return Status::Success; }
   };
-  f.register_leaf<Dummy>({"Drive", NodeKind::Action, {{"speed_mps", ParamType::Double, ""}}, ""});
+  f.register_leaf<Dummy>(
+      {"Drive", NodeKind::Action, {{"speed_mps", ParamType::Double, "", ""}}, ""});
   const LoadResult r =
       f.load_text(wrap("<Sequence>\n<Drive speed_mps=\"fast\"/>\n</Sequence>"), "x.xml");
   ASSERT_EQ(r.errors.size(), 1u);

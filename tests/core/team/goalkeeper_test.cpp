@@ -1,6 +1,7 @@
 // The goalkeeper's tree (source design, Fig. 4): Get Back to Goal, Goal Center, Goal Predict,
-// Goal Spin, Goal Catch, first items first. Each scenario checks from the trace which leaf ran
-// and from the wheel command that the keeper moves the right way.
+// Goal Spin, Goal Catch, first items first; and what it adds: Recover and Goal Clear. Each scenario
+// checks from the trace which leaf ran and from the wheel command that the keeper moves the right
+// way.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -145,11 +146,13 @@ TEST(Goalkeeper, GoalPredictKeeperIsInPlaceBeforeTheBallArrives) {
 }
 
 TEST(Goalkeeper, GoalSpinClearsTheBallForwardWhenNoOpponentIsNear) {
+  // The keeper at the front of its area, the ball just outside it (inside, Goal Clear plays it).
   for (const double side : {1.0, -1.0}) {
-    Scenario s = keeper_scenario();
-    s.ball({-0.70, 0.065 * side});
+    Scenario s = keeper_scenario({-0.60, 0.0});
+    s.ball({-0.56, 0.05 * side});
     s.tick();
     const RobotTrace& k = s.robot(0);
+    EXPECT_TRUE(ticked_with(s.team(), k, "BallInAllyGoalArea", Status::Failure));
     EXPECT_TRUE(ticked_with(s.team(), k, "BallFar", Status::Failure));
     EXPECT_TRUE(ticked_with(s.team(), k, "BallNearRobot", Status::Success));
     EXPECT_TRUE(ticked_with(s.team(), k, "OpponentNearBall", Status::Failure));
@@ -160,30 +163,75 @@ TEST(Goalkeeper, GoalSpinClearsTheBallForwardWhenNoOpponentIsNear) {
     const Motion m = s.motion(0);
     EXPECT_NEAR(m.forward_mps, 0.0, 1e-12);
     EXPECT_LT(m.turn_radps * side, -10.0) << "side " << side;
-    const Vec2 contact = Vec2{0.0, 0.065 * side};  // ball relative to the keeper
+    const Vec2 contact = Vec2{0.04, 0.05 * side};  // ball relative to the keeper
     const Vec2 sweep = contact.perpendicular() * m.turn_radps;
     EXPECT_GT(sweep.x, 0.0);
   }
 }
 
-// An opponent near the ball: no spin (it could throw the ball to the opponent); the keeper
-// blocks, between the ball and its goal.
+// An opponent near a ball outside the area: no spin (it could throw the ball to the opponent);
+// the keeper follows the ball along its line.
 TEST(Goalkeeper, GoalCatchInsteadOfSpinWhenAnOpponentIsNearTheBall) {
-  Scenario s = keeper_scenario({-0.69, -0.04});
-  const Vec2 ball{-0.64, 0.0};
+  Scenario s = keeper_scenario({-0.60, 0.0});
+  const Vec2 ball{-0.55, 0.02};
   s.ball(ball);
-  s.opponent(0, {-0.56, 0.06}, std::numbers::pi);
+  s.opponent(0, {-0.47, 0.06}, std::numbers::pi);
   s.tick();
   const RobotTrace& k = s.robot(0);
   EXPECT_TRUE(ticked_with(s.team(), k, "BallNearRobot", Status::Success));
   EXPECT_TRUE(ticked_with(s.team(), k, "OpponentNearBall", Status::Success));
   EXPECT_FALSE(ticked_with(s.team(), k, "GoalSpin", Status::Running));
   EXPECT_EQ(running_action(s.team(), k), "GoalCatch");
-  const Vec2 goal_side =
-      ball + (Vec2{-0.75, 0.0} - ball).normalized() *
-                 leaf_param(s.team(), Role::Goalkeeper, "GoalCatch", "clear_distance_m");
-  EXPECT_LT(distance(s.target(0), goal_side), 1e-9);
-  EXPECT_GT(s.motion(0).velocity_mps.y, 0.0);  // up the line, toward the ball's goal side
+  EXPECT_NEAR(s.target(0).x, -0.70, 1e-9);  // back on its line
+}
+
+// A ball in the own goal area is the keeper's to clear within 3 s, whoever stands near it (the
+// old keeper stood still next to it when an opponent was close): it comes round to the ball's
+// goal side, planned when far, straight when near, and spins once it touches, throwing the ball
+// away from the goal (along the end wall when the ball lies against it).
+TEST(Goalkeeper, GoalClearThrowsABallInTheAreaOutEvenWithAnOpponentNear) {
+  struct Case {
+    Vec2 ball, keeper;
+    bool opponent_near;
+  };
+  const Case cases[] = {{{-0.63, 0.30}, {-0.70, 0.0}, false},
+                        {{-0.66, -0.25}, {-0.70, 0.0}, true},
+                        {{-0.62, 0.02}, {-0.70, 0.0}, true},
+                        {{-0.66, 0.25}, {-0.595, 0.30}, false},
+                        {{-0.67, -0.10}, {-0.60, -0.05}, true},
+                        {{-0.729, 0.27}, {-0.70, 0.0}, true}};  // against the end wall
+  for (const Case& c : cases) {
+    ScenarioOptions o;
+    o.drive_allies = true;
+    Scenario s = keeper_scenario(c.keeper, kHalfPi, o);
+    s.ball(c.ball);
+    if (c.opponent_near) s.opponent(0, c.ball + Vec2{0.09, 0.0}, std::numbers::pi);
+    s.tick();
+    const std::string where = std::to_string(c.ball.x) + ", " + std::to_string(c.ball.y);
+    ASSERT_EQ(running_action(s.team(), s.robot(0)), "GoalClear") << where;
+    const bool on_end_wall = c.ball.x < -0.75 + 0.05;
+    const Vec2 push = on_end_wall ? Vec2{0.0, c.ball.y > 0 ? 1.0 : -1.0}
+                                  : (c.ball - Vec2{-0.75, 0.0}).normalized();
+    bool spun = false;
+    for (int i = 0; i < 150 && !spun; ++i) {
+      s.tick();
+      spun = s.robot(0).command.left_radps == -s.robot(0).command.right_radps &&
+             std::abs(s.robot(0).command.left_radps) > 1.0;
+      const Vec2 k = s.ally_pose(0).position_m;
+      if (distance(k, c.ball) < 0.059) {
+        ASSERT_LT((k - c.ball).dot(push), 0.0) << where << ": touched from the field side";
+      }
+    }
+    ASSERT_TRUE(spun) << where;
+    EXPECT_EQ(running_action(s.team(), s.robot(0)), "GoalClear") << where;
+    const Vec2 k = s.ally_pose(0).position_m;
+    // Close enough for the spinning square (corner 0.053 m from its centre) to reach the ball,
+    // on its goal side, and turning so that the side touching the ball sweeps along `push`.
+    EXPECT_LT(distance(k, c.ball), 0.08 + 0.005) << where;  // and one step of the drive on
+    EXPECT_LT((k - c.ball).dot(push), 0.0) << where;
+    const Motion m = s.motion(0);
+    EXPECT_GT((c.ball - k).perpendicular().dot(push) * m.turn_radps, 0.0) << where;
+  }
 }
 
 TEST(Goalkeeper, GoalCatchFollowsTheBallAlongTheLine) {
@@ -199,60 +247,6 @@ TEST(Goalkeeper, GoalCatchFollowsTheBallAlongTheLine) {
   EXPECT_NEAR(s.target(0).y, -0.18, 1e-9);
   EXPECT_NEAR(s.target(0).x, -0.70, 1e-9);
   EXPECT_LT(s.motion(0).velocity_mps.y, -0.2);
-}
-
-// A ball resting in the own goal area must be cleared (kept there, it is a penalty; the main
-// may not come in): the keeper comes to its goal side, then Goal Spin throws it out. It never
-// touches the ball from the field side (that pushes it toward the goal).
-TEST(Goalkeeper, GoalCatchComesToClearABallRestingInTheArea) {
-  struct Case {
-    Vec2 ball, keeper;
-    bool round;  // the keeper starts on the field side: it must go round the ball
-  };
-  const Case cases[] = {{{-0.63, 0.30}, {-0.70, 0.0}, false},
-                        {{-0.66, -0.25}, {-0.70, 0.0}, false},
-                        {{-0.62, 0.02}, {-0.70, 0.0}, false},
-                        {{-0.66, 0.25}, {-0.595, 0.30}, true},
-                        {{-0.67, -0.10}, {-0.60, -0.05}, true}};
-  for (const Case& c : cases) {
-    ScenarioOptions o;
-    o.drive_allies = true;
-    Scenario s = keeper_scenario(c.keeper, kHalfPi, o);
-    s.ball(c.ball);
-    s.tick();
-    const std::string where = std::to_string(c.ball.x) + ", " + std::to_string(c.ball.y);
-    ASSERT_EQ(running_action(s.team(), s.robot(0)), "GoalCatch") << where;
-    const Vec2 toward_goal = (Vec2{-0.75, 0.0} - c.ball).normalized();
-    const auto param = [&](const char* n) {
-      return leaf_param(s.team(), Role::Goalkeeper, "GoalCatch", n);
-    };
-    if (c.round) {
-      // Planned round the ball to its goal side.
-      ASSERT_EQ(s.robot(0).rrt_calls.size(), 1u) << where;
-      EXPECT_EQ(s.robot(0).rrt_calls[0].purpose, "GoalCatch");
-      const Vec2 goal = s.to_team(s.robot(0).rrt_calls[0].goal_m);
-      EXPECT_LT(distance(goal, c.ball + toward_goal * param("round_distance_m")), 1e-9) << where;
-    } else {
-      // Straight to the ball's goal side, not along the line.
-      EXPECT_LT(distance(s.target(0), c.ball + toward_goal * param("clear_distance_m")), 1e-9)
-          << where;
-    }
-    bool spun = false;
-    for (int i = 0; i < 150 && !spun; ++i) {
-      s.tick();
-      spun = running_action(s.team(), s.robot(0)) == "GoalSpin";
-      const Vec2 k = s.ally_pose(0).position_m;
-      if (distance(k, c.ball) < 0.059) {
-        ASSERT_GT((k - c.ball).dot(toward_goal), 0.0) << where << ": touched from the field side";
-      }
-    }
-    ASSERT_TRUE(spun) << where;
-    // Close enough for the spinning square (corner 0.053 m from its centre) to reach the ball,
-    // and on its goal side.
-    const Vec2 k = s.ally_pose(0).position_m;
-    EXPECT_LT(distance(k, c.ball), 0.053 + 0.0215) << where;
-    EXPECT_GT((k - c.ball).dot(toward_goal), 0.0) << where;
-  }
 }
 
 TEST(Goalkeeper, GoalCatchStaysBetweenThePosts) {
@@ -272,6 +266,23 @@ TEST(Goalkeeper, FastBallAwayFromTheGoalIsNotPredicted) {
     EXPECT_TRUE(ticked_with(s.team(), k, "BallFast", Status::Success));
     EXPECT_TRUE(ticked_with(s.team(), k, "BallTowardOwnGoal", Status::Failure));
     EXPECT_EQ(running_action(s.team(), k), "GoalCatch");
+  }
+}
+
+// The source design: ball far -> Goal Center, fast or not; only a fast ball coming at the goal is
+// predicted. (The old tree let any fast ball skip Goal Center, and a fast ball moving away pulled
+// the keeper to a post.)
+TEST(Goalkeeper, AFastBallFarAndMovingAwayKeepsTheKeeperCentred) {
+  for (const Vec2 v : {Vec2{1.0, 0.0}, Vec2{0.6, -0.8}}) {
+    Scenario s = keeper_scenario({-0.70, 0.12});
+    s.ball({0.10, 0.30}, v);
+    s.tick();
+    const RobotTrace& k = s.robot(0);
+    EXPECT_TRUE(ticked_with(s.team(), k, "BallFar", Status::Success));
+    EXPECT_TRUE(ticked_with(s.team(), k, "BallFast", Status::Success));
+    EXPECT_TRUE(ticked_with(s.team(), k, "BallTowardOwnGoal", Status::Failure));
+    EXPECT_EQ(running_action(s.team(), k), "GoalCenter");
+    EXPECT_NEAR(s.target(0).y, 0.0, 1e-9);
   }
 }
 

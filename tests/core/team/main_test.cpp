@@ -212,7 +212,9 @@ TEST(Main, ShootToGoalWhenAligned) {
 TEST(Main, FreeBallRestartRacesForTheBall) {
   for (const bool ours : {true, false}) {
     const Vec2 mark{0.375, 0.25};
-    Scenario s = main_scenario(mark - Vec2{0.20, 0.0}, 0.0, {-0.20, -0.35});
+    ScenarioOptions o;
+    o.drive_allies = true;  // robots that do not move would be stuck after a second
+    Scenario s = main_scenario(mark - Vec2{0.20, 0.0}, 0.0, {-0.20, -0.35}, o);
     s.opponent(0, mark + Vec2{0.20, 0.0}, kPi);
     s.ball(mark);
     s.referee(Foul::FreeBall, ours, Quadrant::Q1).run(30);

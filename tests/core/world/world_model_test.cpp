@@ -288,6 +288,18 @@ TEST(WorldModel, GameStateRemembersTheSetPieceAcrossStop) {
   EXPECT_EQ(g.last_set_piece, Foul::FreeBall);
   EXPECT_TRUE(g.last_set_piece_ours);
   EXPECT_NEAR(g.since_command_s, 9 * kDt, 1e-9);
+
+  // The GAME_ON used the free ball up: a later STOP (or HALT) and GAME_ON restart no set piece,
+  // so Free Ball Foul Follow Line does not run again a second after it.
+  for (const Foul f : {Foul::Stop, Foul::Halt}) {
+    RefereeCommand pause;
+    pause.foul = f;
+    for (int i = 0; i < 5; ++i) w.update(frame_at(n++), pause);
+    for (int i = 0; i < 5; ++i) w.update(frame_at(n++), game_on());
+    EXPECT_EQ(w.state().game.foul, Foul::GameOn);
+    EXPECT_FALSE(w.state().game.last_set_piece.has_value()) << to_string(f);
+    EXPECT_FALSE(w.state().game.last_set_piece_ours);
+  }
 }
 
 }  // namespace
