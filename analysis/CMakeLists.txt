@@ -1,9 +1,10 @@
 # Per-match metrics as tables (docs/analysis.md): role swaps, timing budget, behaviour trees,
-# planning and play, from one pass over a match log.
+# planning, play and behaviour quality, from one pass over a match log.
 add_library(vsss_analysis STATIC
   match_analysis.cpp
   planning_analysis.cpp
   play_analysis.cpp
+  quality_analysis.cpp
   role_analysis.cpp
   table.cpp
   timing_analysis.cpp

@@ -6,6 +6,8 @@
 #include "analysis/match_analysis.h"
 #include "analysis/planning_analysis.h"
 #include "analysis/play_analysis.h"
+#include "analysis/quality_analysis.h"
+#include "analysis/quality_analysis_builder.h"
 #include "analysis/role_analysis.h"
 #include "analysis/table.h"
 #include "analysis/timing_analysis.h"

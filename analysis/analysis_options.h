@@ -41,6 +41,44 @@ struct AnalysisOptions {
   double max_robot_speed_mps = 3.0;
 
   double heatmap_cell_m = 0.05;  // side of a square cell of the ball heat map
+
+  // Behaviour quality (docs/analysis.md, "Behaviour quality"): counted over GAME_ON frames only.
+  // A robot's velocity is the least-squares slope of its positions over a window centred on the
+  // frame, so that vision noise averages out instead of adding up.
+  // Direction reversals: the velocity along the heading, over reversal_window_s, goes from beyond
+  // +reversal_speed_mps to beyond -reversal_speed_mps or back (noise around 0 never crosses
+  // both); the commanded direction, (left + right) / 2 of the wheel command, likewise between
+  // +-reversal_command_radps (5 rad/s on both wheels: about 0.1 m/s).
+  double reversal_window_s = 0.2;
+  double reversal_speed_mps = 0.05;
+  double reversal_command_radps = 5.0;
+  // Still: the speed over still_window_s is below still_speed_mps. Stationary near the ball: still
+  // with its centre within near_ball_m of the ball's.
+  double still_window_s = 0.5;
+  double still_speed_mps = 0.02;
+  double near_ball_m = 0.15;
+  // Stuck: over the last stuck_window_s the robot stayed within stuck_max_travel_m of where it was
+  // (positions averaged over stuck_smoothing_s) and turned less than stuck_max_turn_rad, while a
+  // wheel was commanded faster than stuck_command_radps in at least stuck_command_fraction of the
+  // window's frames. Only for a team with traces (the commands).
+  double stuck_window_s = 1.0;
+  double stuck_max_travel_m = 0.01;
+  double stuck_max_turn_rad = 0.35;
+  double stuck_smoothing_s = 0.1;
+  double stuck_command_radps = 5.0;
+  double stuck_command_fraction = 0.8;
+  // Against a wall: the robot's square body within wall_margin_m of touching a wall.
+  double wall_margin_m = 0.01;
+  // Jam: two or more robots (any teams) within jam_distance_m of each other (centres; 7.5 cm
+  // robots touching are 7.5 to 10.6 cm apart), all slower than jam_speed_mps (over
+  // still_window_s), for at least jam_min_duration_s.
+  double jam_distance_m = 0.12;
+  double jam_speed_mps = 0.05;
+  double jam_min_duration_s = 1.0;
+  // The team's acceptance, drawn on the quality figure: direction reversals per robot under this
+  // many a minute, and no robot stuck more than this share of the match (percent) on average.
+  double reversals_limit_per_min = 20.0;
+  double stuck_limit_pct = 5.0;
 };
 
 }  // namespace vsss::analysis

@@ -12,6 +12,7 @@
 
 #include "analysis/planning_analysis_builder.h"
 #include "analysis/play_analysis_builder.h"
+#include "analysis/quality_analysis_builder.h"
 #include "analysis/role_analysis_builder.h"
 #include "analysis/table_cells.h"
 #include "analysis/timing_analysis_builder.h"
@@ -75,12 +76,15 @@ MatchAnalysis analyse(const replay::MatchLogReader& log, const AnalysisOptions& 
 
   // One pass over the frames.
   PlayAnalysisBuilder play(options, meta, log.events(), period);
+  QualityAnalysisBuilder quality(options, meta.field, period);
+  for (const auto& [frame, command] : log.referee_commands()) quality.add_referee(frame, command);
   double first_s = 0.0, last_s = 0.0;
   log.for_each_frame([&](const Frame& f) {
     if (cov.frames_read == 0) first_s = f.time_s;
     last_s = f.time_s;
     ++cov.frames_read;
     play.add(f);
+    quality.add_frame(f);
   });
   const std::int64_t range =
       cov.last_frame >= cov.first_frame ? cov.last_frame - cov.first_frame + 1 : 0;
@@ -108,6 +112,7 @@ MatchAnalysis analyse(const replay::MatchLogReader& log, const AnalysisOptions& 
       timing.add(c, t);
       trees.add(c, t);
       planning.add(c, t);
+      quality.add_trace(c, t);
     });
     if (team.traces_read > 0)
       team.traces_missing = std::max<std::int64_t>(0, range - team.traces_read);
@@ -119,6 +124,7 @@ MatchAnalysis analyse(const replay::MatchLogReader& log, const AnalysisOptions& 
   out.trees = trees.finish();
   out.planning = planning.finish();
   out.play = play.finish(final_score(log));
+  out.quality = quality.finish();
   cov.damage = log.damage();
   return out;
 }
@@ -165,6 +171,7 @@ std::vector<Table> tables(const MatchAnalysis& m) {
   append(tables(m.trees));
   append(tables(m.planning));
   append(tables(m.play));
+  append(tables(m.quality));
   return out;
 }
 

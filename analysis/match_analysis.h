@@ -9,6 +9,7 @@
 #include "analysis/analysis_options.h"
 #include "analysis/planning_analysis.h"
 #include "analysis/play_analysis.h"
+#include "analysis/quality_analysis.h"
 #include "analysis/role_analysis.h"
 #include "analysis/table.h"
 #include "analysis/timing_analysis.h"
@@ -53,13 +54,14 @@ struct MatchAnalysis {
   TreeAnalysis trees;
   PlanningAnalysis planning;
   PlayAnalysis play;
+  QualityAnalysis quality;
 };
 
 // Never throws on a damaged log: what the reader can read is analysed.
 MatchAnalysis analyse(const replay::MatchLogReader& log, const AnalysisOptions& options = {});
 
 // match_summary (one row of key/value pairs: teams, score, duration, coverage), then every
-// topic's tables in the order roles, timing, trees, planning, play.
+// topic's tables in the order roles, timing, trees, planning, play, quality.
 std::vector<Table> tables(const MatchAnalysis& match);
 Table summary_table(const MatchAnalysis& match);
 
