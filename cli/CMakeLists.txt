@@ -1,7 +1,7 @@
 add_executable(vsss bench_command.cpp drawing_commands.cpp live_command.cpp main.cpp
                     option_values.cpp replay_command.cpp run_app.cpp simulate_command.cpp
                     tree_command.cpp)
-target_link_libraries(vsss PRIVATE vsss_core vsss_sim_recording vsss_replay vsss_live
+target_link_libraries(vsss PRIVATE vsss_core vsss_sim_recording vsss_replay vsss_analysis vsss_live
                                    vsss_platform vsss_version CLI11::CLI11 fmt::fmt
                                    nlohmann_json::nlohmann_json)
 

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "analysis/quality_analysis_builder.h"
 #include "cli/commands.h"
 #include "cli/option_values.h"
 #include "core/version.h"
@@ -67,16 +68,55 @@ std::string utc_now() {
   return buf;
 }
 
-// A progress bar on a terminal.
-class Progress final : public sim::MatchObserver {
+// A progress bar on a terminal, when shown.
+class Progress : public sim::MatchObserver {
  public:
+  explicit Progress(bool shown) : shown_(shown) {}
   void on_progress(double fraction) override {
+    if (!shown_) return;
     const int width = 40, filled = static_cast<int>(fraction * width);
     fmt::print(stderr, "\r[{}{}] {:3.0f}%", std::string(filled, '#'),
                std::string(width - filled, ' '), fraction * 100);
     if (fraction >= 1.0) fmt::print(stderr, "\n");
   }
+
+ private:
+  bool shown_;
 };
+
+nlohmann::ordered_json spread_json(const analysis::RobotSpread& s) {
+  return {{"mean", s.mean}, {"max", s.max}};
+}
+
+// The team figures of docs/analysis.md's quality_teams; null where the team has no traces.
+nlohmann::ordered_json quality_json(const analysis::TeamQuality& t) {
+  nlohmann::ordered_json j;
+  j["robots"] = t.robots;
+  j["reversals_per_min"] = spread_json(t.reversals_per_min);
+  j["commanded_reversals_per_min"] =
+      t.commanded_reversals_per_min ? spread_json(*t.commanded_reversals_per_min) : nullptr;
+  j["stuck_pct"] = t.stuck_pct ? spread_json(*t.stuck_pct) : nullptr;
+  j["wall_pct"] = spread_json(t.wall_pct);
+  j["stationary_near_ball_pct"] = spread_json(t.stationary_near_ball_pct);
+  j["jams"] = {{"count", t.jams}, {"seconds", t.jam_s}};
+  return j;
+}
+
+std::string quality_line(const analysis::TeamQuality& t) {
+  std::string line =
+      fmt::format("quality {}: reversals {:.1f}/min a robot (max {:.1f})", to_string(t.team),
+                  t.reversals_per_min.mean, t.reversals_per_min.max);
+  if (t.commanded_reversals_per_min)
+    line += fmt::format(", commanded {:.1f}/min (max {:.1f})", t.commanded_reversals_per_min->mean,
+                        t.commanded_reversals_per_min->max);
+  line += t.stuck_pct
+              ? fmt::format(", stuck {:.1f} % (max {:.1f})", t.stuck_pct->mean, t.stuck_pct->max)
+              : std::string(", stuck n/a (no traces)");
+  return line + fmt::format(
+                    ", against a wall {:.1f} %, still near the ball {:.1f} %, jams {} "
+                    "({:.1f} s)",
+                    t.wall_pct.mean, t.stationary_near_ball_pct.mean, t.jams, t.jam_s);
+}
 
 }  // namespace
 
@@ -117,14 +157,17 @@ void add_simulate_command(CLI::App& app, Runner& run) {
       replay::MatchMetadata meta = sim::match_metadata(s);
       meta.created_utc = utc_now();
       meta.extra["noise"] = o->noise;
-      Progress progress;
+      // The quality figures from the match as it is played: the analysis' own builder, so they
+      // are those `vsss report` finds in the log.
+      analysis::QualityAnalysisBuilder quality({}, s.field, s.physics.frame_dt_s);
+      analysis::QualityFeed<Progress> observer(quality, !o->json && isatty(STDERR_FILENO));
       TscClock clock;
       const auto t0 = std::chrono::steady_clock::now();
-      const sim::MatchSummary m = sim::record_match(
-          s, meta, o->out, clock, !o->json && isatty(STDERR_FILENO) ? &progress : nullptr);
+      const sim::MatchSummary m = sim::record_match(s, meta, o->out, clock, &observer);
       const double wall_s =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const double rtf = wall_s > 0 ? m.match_s / wall_s : 0.0;
+      const analysis::QualityAnalysis q = quality.finish();
 
       nlohmann::ordered_json j;
       j["score"] = {{"yellow", m.score.yellow}, {"blue", m.score.blue}};
@@ -136,6 +179,10 @@ void add_simulate_command(CLI::App& app, Runner& run) {
       j["wall_s"] = wall_s;
       j["real_time_factor"] = rtf;
       j["final_state_hash"] = m.final_state_hash;
+      j["game_on_s"] = q.game_on_s;
+      j["quality"] = nlohmann::ordered_json::object();
+      for (const analysis::TeamQuality& t : q.teams)
+        j["quality"][to_string(t.team)] = quality_json(t);
       j["log"] = o->out;
       if (o->json) {
         fmt::print("{}\n", j.dump());
@@ -149,6 +196,7 @@ void add_simulate_command(CLI::App& app, Runner& run) {
         for (const auto& [team, count] : teams) line += fmt::format(" {} {}", team, count);
         fmt::print("fouls {}:{}\n", kind, line);
       }
+      for (const analysis::TeamQuality& t : q.teams) fmt::print("{}\n", quality_line(t));
       fmt::print("{} frames ({:.0f} s of play) in {:.2f} s: {:.0f} times real time\n", m.frames,
                  m.match_s, wall_s, rtf);
       fmt::print("match log: {}\n", o->out);
