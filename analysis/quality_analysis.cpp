@@ -8,11 +8,9 @@
 #include <numbers>
 #include <numeric>
 #include <optional>
-#include <set>
 
 #include "analysis/quality_analysis_builder.h"
 #include "analysis/table_cells.h"
-#include "core/geometry/angle.h"
 
 namespace vsss::analysis {
 
@@ -20,6 +18,11 @@ namespace {
 
 constexpr double kEps = 1e-9;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// Jams follow robots in a 64-bit mask; a match has 6 to 10 (ids 0 to 15 a team at most).
+constexpr std::size_t kMaxJamRobots = 64;
+// Rows reserved per robot at first sight: a minute of frames (a log's traces come after all its
+// frames, and get as many rows as there are frames).
+constexpr std::size_t kReserveFrames = 3600;
 
 TeamColor team_of_order(int order) {
   return order == 0 ? TeamColor::Yellow : TeamColor::Blue;
@@ -30,13 +33,14 @@ int frames_in(double seconds, double period_s) {
   return std::max(1, static_cast<int>(std::lround(seconds / period_s)));
 }
 
-// How far the robot's square body is from touching a wall (negative: into it). The walls: the
-// side walls, the end walls beside the goal mouth, the corner triangles and, for a robot whose
-// centre is past the goal line, the goal's back and sides. The body reaches half its side times
-// (|cos| + |sin|) of its heading toward a wall along x or y, and likewise toward a diagonal.
-double wall_gap_m(const FieldGeometry& f, Vec2 p, double heading_rad) {
+// How far the robot's square body is from touching a wall (negative: into it), the robot facing
+// `forward` (a unit vector). The walls: the side walls, the end walls beside the goal mouth, the
+// corner triangles and, for a robot whose centre is past the goal line, the goal's back and
+// sides. The body reaches half its side times (|cos| + |sin|) of its heading toward a wall along
+// x or y, and likewise toward a diagonal.
+double wall_gap_m(const FieldGeometry& f, Vec2 p, Vec2 forward) {
   const double a = f.robot_size_m / 2.0;
-  const double c = std::cos(heading_rad), s = std::sin(heading_rad);
+  const double c = forward.x, s = forward.y;
   const double extent = a * (std::abs(c) + std::abs(s));
   const double ax = std::abs(p.x), ay = std::abs(p.y);
   const double hl = f.half_length_m(), hw = f.half_width_m(), mouth = f.goal_width_m / 2.0;
@@ -59,42 +63,48 @@ double wall_gap_m(const FieldGeometry& f, Vec2 p, double heading_rad) {
 class WindowSums {
  public:
   explicit WindowSums(std::size_t frames) {
-    for (auto* v : {&n_, &k_, &kk_, &x_, &kx_, &y_, &ky_}) {
-      v->reserve(frames + 1);
-      v->push_back(0.0);
-    }
+    sums_.reserve(frames + 1);
+    sums_.push_back({});
   }
   void add(bool valid, double k, Vec2 p) {
-    if (!valid) k = 0.0, p = {};
-    n_.push_back(n_.back() + (valid ? 1.0 : 0.0));
-    k_.push_back(k_.back() + k);
-    kk_.push_back(kk_.back() + k * k);
-    x_.push_back(x_.back() + p.x);
-    kx_.push_back(kx_.back() + k * p.x);
-    y_.push_back(y_.back() + p.y);
-    ky_.push_back(ky_.back() + k * p.y);
+    Sums s = sums_.back();
+    if (valid) {
+      s.n += 1.0;
+      s.k += k;
+      s.kk += k * k;
+      s.x += p.x;
+      s.kx += k * p.x;
+      s.y += p.y;
+      s.ky += k * p.y;
+    }
+    sums_.push_back(s);
   }
   // Over the frames [a, b] (indices, inclusive).
-  double count(int a, int b) const { return sum(n_, a, b); }
+  double count(int a, int b) const { return at(b + 1).n - at(a).n; }
   Vec2 mean(int a, int b) const {
-    const double n = count(a, b);
-    return {sum(x_, a, b) / n, sum(y_, a, b) / n};
+    const Sums& hi = at(b + 1);
+    const Sums& lo = at(a);
+    const double n = hi.n - lo.n;
+    return {(hi.x - lo.x) / n, (hi.y - lo.y) / n};
   }
   // Per frame; nullopt with fewer than min_count samples.
   std::optional<Vec2> slope(int a, int b, double min_count) const {
-    const double n = count(a, b);
+    const Sums& hi = at(b + 1);
+    const Sums& lo = at(a);
+    const double n = hi.n - lo.n;
     if (n < std::max(min_count, 2.0)) return std::nullopt;
-    const double sk = sum(k_, a, b), denom = n * sum(kk_, a, b) - sk * sk;
+    const double sk = hi.k - lo.k, denom = n * (hi.kk - lo.kk) - sk * sk;
     if (denom <= 0.0) return std::nullopt;
-    return Vec2{(n * sum(kx_, a, b) - sk * sum(x_, a, b)) / denom,
-                (n * sum(ky_, a, b) - sk * sum(y_, a, b)) / denom};
+    return Vec2{(n * (hi.kx - lo.kx) - sk * (hi.x - lo.x)) / denom,
+                (n * (hi.ky - lo.ky) - sk * (hi.y - lo.y)) / denom};
   }
 
  private:
-  static double sum(const std::vector<double>& v, int a, int b) {
-    return v[static_cast<std::size_t>(b) + 1] - v[static_cast<std::size_t>(a)];
-  }
-  std::vector<double> n_, k_, kk_, x_, kx_, y_, ky_;
+  struct Sums {
+    double n = 0, k = 0, kk = 0, x = 0, kx = 0, y = 0, ky = 0;
+  };
+  const Sums& at(int i) const { return sums_[static_cast<std::size_t>(i)]; }
+  std::vector<Sums> sums_;
 };
 
 // Counts the flips of a direction between beyond +threshold and beyond -threshold: a value
@@ -117,27 +127,19 @@ class ReversalCounter {
   int count_ = 0;
 };
 
-// One robot over the frames: where it was in play, cut into segments (a run of play frames
-// without a stop, a gap in the log or a vision jump; a frame without the robot does not cut).
+// One robot over the frames, for the jams: where it was in play and whether it was still.
 struct Track {
   int order = 0, id = 0;
   std::vector<char> valid;  // in play and seen
   std::vector<Vec2> position_m;
-  std::vector<double> heading_rad;
-  std::vector<int> seg;  // -1 where not valid
-  std::vector<int> seg_first, seg_last;
-  std::vector<double> still_mps;  // speed over the still window; NaN when too few samples
-  // From the traces: the command of the frame, if its trace has the robot present.
-  std::vector<char> commanded;
-  std::vector<double> forward_radps;
-  std::vector<char> moving;  // a wheel faster than stuck_command_radps
+  std::vector<char> jam_still;  // slower than jam_speed_mps
 };
 
-// A jam being followed over consecutive play frames.
+// A jam being followed over consecutive play frames; robots as bits of track indices.
 struct OpenJam {
-  int first = 0, last = 0;                // frame indices
-  std::set<std::pair<int, int>> current;  // the group that continued it at `last`
-  std::set<std::pair<int, int>> robots;   // every robot it has had
+  int first = 0, last = 0;    // frame indices
+  std::uint64_t current = 0;  // the group that continued it at `last`
+  std::uint64_t robots = 0;   // every robot it has had
   Vec2 place_sum;
   int samples = 0;
 };
@@ -152,6 +154,16 @@ RobotSpread spread(const std::vector<double>& values) {
 
 }  // namespace
 
+template <class Row>
+std::vector<Row>& QualityAnalysisBuilder::rows_of(std::vector<RowsOf<Row>>& all, RobotKey key,
+                                                  std::size_t capacity) {
+  for (RowsOf<Row>& r : all)
+    if (r.key == key) return r.rows;
+  all.push_back({key, {}});
+  all.back().rows.reserve(capacity);
+  return all.back().rows;
+}
+
 QualityAnalysisBuilder::QualityAnalysisBuilder(const AnalysisOptions& options,
                                                const FieldGeometry& field, double frame_period_s)
     : options_(options),
@@ -165,7 +177,7 @@ void QualityAnalysisBuilder::add_frame(const Frame& f) {
   const std::size_t n = frames_.size();
   for (TeamColor c : {TeamColor::Yellow, TeamColor::Blue})
     for (const RobotObservation& r : f.team(c)) {
-      std::vector<RobotRow>& rows = robots_[{team_order(c), r.id}];
+      std::vector<RobotRow>& rows = rows_of(robots_, {team_order(c), r.id}, kReserveFrames);
       if (rows.size() >= n) continue;  // an id listed twice: the first counts
       rows.resize(n - 1);              // unseen in the frames it was absent from
       const bool seen =
@@ -184,28 +196,30 @@ void QualityAnalysisBuilder::add_trace(TeamColor team, const TickTrace& trace) {
   traced_[static_cast<std::size_t>(order)] = true;
   for (const RobotTrace& r : trace.robots) {
     const double l = r.command.left_radps, rr = r.command.right_radps;
-    commands_[{order, r.robot_id}].push_back(
-        {trace.frame_number, r.present, (l + rr) / 2.0, std::max(std::abs(l), std::abs(rr))});
+    rows_of(commands_, {order, r.robot_id}, std::max(frames_.size(), kReserveFrames))
+        .push_back(
+            {trace.frame_number, r.present, (l + rr) / 2.0, std::max(std::abs(l), std::abs(rr))});
   }
 }
 
 QualityAnalysis QualityAnalysisBuilder::finish() const {
   const AnalysisOptions& o = options_;
   const int n = static_cast<int>(frames_.size());
+  const auto size = static_cast<std::size_t>(n);
   const auto at = [](auto& v, int i) -> auto& {
     return v[static_cast<std::size_t>(i)];
   };
+  const auto squared = [](double v) { return v * v; };
   QualityAnalysis out;
 
   // Play: the GAME_ON frames, in stretches of consecutive frames.
   std::vector<std::pair<std::int64_t, vsss::Foul>> referee = referee_;
   std::stable_sort(referee.begin(), referee.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<int> stretch(static_cast<std::size_t>(n), -1);
+  std::vector<int> stretch(size, -1);
   {
     std::size_t next = 0;
-    vsss::Foul in_force =
-        vsss::Foul::Halt;  // before the first command, as MatchLogReader::referee_at
+    vsss::Foul in_force = vsss::Foul::Halt;  // before the first command, as referee_at
     int id = -1;
     for (int i = 0; i < n; ++i) {
       for (; next < referee.size() && referee[next].first <= at(frames_, i).number; ++next)
@@ -222,6 +236,7 @@ QualityAnalysis QualityAnalysisBuilder::finish() const {
   const auto per_min = [&](int count) {
     return out.game_on_s > 0 ? count * 60.0 / out.game_on_s : 0.0;
   };
+  const auto seconds = [&](std::int64_t frames) { return static_cast<double>(frames) * period_s_; };
 
   // Windows in frames: centred ones of 2h + 1 frames need h + 1 samples (so a segment's first
   // frame has its speed from the frames after it); stuck looks back w_stuck frames.
@@ -231,18 +246,35 @@ QualityAnalysis QualityAnalysisBuilder::finish() const {
   const int w_stuck = frames_in(o.stuck_window_s, period_s_);
   const double stuck_moving_needed = o.stuck_command_fraction * (w_stuck + 1) - kEps;
   const double stuck_seen_needed = (w_stuck + 1) / 2.0;
+  // Distances and speeds compared squared; a turn through the cosine of the angle between the
+  // headings (their unit vectors' dot product).
+  const double near_ball_sq = squared(o.near_ball_m + kEps);
+  const double still_sq = squared(o.still_speed_mps), jam_still_sq = squared(o.jam_speed_mps);
+  const double travel_sq = squared(o.stuck_max_travel_m + kEps);
+  const double turn_cos = std::cos(std::min(o.stuck_max_turn_rad + kEps, std::numbers::pi));
+
+  std::vector<const RowsOf<RobotRow>*> robots;
+  for (const auto& r : robots_) robots.push_back(&r);
+  std::sort(robots.begin(), robots.end(), [](auto* a, auto* b) { return a->key < b->key; });
 
   std::vector<Track> tracks;
-  for (const auto& [key, rows] : robots_) {
+  // Per robot, reused: its segments (a run of play frames without a stop, a gap in the log or a
+  // vision jump; a frame without the robot does not cut one), headings, smoothed positions.
+  std::vector<int> seg(size), seg_first, seg_last;
+  std::vector<Vec2> forward(size), smooth(size);
+  std::vector<double> speed_sq(size);
+  for (const RowsOf<RobotRow>* robot : robots) {
+    const RobotKey key = robot->key;
+    const std::vector<RobotRow>& rows = robot->rows;
     Track t;
     t.order = key.first;
     t.id = key.second;
-    const auto size = static_cast<std::size_t>(n);
     t.valid.assign(size, 0);
     t.position_m.assign(size, Vec2{});
-    t.heading_rad.assign(size, 0.0);
-    t.seg.assign(size, -1);
-    t.still_mps.assign(size, kNaN);
+    t.jam_still.assign(size, 0);
+    std::fill(seg.begin(), seg.end(), -1);
+    seg_first.clear();
+    seg_last.clear();
     WindowSums sums(size);
     int previous = -1;
     for (int i = 0; i < n; ++i) {
@@ -252,36 +284,37 @@ QualityAnalysis QualityAnalysisBuilder::finish() const {
         const RobotRow& r = at(rows, i);
         bool fresh = previous < 0 || at(stretch, previous) != at(stretch, i);
         if (!fresh) {
-          const double dt =
-              static_cast<double>(at(frames_, i).number - at(frames_, previous).number) * period_s_;
           // A step faster than any robot is a vision jump, not travel.
-          fresh = (r.position_m - at(t.position_m, previous)).norm() >
-                  o.max_robot_speed_mps * dt + kEps;
+          const double limit =
+              o.max_robot_speed_mps * period_s_ *
+                  static_cast<double>(at(frames_, i).number - at(frames_, previous).number) +
+              kEps;
+          const Vec2 step = r.position_m - at(t.position_m, previous);
+          fresh = step.dot(step) > limit * limit;
         }
         if (fresh) {
-          t.seg_first.push_back(i);
-          t.seg_last.push_back(i);
+          seg_first.push_back(i);
+          seg_last.push_back(i);
         }
-        t.seg_last.back() = i;
-        at(t.seg, i) = static_cast<int>(t.seg_first.size()) - 1;
+        seg_last.back() = i;
+        at(seg, i) = static_cast<int>(seg_first.size()) - 1;
         at(t.valid, i) = 1;
         at(t.position_m, i) = r.position_m;
-        at(t.heading_rad, i) = r.heading_rad;
+        at(forward, i) = Vec2::from_polar(1.0, r.heading_rad);
         previous = i;
       }
       const double k =
-          valid
-              ? static_cast<double>(at(frames_, i).number - at(frames_, t.seg_first.back()).number)
-              : 0.0;
+          valid ? static_cast<double>(at(frames_, i).number - at(frames_, seg_first.back()).number)
+                : 0.0;
       sums.add(valid, k, valid ? at(rows, i).position_m : Vec2{});
     }
     if (previous < 0) continue;  // never seen in play
 
     // The velocity over the 2h + 1 frames centred on i, inside i's segment.
     const auto velocity = [&](int i, int h) -> std::optional<Vec2> {
-      const int s = at(t.seg, i);
-      auto v = sums.slope(std::max(i - h, at(t.seg_first, s)), std::min(i + h, at(t.seg_last, s)),
-                          h + 1.0);
+      const int s = at(seg, i);
+      auto v =
+          sums.slope(std::max(i - h, at(seg_first, s)), std::min(i + h, at(seg_last, s)), h + 1.0);
       if (v) *v = *v / period_s_;
       return v;
     };
@@ -292,117 +325,123 @@ QualityAnalysis QualityAnalysisBuilder::finish() const {
     ReversalCounter travel(o.reversal_speed_mps);
     int last_seg = -1;
     std::int64_t seen = 0, near_ball = 0, wall = 0;
-    std::vector<Vec2> smooth(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) {
       if (!at(t.valid, i)) continue;
       ++seen;
       const Vec2 p = at(t.position_m, i);
-      const double heading = at(t.heading_rad, i);
-      const int s = at(t.seg, i);
+      const int s = at(seg, i);
       if (s != last_seg) {
         travel.reset();
         last_seg = s;
       }
-      if (auto v = velocity(i, h_reversal)) travel.add(v->dot(Vec2::from_polar(1.0, heading)));
-      if (auto v = velocity(i, h_still)) at(t.still_mps, i) = v->norm();
+      if (auto v = velocity(i, h_reversal)) travel.add(v->dot(at(forward, i)));
+      const auto v = velocity(i, h_still);
+      at(speed_sq, i) = v ? v->dot(*v) : kNaN;
+      at(t.jam_still, i) = at(speed_sq, i) < jam_still_sq;
       const FrameRow& f = at(frames_, i);
-      if (f.ball_seen && (p - f.ball_m).norm() <= o.near_ball_m + kEps &&
-          at(t.still_mps, i) < o.still_speed_mps)
+      if (f.ball_seen && (p - f.ball_m).dot(p - f.ball_m) <= near_ball_sq &&
+          at(speed_sq, i) < still_sq)
         ++near_ball;
-      if (wall_gap_m(field_, p, heading) <= o.wall_margin_m + kEps) ++wall;
-      at(smooth, i) = sums.mean(std::max(i - h_smooth, at(t.seg_first, s)),
-                                std::min(i + h_smooth, at(t.seg_last, s)));
+      if (wall_gap_m(field_, p, at(forward, i)) <= o.wall_margin_m + kEps) ++wall;
+      at(smooth, i) = sums.mean(std::max(i - h_smooth, at(seg_first, s)),
+                                std::min(i + h_smooth, at(seg_last, s)));
     }
-    q.seen_s = static_cast<double>(seen) * period_s_;
+    q.seen_s = seconds(seen);
     q.reversals = travel.count();
     q.reversals_per_min = per_min(q.reversals);
-    q.stationary_near_ball_s = static_cast<double>(near_ball) * period_s_;
+    q.stationary_near_ball_s = seconds(near_ball);
     q.stationary_near_ball_pct = pct(q.stationary_near_ball_s);
-    q.wall_s = static_cast<double>(wall) * period_s_;
+    q.wall_s = seconds(wall);
     q.wall_pct = pct(q.wall_s);
 
     if (at(traced_, t.order)) {
-      // The command of each frame: the last trace of that frame that has the robot.
-      t.commanded.assign(size, 0);
-      t.forward_radps.assign(size, 0.0);
-      t.moving.assign(size, 0);
-      if (auto it = commands_.find(key); it != commands_.end()) {
-        std::vector<CommandRow> sorted = it->second;
-        std::stable_sort(sorted.begin(), sorted.end(),
-                         [](const auto& a, const auto& b) { return a.frame < b.frame; });
-        std::size_t c = 0;
+      // The command of each frame: the last trace of that frame that has the robot present.
+      std::vector<char> commanded(size, 0), moving(size, 0);
+      std::vector<double> forward_radps(size, 0.0);
+      for (const auto& c : commands_) {
+        if (c.key != key) continue;
+        std::vector<CommandRow> sorted;
+        const bool in_order =
+            std::is_sorted(c.rows.begin(), c.rows.end(),
+                           [](const auto& a, const auto& b) { return a.frame < b.frame; });
+        if (!in_order) {
+          sorted = c.rows;
+          std::stable_sort(sorted.begin(), sorted.end(),
+                           [](const auto& a, const auto& b) { return a.frame < b.frame; });
+        }
+        const std::vector<CommandRow>& rows = in_order ? c.rows : sorted;
+        std::size_t r = 0;
         for (int i = 0; i < n; ++i) {
           const std::int64_t number = at(frames_, i).number;
-          for (; c < sorted.size() && sorted[c].frame <= number; ++c) {
-            if (sorted[c].frame != number || !sorted[c].present) continue;
-            at(t.commanded, i) = 1;
-            at(t.forward_radps, i) = sorted[c].forward_radps;
-            at(t.moving, i) = sorted[c].fastest_wheel_radps > o.stuck_command_radps;
+          for (; r < rows.size() && rows[r].frame <= number; ++r) {
+            if (rows[r].frame != number || !rows[r].present) continue;
+            at(commanded, i) = 1;
+            at(forward_radps, i) = rows[r].forward_radps;
+            at(moving, i) = rows[r].fastest_wheel_radps > o.stuck_command_radps;
           }
         }
       }
 
       // Commanded reversals, in play, reset at every frame without a command or play.
-      ReversalCounter commanded(o.reversal_command_radps);
+      ReversalCounter reversals(o.reversal_command_radps);
       for (int i = 0; i < n; ++i) {
-        const bool continues = at(stretch, i) >= 0 && at(t.commanded, i) &&
-                               (i == 0 || at(stretch, i - 1) == at(stretch, i));
-        if (!continues) commanded.reset();
-        if (at(stretch, i) >= 0 && at(t.commanded, i)) commanded.add(at(t.forward_radps, i));
+        const bool in_play = at(stretch, i) >= 0 && at(commanded, i);
+        if (!in_play || (i > 0 && at(stretch, i - 1) != at(stretch, i))) reversals.reset();
+        if (in_play) reversals.add(at(forward_radps, i));
       }
-      q.commanded_reversals = commanded.count();
-      q.commanded_reversals_per_min = per_min(commanded.count());
+      q.commanded_reversals = reversals.count();
+      q.commanded_reversals_per_min = per_min(reversals.count());
 
       // Stuck: every frame of a window ending at i in which the robot stayed put (smoothed
       // position and heading) while commanded to move.
       std::vector<int> moving_prefix(size + 1, 0);
       for (int i = 0; i < n; ++i)
-        at(moving_prefix, i + 1) = at(moving_prefix, i) + (at(t.moving, i) ? 1 : 0);
-      std::vector<char> stuck(size, 0);
+        at(moving_prefix, i + 1) = at(moving_prefix, i) + (at(moving, i) ? 1 : 0);
+      std::int64_t stuck = 0;
       int marked_to = -1;
       for (int i = 0; i < n; ++i) {
         if (!at(t.valid, i)) continue;
         const int a = i - w_stuck;
-        if (a < at(t.seg_first, at(t.seg, i))) continue;  // not tracked in play for the window
+        if (a < at(seg_first, at(seg, i))) continue;  // not tracked in play for the window
         if (at(moving_prefix, i + 1) - at(moving_prefix, a) < stuck_moving_needed) continue;
         if (sums.count(a, i) < stuck_seen_needed) continue;
         int ref = a;
         while (!at(t.valid, ref)) ++ref;
-        const Vec2 from = at(smooth, ref);
-        const double heading = at(t.heading_rad, ref);
+        const Vec2 from = at(smooth, ref), heading = at(forward, ref);
         bool put = true;
-        for (int j = ref + 1; j <= i && put; ++j)
-          put = !at(t.valid, j) || ((at(smooth, j) - from).norm() <= o.stuck_max_travel_m + kEps &&
-                                    std::abs(wrap_angle_rad(at(t.heading_rad, j) - heading)) <=
-                                        o.stuck_max_turn_rad + kEps);
+        for (int j = ref + 1; j <= i && put; ++j) {
+          if (!at(t.valid, j)) continue;
+          const Vec2 d = at(smooth, j) - from;
+          put = d.dot(d) <= travel_sq && at(forward, j).dot(heading) >= turn_cos;
+        }
         if (!put) continue;
-        for (int j = std::max(a, marked_to + 1); j <= i; ++j) at(stuck, j) = at(t.valid, j);
+        for (int j = std::max(a, marked_to + 1); j <= i; ++j) stuck += at(t.valid, j);
         marked_to = i;
       }
-      q.stuck_s = static_cast<double>(std::count(stuck.begin(), stuck.end(), 1)) * period_s_;
+      q.stuck_s = seconds(stuck);
       q.stuck_pct = pct(*q.stuck_s);
     }
     out.robots.push_back(q);
-    tracks.push_back(std::move(t));
+    if (tracks.size() < kMaxJamRobots) tracks.push_back(std::move(t));
   }
 
   // Jams: each play frame, the still robots linked by proximity; a group of two or more
   // continues an open jam whose group of the frame before shares a robot with it, or opens one.
   std::vector<OpenJam> open;
   const auto close = [&](const OpenJam& j) {
-    const double duration =
-        static_cast<double>(at(frames_, j.last).number - at(frames_, j.first).number + 1) *
-        period_s_;
+    const double duration = seconds(at(frames_, j.last).number - at(frames_, j.first).number + 1);
     if (duration < o.jam_min_duration_s - kEps) return;
     JamEpisode e;
     e.first_frame = at(frames_, j.first).number;
     e.last_frame = at(frames_, j.last).number;
     e.start_s = at(frames_, j.first).time_s;
     e.duration_s = duration;
-    for (const auto& [order, id] : j.robots) e.robots.push_back({team_of_order(order), id});
+    for (std::size_t r = 0; r < tracks.size(); ++r)
+      if (j.robots >> r & 1u) e.robots.push_back({team_of_order(tracks[r].order), tracks[r].id});
     e.place_m = j.place_sum / static_cast<double>(j.samples);
     out.jams.push_back(std::move(e));
   };
+  const double jam_sq = squared(o.jam_distance_m + kEps);
   std::vector<int> still, parent;
   for (int i = 0; i < n; ++i) {
     const bool continues = i > 0 && at(stretch, i) >= 0 && at(stretch, i - 1) == at(stretch, i);
@@ -413,53 +452,51 @@ QualityAnalysis QualityAnalysisBuilder::finish() const {
     if (at(stretch, i) < 0) continue;
     still.clear();
     for (int r = 0; r < static_cast<int>(tracks.size()); ++r)
-      if (at(at(tracks, r).valid, i) && at(at(tracks, r).still_mps, i) < o.jam_speed_mps)
-        still.push_back(r);
-    if (still.size() < 2) continue;
+      if (at(at(tracks, r).valid, i) && at(at(tracks, r).jam_still, i)) still.push_back(r);
+    if (still.size() < 2 && open.empty()) continue;
     // Groups: connected components of "within jam_distance_m" (union-find over a few robots).
+    const int m = static_cast<int>(still.size());
     parent.resize(still.size());
     std::iota(parent.begin(), parent.end(), 0);
     const auto root = [&](int a) {
       while (at(parent, a) != a) a = at(parent, a);
       return a;
     };
-    for (int a = 0; a < static_cast<int>(still.size()); ++a)
-      for (int b = a + 1; b < static_cast<int>(still.size()); ++b) {
-        const Vec2 pa = at(at(tracks, at(still, a)).position_m, i);
-        const Vec2 pb = at(at(tracks, at(still, b)).position_m, i);
-        if ((pa - pb).norm() <= o.jam_distance_m + kEps) at(parent, root(b)) = root(a);
+    for (int a = 0; a < m; ++a)
+      for (int b = a + 1; b < m; ++b) {
+        const Vec2 d =
+            at(at(tracks, at(still, a)).position_m, i) - at(at(tracks, at(still, b)).position_m, i);
+        if (d.dot(d) <= jam_sq) at(parent, root(b)) = root(a);
       }
-    for (int g = 0; g < static_cast<int>(still.size()); ++g) {
+    for (int g = 0; g < m; ++g) {
       if (root(g) != g) continue;
-      std::set<std::pair<int, int>> members;
+      std::uint64_t members = 0;
+      int count = 0;
       Vec2 centre;
-      for (int m = 0; m < static_cast<int>(still.size()); ++m)
-        if (root(m) == g) {
-          const Track& t = at(tracks, at(still, m));
-          members.insert({t.order, t.id});
-          centre += at(t.position_m, i);
+      for (int k = 0; k < m; ++k)
+        if (root(k) == g) {
+          members |= std::uint64_t{1} << at(still, k);
+          centre += at(at(tracks, at(still, k)).position_m, i);
+          ++count;
         }
-      if (members.size() < 2) continue;
-      centre = centre / static_cast<double>(members.size());
+      if (count < 2) continue;
+      centre = centre / static_cast<double>(count);
       // The open jams whose group of the frame before shares a robot with this group become
       // one, continued by it. When a group splits, its first part (in robot order) continues the
       // jam and the others start jams of their own.
       OpenJam joined{i, i, members, members, centre, 1};
       for (auto it = open.begin(); it != open.end();) {
-        const bool shares =
-            it->last == i - 1 && std::any_of(it->current.begin(), it->current.end(),
-                                             [&](const auto& r) { return members.count(r) > 0; });
-        if (!shares) {
+        if (it->last != i - 1 || (it->current & members) == 0) {
           ++it;
           continue;
         }
         joined.first = std::min(joined.first, it->first);
-        joined.robots.insert(it->robots.begin(), it->robots.end());
+        joined.robots |= it->robots;
         joined.place_sum += it->place_sum;
         joined.samples += it->samples;
         it = open.erase(it);
       }
-      open.push_back(std::move(joined));
+      open.push_back(joined);
     }
     for (auto it = open.begin(); it != open.end();) {
       if (it->last == i) {

@@ -6,7 +6,6 @@
 #pragma once
 #include <array>
 #include <cstdint>
-#include <map>
 #include <utility>
 #include <vector>
 
@@ -54,13 +53,22 @@ class QualityAnalysisBuilder {
     double fastest_wheel_radps = 0.0;  // max(|left|, |right|)
   };
   using RobotKey = std::pair<int, int>;  // (team order, robot id)
+  // A few robots: found by a linear search, in the order they appeared.
+  template <class Row>
+  struct RowsOf {
+    RobotKey key;
+    std::vector<Row> rows;
+  };
+  template <class Row>
+  static std::vector<Row>& rows_of(std::vector<RowsOf<Row>>& all, RobotKey key,
+                                   std::size_t capacity);
 
   AnalysisOptions options_;
   FieldGeometry field_;
   double period_s_;
   std::vector<FrameRow> frames_;
-  std::map<RobotKey, std::vector<RobotRow>> robots_;  // a row per frame (padded in finish)
-  std::map<RobotKey, std::vector<CommandRow>> commands_;
+  std::vector<RowsOf<RobotRow>> robots_;  // a row per frame (fewer: unseen in the last ones)
+  std::vector<RowsOf<CommandRow>> commands_;
   std::array<bool, 2> traced_{};
   std::vector<std::pair<std::int64_t, vsss::Foul>> referee_;
 };

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "analysis/analysis.h"
 #include "core/clock/clock.h"
@@ -62,5 +64,28 @@ void BM_AnalyseFullMatch(benchmark::State& state) {
   state.counters["frames"] = static_cast<double>(log.frame_count());
 }
 BENCHMARK(BM_AnalyseFullMatch)->Unit(benchmark::kMillisecond);
+
+// The behaviour-quality builder alone (its share of the above), fed from frames and traces read
+// into memory first: what `vsss simulate` adds after a match.
+void BM_QualityFullMatch(benchmark::State& state) {
+  static const BenchLog bench_log;
+  const auto log = vsss::replay::MatchLogReader::open(bench_log.path());
+  std::vector<vsss::Frame> frames;
+  log.for_each_frame([&](const vsss::Frame& f) { frames.push_back(f); });
+  std::vector<std::pair<vsss::TeamColor, vsss::TickTrace>> traces;
+  for (vsss::TeamColor c : {vsss::TeamColor::Yellow, vsss::TeamColor::Blue})
+    log.for_each_trace(c, [&](const vsss::TickTrace& t) { traces.emplace_back(c, t); });
+  const auto referee = log.referee_commands();
+  for (auto _ : state) {
+    vsss::analysis::QualityAnalysisBuilder builder({}, log.metadata().field, 1.0 / 60.0);
+    for (const auto& [frame, command] : referee) builder.add_referee(frame, command);
+    for (const vsss::Frame& f : frames) builder.add_frame(f);
+    for (const auto& [team, t] : traces) builder.add_trace(team, t);
+    auto quality = builder.finish();
+    benchmark::DoNotOptimize(quality.robots.data());
+  }
+  state.counters["frames"] = static_cast<double>(frames.size());
+}
+BENCHMARK(BM_QualityFullMatch)->Unit(benchmark::kMillisecond);
 
 }  // namespace
