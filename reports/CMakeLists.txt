@@ -16,6 +16,7 @@ add_library(vsss_reports STATIC
   html_index.cpp
   match_video.cpp
   palette.cpp
+  quality_figure.cpp
   report.cpp
   role_timeline_figure.cpp
   tick_time_histogram_figure.cpp

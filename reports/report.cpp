@@ -18,6 +18,7 @@
 #include "reports/frame_renderer.h"
 #include "reports/graphviz_renderer.h"
 #include "reports/html_index.h"
+#include "reports/quality_figure.h"
 #include "reports/role_timeline_figure.h"
 #include "reports/tick_time_histogram_figure.h"
 #include "reports/timing_breakdown_figure.h"
@@ -173,6 +174,11 @@ ReportSummary write_report(const replay::MatchLogReader& log, const std::string&
   chart(trajectories_figure(match.play, field), "trajectories.png",
         "Where each robot went over the whole match, one field per robot, with the distance "
         "it travelled.");
+  chart(quality_figure(match.quality, match.options), "quality.png",
+        fmt::format("Behaviour quality of each robot during GAME_ON: direction reversals a minute "
+                    "(travelled and commanded) against the limit of {:g}, and the shares of time "
+                    "stuck, against a wall and still near the ball against {:g} % stuck.",
+                    match.options.reversals_limit_per_min, match.options.stuck_limit_pct));
   end_phase("charts");
 
   GraphvizRenderer graphviz;

@@ -1,8 +1,9 @@
-// Chart axes: tick values and texts, computed by hand.
+// Chart axes: tick values and texts, computed by hand; the quality figure draws its limits.
 #include <gtest/gtest.h>
 
 #include "reports/chart.h"
 #include "reports/palette.h"
+#include "reports/quality_figure.h"
 
 namespace vsss::reports {
 namespace {
@@ -43,6 +44,34 @@ TEST(Palette, SequentialColourRunsFromDarkToBright) {
   EXPECT_EQ(sequential_colour(1.0), (Rgb{253, 231, 37}));
   EXPECT_EQ(sequential_colour(2.0), sequential_colour(1.0));
   EXPECT_EQ(hex(Rgb{255, 16, 0}), "#ff1000");
+}
+
+// The red limit lines (20 reversals a minute, 5 % stuck): one in each panel, where the axes put
+// them. A row of pixels just under the plots' top edge crosses both and no bar.
+TEST(QualityFigure, DrawsTheLimitInEachPanel) {
+  analysis::QualityAnalysis q;
+  q.game_on_s = 60.0;
+  analysis::RobotQuality r;
+  r.team = TeamColor::Yellow;
+  r.reversals_per_min = 10.0;
+  r.commanded_reversals_per_min = 30.0;
+  r.stuck_pct = 2.0;
+  r.wall_pct = 1.0;
+  q.robots = {r, r};
+  const Canvas c = quality_figure(q, analysis::AnalysisOptions{});
+  EXPECT_EQ(c.width(), 1200);
+  EXPECT_EQ(c.height(), 86 + 2 * 44 + 60);
+  std::vector<int> red;  // columns of limit red, one run per line
+  for (int x = 0; x < c.width(); ++x) {
+    const Rgb p = c.pixel(x, 86 + 3);
+    const bool is_red = p.r > 150 && p.g < 60 && p.b < 60;
+    if (is_red && (red.empty() || red.back() < x - 1)) red.push_back(x);
+    if (is_red) red.back() = x;
+  }
+  ASSERT_EQ(red.size(), 2u);
+  // The reversals panel is the left half, the shares panel the right one.
+  EXPECT_LT(red[0], c.width() / 2);
+  EXPECT_GT(red[1], c.width() / 2);
 }
 
 }  // namespace

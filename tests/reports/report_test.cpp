@@ -48,6 +48,7 @@ TEST_F(ReportTest, EveryFigureIsAPngOfItsSize) {
       {"tick_time_histogram.png", {900, 520}},
       {"ball_heat_map.png", {820, 620}},
       {"trajectories.png", {3 * 420 + 20, 56 + 2 * (360 + 22) + 10}},
+      {"quality.png", {1200, 86 + 6 * 44 + 60}},  // a row per robot
   };
   ASSERT_FALSE(summary_->figures.empty());
   for (const ReportFile& f : summary_->figures) {
@@ -70,7 +71,7 @@ TEST_F(ReportTest, EveryFigureIsAPngOfItsSize) {
 TEST_F(ReportTest, HasEveryChartTreeAndKeyMoment) {
   for (const char* name :
        {"role_timeline.png", "tick_time_histogram.png", "timing_breakdown.png", "ball_heat_map.png",
-        "trajectories.png", "tree_yellow_goalkeeper.png", "tree_yellow_main.png",
+        "trajectories.png", "quality.png", "tree_yellow_goalkeeper.png", "tree_yellow_main.png",
         "tree_yellow_assistant.png", "tree_blue_goalkeeper.png", "tree_blue_main.png",
         "tree_blue_assistant.png", "snapshot_slowest_tick_yellow.png",
         "snapshot_slowest_tick_blue.png", "tree_slowest_tick_yellow.png",
