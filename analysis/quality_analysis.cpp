@@ -466,7 +466,9 @@ QualityAnalysis QualityAnalysisBuilder::finish() const {
       for (int b = a + 1; b < m; ++b) {
         const Vec2 d =
             at(at(tracks, at(still, a)).position_m, i) - at(at(tracks, at(still, b)).position_m, i);
-        if (d.dot(d) <= jam_sq) at(parent, root(b)) = root(a);
+        // The lower index becomes the root: groups come in the order of their lowest robot.
+        const int ra = root(a), rb = root(b);
+        if (d.dot(d) <= jam_sq && ra != rb) at(parent, std::max(ra, rb)) = std::min(ra, rb);
       }
     for (int g = 0; g < m; ++g) {
       if (root(g) != g) continue;
