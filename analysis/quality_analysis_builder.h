@@ -1,8 +1,8 @@
 // Accumulates QualityAnalysis from a match's frames, referee commands and traces. The one code
 // path of the quality figures: analyse() feeds it from a match log, and `vsss simulate` from the
 // match as it is played (QualityFeed below), so both give the same numbers for the same match.
-// It keeps a few numbers per robot and frame (a few MB for a 600 s match) and computes everything
-// in finish(), so the three kinds of input may come interleaved in any way.
+// It keeps a few numbers per robot and frame (about 12 MB for a 600 s match) and computes
+// everything in finish(), so the three kinds of input may come interleaved in any way.
 #pragma once
 #include <array>
 #include <cstdint>

@@ -1,9 +1,11 @@
 add_executable(vsss bench_command.cpp drawing_commands.cpp live_command.cpp main.cpp
                     option_values.cpp replay_command.cpp run_app.cpp simulate_command.cpp
                     tree_command.cpp)
-target_link_libraries(vsss PRIVATE vsss_core vsss_sim_recording vsss_replay vsss_analysis vsss_live
+target_link_libraries(vsss PRIVATE vsss_core vsss_sim_recording vsss_replay vsss_live
                                    vsss_platform vsss_version CLI11::CLI11 fmt::fmt
                                    nlohmann_json::nlohmann_json)
+# simulate's quality figures: the analysis' builder, fed from the match as it is played.
+target_link_libraries(vsss PRIVATE vsss_analysis)
 
 # The drawing commands run in a program of their own, so that OpenCV's libraries load only for
 # them (cli/report_main.cpp); vsss hands them over.
