@@ -143,22 +143,97 @@ std::string quality_line(const analysis::TeamQuality& t) {
                     t.wall_pct.mean, t.stationary_near_ball_pct.mean, t.jams, t.jam_s);
 }
 
-}  // namespace
+// What a finished simulation reports, in JSON and as text.
+struct SimulationResult {
+  sim::MatchSummary match;
+  analysis::QualityAnalysis quality;
+  double wall_s = 0;
+  double real_time_factor() const { return wall_s > 0 ? match.match_s / wall_s : 0.0; }
+};
 
-void add_simulate_command(CLI::App& app, Runner& run) {
-  auto o = std::make_shared<SimulateOptions>();
-  CLI::App* cmd =
-      app.add_subcommand("simulate", "Play a whole match in the simulator and write its log");
-  cmd->add_option("--seed", o->seed, "Match seed (planner, vision noise)");
-  cmd->add_option("--duration", o->duration_s, "Match length in seconds (two halves)")
+sim::MatchSettings match_settings(const SimulateOptions& o) {
+  sim::MatchSettings s;
+  s.seed = o.seed;
+  s.duration_s = o.duration_s;
+  s.yellow = parse_team_kind(o.yellow, "--yellow");
+  s.blue = parse_team_kind(o.blue, "--blue");
+  s.noise = parse_noise(o.noise);
+  s.physics = sim::physics_profile(o.physics);
+  s.physics_profile = o.physics;
+  s.physics_jitter = o.physics_jitter;
+  s.physics.substeps = o.substeps;
+  if (s.yellow.runs_strategy())
+    s.yellow_config =
+        std::make_shared<const TeamConfig>(load_team_config(o.yellow_config, s.field));
+  if (s.blue.runs_strategy())
+    s.blue_config = std::make_shared<const TeamConfig>(load_team_config(o.blue_config, s.field));
+  return s;
+}
+
+SimulationResult simulate(const SimulateOptions& o) {
+  const sim::MatchSettings s = match_settings(o);
+  replay::MatchMetadata meta = sim::match_metadata(s);
+  meta.created_utc = utc_now();
+  meta.extra["noise"] = o.noise;
+  // The quality figures from the match as it is played: the analysis' own builder, so they are
+  // those `vsss report` finds in the log.
+  analysis::QualityAnalysisBuilder quality({}, s.field, s.physics.frame_dt_s);
+  analysis::QualityFeed<Progress> observer(quality, !o.json && isatty(STDERR_FILENO));
+  TscClock clock;
+  const auto t0 = std::chrono::steady_clock::now();
+  SimulationResult r;
+  r.match = sim::record_match(s, meta, o.out, clock, &observer);
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.quality = quality.finish();
+  return r;
+}
+
+nlohmann::ordered_json result_json(const SimulationResult& r, const std::string& log) {
+  const sim::MatchSummary& m = r.match;
+  nlohmann::ordered_json j;
+  j["score"] = {{"yellow", m.score.yellow}, {"blue", m.score.blue}};
+  j["fouls"] = nlohmann::json::object();
+  for (const auto& [kind, teams] : m.fouls)
+    for (const auto& [team, count] : teams) j["fouls"][kind][team] = count;
+  j["frames"] = m.frames;
+  j["match_s"] = m.match_s;
+  j["wall_s"] = r.wall_s;
+  j["real_time_factor"] = r.real_time_factor();
+  j["final_state_hash"] = m.final_state_hash;
+  j["game_on_s"] = r.quality.game_on_s;
+  j["quality"] = nlohmann::ordered_json::object();
+  for (const analysis::TeamQuality& t : r.quality.teams)
+    j["quality"][to_string(t.team)] = quality_json(t);
+  j["log"] = log;
+  return j;
+}
+
+void print_result(const SimulationResult& r, const SimulateOptions& o) {
+  const sim::MatchSummary& m = r.match;
+  fmt::print("{} (yellow) {} - {} {} (blue)\n", o.yellow, m.score.yellow, m.score.blue, o.blue);
+  if (m.fouls.empty()) fmt::print("fouls: none\n");
+  for (const auto& [kind, teams] : m.fouls) {
+    std::string line;
+    for (const auto& [team, count] : teams) line += fmt::format(" {} {}", team, count);
+    fmt::print("fouls {}:{}\n", kind, line);
+  }
+  for (const analysis::TeamQuality& t : r.quality.teams) fmt::print("{}\n", quality_line(t));
+  fmt::print("{} frames ({:.0f} s of play) in {:.2f} s: {:.0f} times real time\n", m.frames,
+             m.match_s, r.wall_s, r.real_time_factor());
+  fmt::print("match log: {}\n", o.out);
+}
+
+void add_options(CLI::App& cmd, SimulateOptions& o) {
+  cmd.add_option("--seed", o.seed, "Match seed (planner, vision noise)");
+  cmd.add_option("--duration", o.duration_s, "Match length in seconds (two halves)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--yellow", o->yellow, TeamKind::names());
-  cmd->add_option("--blue", o->blue, TeamKind::names());
-  cmd->add_option("--yellow-config", o->yellow_config,
-                  "Configuration directory of a vsss yellow team");
-  cmd->add_option("--blue-config", o->blue_config, "Configuration directory of a vsss blue team");
-  cmd->add_option(
-      "--noise", o->noise,
+  cmd.add_option("--yellow", o.yellow, TeamKind::names());
+  cmd.add_option("--blue", o.blue, TeamKind::names());
+  cmd.add_option("--yellow-config", o.yellow_config,
+                 "Configuration directory of a vsss yellow team");
+  cmd.add_option("--blue-config", o.blue_config, "Configuration directory of a vsss blue team");
+  cmd.add_option(
+      "--noise", o.noise,
       fmt::format("Vision noise: position=SIGMA_M,angle=SIGMA_RAD,drop=P,latency=FRAMES "
                   "(0..{}); camera stands for 2 mm, 0.02 rad, 2 % drops, and takes overrides "
                   "(camera,latency=2)",
@@ -166,82 +241,32 @@ void add_simulate_command(CLI::App& app, Runner& run) {
   std::string profiles;
   for (const std::string& n : sim::physics_profile_names())
     profiles += (profiles.empty() ? "" : " | ") + n;
-  cmd->add_option("--physics", o->physics, "Physics profile: " + profiles + " (docs/physics.md)");
-  cmd->add_option("--physics-jitter", o->physics_jitter,
-                  fmt::format("Per-match physics variation, 0 (none) to {}; 1 = motor +-15 %, "
-                              "braking +-20 %, robot mass +-15 %, ball rolling +-15 %, ball "
-                              "restitution +-0.1 (docs/physics.md)",
-                              sim::PhysicsJitter::kMaxScale))
+  cmd.add_option("--physics", o.physics, "Physics profile: " + profiles + " (docs/physics.md)");
+  cmd.add_option("--physics-jitter", o.physics_jitter,
+                 fmt::format("Per-match physics variation, 0 (none) to {}; 1 = motor +-15 %, "
+                             "braking +-20 %, robot mass +-15 %, ball rolling +-15 %, ball "
+                             "restitution +-0.1 (docs/physics.md)",
+                             sim::PhysicsJitter::kMaxScale))
       ->check(CLI::Range(0.0, sim::PhysicsJitter::kMaxScale));
-  cmd->add_option("--substeps", o->substeps, "Physics substeps per frame")
-      ->check(CLI::Range(1, 64));
-  cmd->add_option("--out", o->out, "Match log to write (.vsslog)")->required();
-  cmd->add_flag("--json", o->json, "Print the summary as one JSON object");
+  cmd.add_option("--substeps", o.substeps, "Physics substeps per frame")->check(CLI::Range(1, 64));
+  cmd.add_option("--out", o.out, "Match log to write (.vsslog)")->required();
+  cmd.add_flag("--json", o.json, "Print the summary as one JSON object");
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app, Runner& run) {
+  auto o = std::make_shared<SimulateOptions>();
+  CLI::App* cmd =
+      app.add_subcommand("simulate", "Play a whole match in the simulator and write its log");
+  add_options(*cmd, *o);
   cmd->callback([o, &run] {
     run = [o] {
-      sim::MatchSettings s;
-      s.seed = o->seed;
-      s.duration_s = o->duration_s;
-      s.yellow = parse_team_kind(o->yellow, "--yellow");
-      s.blue = parse_team_kind(o->blue, "--blue");
-      s.noise = parse_noise(o->noise);
-      s.physics = sim::physics_profile(o->physics);
-      s.physics_profile = o->physics;
-      s.physics_jitter = o->physics_jitter;
-      s.physics.substeps = o->substeps;
-      if (s.yellow.runs_strategy())
-        s.yellow_config =
-            std::make_shared<const TeamConfig>(load_team_config(o->yellow_config, s.field));
-      if (s.blue.runs_strategy())
-        s.blue_config =
-            std::make_shared<const TeamConfig>(load_team_config(o->blue_config, s.field));
-
-      replay::MatchMetadata meta = sim::match_metadata(s);
-      meta.created_utc = utc_now();
-      meta.extra["noise"] = o->noise;
-      // The quality figures from the match as it is played: the analysis' own builder, so they
-      // are those `vsss report` finds in the log.
-      analysis::QualityAnalysisBuilder quality({}, s.field, s.physics.frame_dt_s);
-      analysis::QualityFeed<Progress> observer(quality, !o->json && isatty(STDERR_FILENO));
-      TscClock clock;
-      const auto t0 = std::chrono::steady_clock::now();
-      const sim::MatchSummary m = sim::record_match(s, meta, o->out, clock, &observer);
-      const double wall_s =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const double rtf = wall_s > 0 ? m.match_s / wall_s : 0.0;
-      const analysis::QualityAnalysis q = quality.finish();
-
-      nlohmann::ordered_json j;
-      j["score"] = {{"yellow", m.score.yellow}, {"blue", m.score.blue}};
-      j["fouls"] = nlohmann::json::object();
-      for (const auto& [kind, teams] : m.fouls)
-        for (const auto& [team, count] : teams) j["fouls"][kind][team] = count;
-      j["frames"] = m.frames;
-      j["match_s"] = m.match_s;
-      j["wall_s"] = wall_s;
-      j["real_time_factor"] = rtf;
-      j["final_state_hash"] = m.final_state_hash;
-      j["game_on_s"] = q.game_on_s;
-      j["quality"] = nlohmann::ordered_json::object();
-      for (const analysis::TeamQuality& t : q.teams)
-        j["quality"][to_string(t.team)] = quality_json(t);
-      j["log"] = o->out;
-      if (o->json) {
-        fmt::print("{}\n", j.dump());
-        return 0;
-      }
-      fmt::print("{} (yellow) {} - {} {} (blue)\n", o->yellow, m.score.yellow, m.score.blue,
-                 o->blue);
-      if (m.fouls.empty()) fmt::print("fouls: none\n");
-      for (const auto& [kind, teams] : m.fouls) {
-        std::string line;
-        for (const auto& [team, count] : teams) line += fmt::format(" {} {}", team, count);
-        fmt::print("fouls {}:{}\n", kind, line);
-      }
-      for (const analysis::TeamQuality& t : q.teams) fmt::print("{}\n", quality_line(t));
-      fmt::print("{} frames ({:.0f} s of play) in {:.2f} s: {:.0f} times real time\n", m.frames,
-                 m.match_s, wall_s, rtf);
-      fmt::print("match log: {}\n", o->out);
+      const SimulationResult r = simulate(*o);
+      if (o->json)
+        fmt::print("{}\n", result_json(r, o->out).dump());
+      else
+        print_result(r, *o);
       return 0;
     };
   });
