@@ -1,0 +1,159 @@
+// The recovery behaviours (not in the source design; docs/tree-format.md): a robot of any role
+// told to drive that makes no progress for about a second (against a wall, in a jam, pushing the
+// ball into an opponent) backs off toward the open field and then plays again; a ball pinned
+// against a side wall away from the corners is spun off it, as one in a corner is.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "tests/core/team/scenario.h"
+
+namespace vsss::testing {
+namespace {
+
+using bt::Status;
+constexpr double kPi = std::numbers::pi;
+
+// Keeper 0, main 1, assistant 2 at the given poses; opponents far from all of them.
+Scenario team_scenario(Pose keeper, Pose main, Pose assistant, ScenarioOptions o = {}) {
+  Scenario s(std::move(o));
+  s.ally(0, keeper.position_m, keeper.heading_rad)
+      .ally(1, main.position_m, main.heading_rad)
+      .ally(2, assistant.position_m, assistant.heading_rad);
+  s.opponent(0, {0.70, 0.30}, kPi).opponent(1, {0.50, 0.55}, kPi).opponent(2, {0.55, -0.55}, kPi);
+  return s;
+}
+
+// Each role blocked: the robot is commanded to drive but the scenario never moves it (as a wall
+// or a jam would hold it).
+struct BlockedCase {
+  std::string name;
+  int id;
+  Role role;
+  Pose keeper, main, assistant;
+  Vec2 ball;
+};
+
+std::vector<BlockedCase> blocked_cases() {
+  return {
+      // The main, 0.5 m from the ball and driving at it.
+      {"main",
+       1,
+       Role::Main,
+       {{-0.70, 0.0}, kPi / 2},
+       {{-0.20, 0.10}, 0.0},
+       {{-0.40, -0.45}, 0.0},
+       {0.30, 0.10}},
+      // The goalkeeper, far out of its goal and driving back to it.
+      {"goalkeeper",
+       0,
+       Role::Goalkeeper,
+       {{-0.30, -0.40}, kPi},
+       {{0.10, 0.20}, 0.0},
+       {{0.00, -0.10}, 0.0},
+       {0.35, 0.25}},
+      // The assistant, far from its place and driving to it.
+      {"assistant",
+       2,
+       Role::Assistant,
+       {{-0.70, 0.0}, kPi / 2},
+       {{0.15, 0.30}, 0.0},
+       {{-0.60, 0.55}, 0.0},
+       {0.25, 0.30}},
+  };
+}
+
+TEST(Recovery, ABlockedRobotOfEveryRoleBacksOffThenPlaysAgain) {
+  for (const BlockedCase& c : blocked_cases()) {
+    SCOPED_TRACE(c.name);
+    Scenario s = team_scenario(c.keeper, c.main, c.assistant);
+    s.ball(c.ball);
+    s.tick();
+    ASSERT_EQ(s.role(c.id), c.role);
+    const std::string first = running_action(s.team(), s.robot(c.id));
+    ASSERT_NE(first, "BackOff");
+    ASSERT_GT(s.motion(c.id).velocity_mps.norm(), 0.05) << first << " does not drive the robot";
+    const Vec2 blocked = s.motion(c.id).velocity_mps.normalized();
+
+    // Well under the stuck window (1 s): still trying.
+    s.run(40);
+    EXPECT_NE(running_action(s.team(), s.robot(c.id)), "BackOff");
+    // Past it: backing off, away from where it was blocked.
+    int frames = 0;
+    while (running_action(s.team(), s.robot(c.id)) != "BackOff" && frames < 40) {
+      s.tick();
+      ++frames;
+    }
+    ASSERT_EQ(running_action(s.team(), s.robot(c.id)), "BackOff") << "never backed off";
+    EXPECT_TRUE(ticked_with(s.team(), s.robot(c.id), "Stuck", Status::Success));
+    EXPECT_LT(s.motion(c.id).velocity_mps.dot(blocked), 0.0) << "backs into what blocks it";
+
+    // The back-off frees it (the scenario now moves it by its commands): within the recovery
+    // time and a little more it plays its role again, and keeps playing.
+    Pose pose = s.ally_pose(c.id);
+    const double recovery_s = s.config().behaviour.progress.recovery_s;
+    const int recovery_frames = static_cast<int>(std::ceil(recovery_s / kFrameDt)) + 2;
+    for (int i = 0; i < recovery_frames; ++i) {
+      const Motion m = s.motion(c.id);
+      pose.position_m = pose.position_m + m.velocity_mps * kFrameDt;
+      pose.heading_rad += m.turn_radps * kFrameDt;
+      s.ally(c.id, pose.position_m, pose.heading_rad);
+      s.tick();
+    }
+    EXPECT_EQ(s.role(c.id), c.role);
+    EXPECT_EQ(running_action(s.team(), s.robot(c.id)), first);
+  }
+}
+
+TEST(Recovery, ARobotThatMakesProgressNeverBacksOff) {
+  for (const BlockedCase& c : blocked_cases()) {
+    SCOPED_TRACE(c.name);
+    ScenarioOptions o;
+    o.drive_allies = true;
+    Scenario s = team_scenario(c.keeper, c.main, c.assistant, o);
+    s.ball(c.ball);
+    for (int i = 0; i < 150; ++i) {
+      s.tick();
+      ASSERT_NE(running_action(s.team(), s.robot(c.id)), "BackOff") << "at frame " << i;
+    }
+  }
+}
+
+// A ball against a side wall, away from the corners: the main comes to it and spins it off the
+// wall, as it does in a corner, instead of trying to get behind it (which is inside the wall).
+TEST(Recovery, ABallPinnedAgainstASideWallIsSpunOffIt) {
+  for (const double y : {0.625, -0.625}) {
+    SCOPED_TRACE("ball at y " + std::to_string(y));
+    const Vec2 ball{0.10, y};
+    const Vec2 me{-0.15, y * 0.6};
+    ScenarioOptions o;
+    o.drive_allies = true;
+    Scenario s = team_scenario({{-0.70, 0.0}, kPi / 2}, {me, (ball - me).angle_rad()},
+                               {{-0.40, -y * 0.6}, 0.0}, o);
+    s.ball(ball);
+    s.tick();
+    ASSERT_EQ(s.role(1), Role::Main);
+    EXPECT_TRUE(ticked_with(s.team(), s.robot(1), "BallAgainstSideWall", Status::Success));
+    EXPECT_FALSE(ticked_with(s.team(), s.robot(1), "BallInCornerQuadrant", Status::Success));
+    ASSERT_EQ(running_action(s.team(), s.robot(1)), "SpinPrincipal");
+    bool spun = false;
+    for (int i = 0; i < 120 && !spun; ++i) {
+      s.tick();
+      const WheelCommand& w = s.robot(1).command;
+      spun = w.left_radps == -w.right_radps && std::abs(w.left_radps) > 1.0;
+    }
+    ASSERT_TRUE(spun) << "never spun at the ball";
+    EXPECT_LT(distance(s.ally_pose(1).position_m, ball), 0.08 + 0.01);
+  }
+  // The same ball off the wall is attacked as usual.
+  Scenario s = team_scenario({{-0.70, 0.0}, kPi / 2}, {{-0.15, 0.30}, 0.0}, {{-0.40, -0.30}, 0.0});
+  s.ball({0.10, 0.45});
+  s.tick();
+  EXPECT_TRUE(ticked_with(s.team(), s.robot(1), "BallAgainstSideWall", Status::Failure));
+  EXPECT_NE(running_action(s.team(), s.robot(1)), "SpinPrincipal");
+}
+
+}  // namespace
+}  // namespace vsss::testing
