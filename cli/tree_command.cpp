@@ -1,4 +1,4 @@
-// `vsss tree validate FILE...` and `vsss tree show FILE [--dot]`.
+// `vsss tree validate FILE...`, `vsss tree show FILE [--dot]` and `vsss tree leaves [--markdown]`.
 #include <fmt/core.h>
 
 #include <filesystem>
@@ -19,6 +19,7 @@ struct TreeOptions {
   std::string file;
   std::string config;
   bool dot = false;
+  bool markdown = false;
 };
 
 // The leaf defaults of the strategy.json that goes with `tree_file`: `config` when given, else
@@ -37,6 +38,41 @@ std::optional<bt::ParamDefaults> defaults_for(const std::string& tree_file,
   std::stringstream ss;
   ss << in.rdbuf();
   return node_defaults(ss.str(), strategy.string());
+}
+
+// Every leaf the strategy registers, with its parameters: the value `defaults` (a strategy.json)
+// gives, else the leaf's fallback, else "required". As text, or as the Markdown section that
+// docs/tree-format.md holds (tests/cli/tree_leaves_test.sh keeps the two the same).
+std::string leaf_reference(const bt::Vocabulary& vocabulary, const bt::ParamDefaults& defaults,
+                           bool markdown) {
+  std::string out;
+  for (const auto& [name, leaf] : vocabulary.leaves()) {
+    const auto given = defaults.find(name);
+    auto value_of = [&](const bt::ParamSpec& p) -> std::string {
+      if (given != defaults.end())
+        if (const auto v = given->second.find(p.name); v != given->second.end()) return v->second;
+      return p.fallback.empty() ? "required" : p.fallback;
+    };
+    if (markdown) {
+      out +=
+          fmt::format("### `{}` ({})\n\n{}.\n\n", name, bt::to_string(leaf.kind), leaf.description);
+      if (leaf.params.empty()) {
+        out += "No parameters.\n\n";
+        continue;
+      }
+      out += "| parameter | type | shipped | meaning |\n|---|---|---|---|\n";
+      for (const bt::ParamSpec& p : leaf.params)
+        out += fmt::format("| `{}` | {} | {} | {} |\n", p.name, bt::to_string(p.type), value_of(p),
+                           p.description);
+      out += "\n";
+    } else {
+      out += fmt::format("{} ({}): {}\n", name, bt::to_string(leaf.kind), leaf.description);
+      for (const bt::ParamSpec& p : leaf.params)
+        out += fmt::format("  {} = {} ({}): {}\n", p.name, value_of(p), bt::to_string(p.type),
+                           p.description);
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -89,6 +125,21 @@ void add_tree_command(CLI::App& app, Runner& run) {
         return 1;
       }
       std::cout << (opts->dot ? bt::to_dot(*r.tree) : bt::to_text(*r.tree));
+      return 0;
+    };
+  });
+  CLI::App* leaves = tree->add_subcommand(
+      "leaves", "List every leaf of the strategy with its parameters and their shipped values");
+  leaves->add_option("--config", opts->config,
+                     "Config directory whose strategy.json gives the values (default: config)");
+  leaves->add_flag("--markdown", opts->markdown, "The reference section of docs/tree-format.md");
+  leaves->callback([opts, &run] {
+    run = [opts] {
+      const auto factory = make_strategy_factory();
+      const std::string dir = opts->config.empty() ? std::string("config") : opts->config;
+      const auto defaults = defaults_for("", dir);
+      std::cout << leaf_reference(factory.vocabulary(), defaults.value_or(bt::ParamDefaults{}),
+                                  opts->markdown);
       return 0;
     };
   });

@@ -9,3 +9,5 @@ add_test(NAME cli.replay COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/replay_test.sh $<TA
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME cli.format_1_0_log COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format_1_0_test.sh $<TARGET_FILE:vsss>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+add_test(NAME cli.tree_leaves COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tree_leaves_test.sh $<TARGET_FILE:vsss>
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
