@@ -17,6 +17,7 @@
 #include "analysis/table_cells.h"
 #include "analysis/timing_analysis_builder.h"
 #include "analysis/tree_analysis_builder.h"
+#include "replay/recorded_sides.h"
 #include "replay/reexecution.h"
 
 namespace vsss::analysis {
@@ -75,9 +76,11 @@ MatchAnalysis analyse(const replay::MatchLogReader& log, const AnalysisOptions& 
   const double period = cov.frame_period_s;
 
   // One pass over the frames.
-  PlayAnalysisBuilder play(options, meta, log.events(), period);
+  const auto referee = log.referee_commands();
+  PlayAnalysisBuilder play(options, meta, replay::RecordedSides(meta, referee), log.events(),
+                           period);
   QualityAnalysisBuilder quality(options, meta.field, period);
-  for (const auto& [frame, command] : log.referee_commands()) quality.add_referee(frame, command);
+  for (const auto& [frame, command] : referee) quality.add_referee(frame, command);
   double first_s = 0.0, last_s = 0.0;
   log.for_each_frame([&](const Frame& f) {
     if (cov.frames_read == 0) first_s = f.time_s;
@@ -100,7 +103,9 @@ MatchAnalysis analyse(const replay::MatchLogReader& log, const AnalysisOptions& 
     const replay::TeamInfo* info = replay::find_team(meta, c);
     TeamSummary team;
     team.color = c;
-    team.defends_positive_x = replay::recorded_defends_positive_x(meta, c);
+    const TeamSides sides = replay::recorded_sides(meta, c);
+    team.defends_positive_x = sides.first_half_defends_positive_x;
+    team.swaps_sides_at_half = sides.swap_at_half;
     if (info) {
       team.name = info->name;
       team.kind = info->kind.name();
@@ -147,7 +152,11 @@ Table summary_table(const MatchAnalysis& m) {
     const std::string c = to_string(team.color);
     add(c + "_name", text_cell(team.name));
     add(c + "_kind", text_cell(team.kind));
-    add(c + "_defends", text_cell(team.defends_positive_x ? "x_positive" : "x_negative"));
+    // One cell, so that a match on one side reads as before: the first half's goal, and the
+    // change of ends when the match made it.
+    const std::string first = team.defends_positive_x ? "x_positive" : "x_negative";
+    add(c + "_defends",
+        text_cell(team.swaps_sides_at_half ? first + ", swapped at half time" : first));
     add(c + "_traces_read", int_cell(team.traces_read));
     add(c + "_traces_missing", int_cell(team.traces_missing));
   }

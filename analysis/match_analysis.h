@@ -22,8 +22,9 @@ namespace vsss::analysis {
 struct TeamSummary {
   TeamColor color = TeamColor::None;
   std::string name;
-  std::string kind;  // TeamKind::name(), as the log records it
-  bool defends_positive_x = false;
+  std::string kind;                  // TeamKind::name(), as the log records it
+  bool defends_positive_x = false;   // in the first half
+  bool swaps_sides_at_half = false;  // the other goal in the second halves
   std::int64_t traces_read = 0;
   // Frames in the read range without a readable trace; 0 for a team with no traces at all.
   std::int64_t traces_missing = 0;

@@ -8,7 +8,6 @@
 
 #include "analysis/play_analysis_builder.h"
 #include "analysis/table_cells.h"
-#include "replay/reexecution.h"
 
 namespace vsss::analysis {
 
@@ -32,14 +31,13 @@ constexpr int kVelocityFrames = 3;  // the finite-difference span when a frame h
 
 PlayAnalysisBuilder::PlayAnalysisBuilder(const AnalysisOptions& options,
                                          const replay::MatchMetadata& meta,
+                                         replay::RecordedSides sides,
                                          std::vector<replay::MatchEvent> events,
                                          double frame_period_s)
     : options_(options),
       field_(meta.field),
       period_s_(frame_period_s),
-      defender_of_positive_x_(replay::recorded_defends_positive_x(meta, TeamColor::Yellow)
-                                  ? TeamColor::Yellow
-                                  : TeamColor::Blue),
+      sides_(std::move(sides)),
       events_(std::move(events)),
       possession_tracker_(frame_period_s),
       heat_cell_m_(options.heatmap_cell_m > 0 ? options.heatmap_cell_m : 0.05) {
@@ -74,7 +72,9 @@ void PlayAnalysisBuilder::add(const Frame& f) {
   if (f.ball.seen) {
     ++ball_frames_;
     const double x = f.ball.position_m.x, third = field_.length_m / 6.0;
-    ++third_frames_[x < -third ? 0 : x > third ? 2 : 1];
+    const bool first_ends =
+        sides_.defender_of_positive_x(f.number) == sides_.defender_of_positive_x_in(Half::First);
+    ++third_frames_[first_ends ? 0 : 1][x < -third ? 0 : x > third ? 2 : 1];
     const double cell = heat_cell_m_;
     const int col = std::clamp(static_cast<int>((x - heat_x_min_) / cell), 0, heat_columns_ - 1);
     const int row =
@@ -177,8 +177,9 @@ void PlayAnalysisBuilder::detect_shots(const Frame& f) {
       continue;
     }
     if (open) attempts_.push_back(*open);
-    const TeamColor defender =
-        side == 0 ? defender_of_positive_x_ : opponent_of(defender_of_positive_x_);
+    // Whose goal it is in this frame's half: the teams change ends at half time.
+    const TeamColor positive_x = sides_.defender_of_positive_x(f.number);
+    const TeamColor defender = side == 0 ? positive_x : opponent_of(positive_x);
     const TeamColor attacker = opponent_of(defender);
     Attempt a;
     a.shot.team = attacker;
@@ -191,6 +192,32 @@ void PlayAnalysisBuilder::detect_shots(const Frame& f) {
     a.shot.speed_mps = speed;
     a.shot.crossing_y_m = y;
     open = a;
+  }
+}
+
+void PlayAnalysisBuilder::add_thirds(PlayAnalysis& out) const {
+  const double third = field_.length_m / 6.0, wide = field_.half_length_m() + field_.goal_depth_m;
+  const char* names[3] = {"x_negative", "middle", "x_positive"};
+  const double bounds[4] = {-wide, -third, third, wide};
+  // An end third is defended by one team in the halves at the first half's ends and by the
+  // other in those at the other ends: a match that changed ends has a row for each (the one for
+  // the other ends only once the log reaches such a half). The middle is nobody's.
+  const TeamColor first = sides_.defender_of_positive_x_in(Half::First);
+  const bool swapped = sides_.any_swapped_frames();
+  auto row = [&](int i, TeamColor defended_by, std::int64_t n) {
+    out.thirds.push_back(
+        {names[i], defended_by, bounds[i], bounds[i + 1], n, static_cast<double>(n) * period_s_,
+         ball_frames_ ? static_cast<double>(n) / static_cast<double>(ball_frames_) : 0.0});
+  };
+  for (int i = 0; i < 3; ++i) {
+    const TeamColor at_positive_x[2] = {first, opponent_of(first)};
+    if (i == 1) {
+      row(i, TeamColor::None, third_frames_[0][i] + third_frames_[1][i]);
+      continue;
+    }
+    for (int ends = 0; ends < (swapped ? 2 : 1); ++ends)
+      row(i, i == 2 ? at_positive_x[ends] : opponent_of(at_positive_x[ends]),
+          third_frames_[ends][i]);
   }
 }
 
@@ -270,17 +297,7 @@ PlayAnalysis PlayAnalysisBuilder::finish(std::optional<std::pair<int, int>> fina
     out.possession_intervals.push_back(
         {iv.key, iv.first_frame, iv.last_frame, iv.start_s, iv.end_s});
 
-  const double third = field_.length_m / 6.0, wide = field_.half_length_m() + field_.goal_depth_m;
-  const char* names[3] = {"x_negative", "middle", "x_positive"};
-  const TeamColor defended[3] = {opponent_of(defender_of_positive_x_), TeamColor::None,
-                                 defender_of_positive_x_};
-  const double bounds[4] = {-wide, -third, third, wide};
-  for (int i = 0; i < 3; ++i) {
-    const std::int64_t n = third_frames_[i];
-    out.thirds.push_back(
-        {names[i], defended[i], bounds[i], bounds[i + 1], n, static_cast<double>(n) * period_s_,
-         ball_frames_ ? static_cast<double>(n) / static_cast<double>(ball_frames_) : 0.0});
-  }
+  add_thirds(out);
 
   for (auto& open : open_attempts_)
     if (open) attempts_.push_back(*open);

@@ -11,13 +11,16 @@
 #include "analysis/interval_tracker.h"
 #include "analysis/play_analysis.h"
 #include "replay/match_log.h"
+#include "replay/recorded_sides.h"
 
 namespace vsss::analysis {
 
 class PlayAnalysisBuilder {
  public:
+  // `sides`: which goal each team defended at each frame (the teams change ends at half time).
   PlayAnalysisBuilder(const AnalysisOptions& options, const replay::MatchMetadata& meta,
-                      std::vector<replay::MatchEvent> events, double frame_period_s);
+                      replay::RecordedSides sides, std::vector<replay::MatchEvent> events,
+                      double frame_period_s);
   void add(const Frame& frame);
   // final_score: (yellow, blue) as the log's end says it, nullopt when the log has none.
   PlayAnalysis finish(std::optional<std::pair<int, int>> final_score);
@@ -50,12 +53,13 @@ class PlayAnalysisBuilder {
   void count_possession(const Frame& f);
   void detect_shots(const Frame& f);
   void track_robots(const Frame& f);
+  void add_thirds(PlayAnalysis& out) const;
   std::optional<Vec2> ball_velocity(const Frame& f) const;
 
   AnalysisOptions options_;
   FieldGeometry field_;
   double period_s_;
-  TeamColor defender_of_positive_x_;
+  replay::RecordedSides sides_;
   std::vector<replay::MatchEvent> events_;  // in frame order
   std::vector<Goal> goals_;
   std::size_t next_goal_ = 0;  // index in goals_ of the first goal without a scorer resolved
@@ -65,7 +69,9 @@ class PlayAnalysisBuilder {
   IntervalTracker<Possession> possession_tracker_;
   std::vector<TrackedInterval<Possession>> possession_intervals_;
   double heat_cell_m_;
-  std::array<std::int64_t, 3> third_frames_{};
+  // Frames with the ball seen in each third (x_negative, middle, x_positive), by whether the
+  // frame's half was played at the first half's ends (0) or the other ones (1).
+  std::array<std::array<std::int64_t, 3>, 2> third_frames_{};
   std::int64_t frames_ = 0, ball_frames_ = 0;
   std::vector<std::int64_t> heat_frames_;
   int heat_columns_ = 0, heat_rows_ = 0;

@@ -39,6 +39,7 @@ struct LiveOptions {
   std::int64_t frames = 0;
   std::uint64_t seed = 1;
   std::string side;
+  bool swap_sides_at_half = false;
   double vision_timeout_ms = 100.0;
   bool json = false;
   bool no_status = false;
@@ -119,6 +120,7 @@ int run_live_command(const LiveOptions& o) {
   // FIRASim's default: blue defends the left goal (-x), yellow the right one.
   const std::string side = o.side.empty() ? (s.team == TeamColor::Blue ? "left" : "right") : o.side;
   s.defends_positive_x = side == "right";
+  s.swap_sides_at_half = o.swap_sides_at_half;
   s.match_seed = o.seed;
   s.interface = live::parse_address(o.interface, "--interface");
   s.vision = live::parse_endpoint(o.vision, "--vision");
@@ -219,9 +221,12 @@ void add_live_command(CLI::App& app, Runner& run) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--seed", o->seed, "Match seed (planner)")->capture_default_str();
   cmd->add_option("--side", o->side,
-                  "The goal the team defends: left (-x) or right (+x); default FIRASim's "
-                  "(blue left, yellow right)")
+                  "The goal the team defends in the first half: left (-x) or right (+x); "
+                  "default FIRASim's (blue left, yellow right)")
       ->check(CLI::IsMember({"left", "right"}));
+  cmd->add_flag("--swap-sides-at-half", o->swap_sides_at_half,
+                "Change ends when the referee's gameHalf is a second half (SECOND_HALF, "
+                "OVERTIME_SECOND_HALF); off: --side all match");
   cmd->add_option("--vision-timeout-ms", o->vision_timeout_ms,
                   "Vision silence after which every robot is stopped")
       ->check(CLI::Range(1.0, 10000.0))

@@ -33,6 +33,7 @@ struct SimulateOptions {
   double physics_jitter = 0.0;
   std::string out;
   bool json = false;
+  bool no_side_swap = false;
 };
 
 // The most frames of camera latency --noise takes: 10 frames is 0.17 s, past any real setup.
@@ -176,6 +177,9 @@ void add_simulate_command(CLI::App& app, Runner& run) {
   cmd->add_option("--substeps", o->substeps, "Physics substeps per frame")
       ->check(CLI::Range(1, 64));
   cmd->add_option("--out", o->out, "Match log to write (.vsslog)")->required();
+  cmd->add_flag("--no-side-swap", o->no_side_swap,
+                "Play every half on the first half's ends (the rules change ends at half time; "
+                "matches simulated before the change did not)");
   cmd->add_flag("--json", o->json, "Print the summary as one JSON object");
   cmd->callback([o, &run] {
     run = [o] {
@@ -189,6 +193,7 @@ void add_simulate_command(CLI::App& app, Runner& run) {
       s.physics_profile = o->physics;
       s.physics_jitter = o->physics_jitter;
       s.physics.substeps = o->substeps;
+      s.referee.swap_sides_at_half = !o->no_side_swap;
       if (s.yellow.runs_strategy())
         s.yellow_config =
             std::make_shared<const TeamConfig>(load_team_config(o->yellow_config, s.field));

@@ -42,6 +42,14 @@ bool set_piece(Foul f) {
   return f != Foul::GameOn && f != Foul::Stop && f != Foul::Halt;
 }
 
+// The side of each half comes from the referee's commands (their gameHalf), as in a simulated
+// match; without a referee every half is NO_HALF, played on the first half's side.
+TeamSetup team_setup(const LiveSettings& s) {
+  TeamSetup setup{s.team, s.defends_positive_x, s.match_seed, false};
+  setup.swap_sides_at_half = s.swap_sides_at_half;
+  return setup;
+}
+
 class LiveLoop {
  public:
   LiveLoop(const LiveSettings& s, std::shared_ptr<const TeamConfig> config, CommandOutput& out,
@@ -49,8 +57,7 @@ class LiveLoop {
            std::FILE* status)
       : s_(s),
         field_(config->field),
-        team_(std::move(config), TeamSetup{s.team, s.defends_positive_x, s.match_seed, false},
-              clock),
+        team_(std::move(config), team_setup(s), clock),
         out_(out),
         log_(log),
         signals_(signals),

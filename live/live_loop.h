@@ -27,7 +27,10 @@ namespace vsss::live {
 
 struct LiveSettings {
   TeamColor team = TeamColor::Yellow;
-  bool defends_positive_x = true;  // FIRASim's default for yellow
+  bool defends_positive_x = true;  // in the first half; FIRASim's default for yellow
+  // Change ends when VSSReferee's gameHalf says a second half (core/referee/team_sides.h). Off
+  // by default: in live play the operator decides, and FIRASim does not turn the teams round.
+  bool swap_sides_at_half = false;
   std::uint64_t match_seed = 1;
   Endpoint vision;                  // FIRASim Environment packets
   std::optional<Endpoint> referee;  // VSSReferee commands; none: play (GAME_ON) from the start

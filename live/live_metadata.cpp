@@ -26,6 +26,7 @@ replay::MatchMetadata live_metadata(const LiveSettings& s, const TeamConfig& con
   us.kind = TeamKind::strategy();
   us.name = fmt::format("{} ({})", us.kind.name(), config.origin);
   us.defends_positive_x = s.defends_positive_x;
+  us.swaps_sides_at_half = s.swap_sides_at_half;
   us.config_files = config.files;
   meta.teams.push_back(us);
   // The opponent is another program: its decisions are not ours to re-execute.
@@ -33,6 +34,7 @@ replay::MatchMetadata live_metadata(const LiveSettings& s, const TeamConfig& con
   them.color = opponent_of(s.team);
   them.kind = TeamKind::of(TeamKind::Id::External);
   them.defends_positive_x = !s.defends_positive_x;
+  them.swaps_sides_at_half = s.swap_sides_at_half;
   them.name = "opponent (live)";
   meta.teams.push_back(them);
   return meta;

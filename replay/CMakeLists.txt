@@ -12,6 +12,7 @@ add_library(vsss_replay STATIC
   match_log_reader.cpp
   match_log_synthetic.cpp
   match_log_writer.cpp
+  recorded_sides.cpp
   reexecution.cpp
   step_session.cpp)
 target_link_libraries(vsss_replay

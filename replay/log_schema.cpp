@@ -13,7 +13,7 @@ INSERT INTO team_colors VALUES (0, 'blue'), (1, 'yellow'), (2, 'none');
 CREATE TABLE roles (role INTEGER PRIMARY KEY, name TEXT NOT NULL);
 INSERT INTO roles VALUES (0, 'goalkeeper'), (1, 'main'), (2, 'assistant');
 CREATE TABLE teams (team INTEGER PRIMARY KEY, name TEXT NOT NULL, kind TEXT NOT NULL,
-                    defends_positive_x INTEGER NOT NULL);
+                    defends_positive_x INTEGER NOT NULL, swaps_sides_at_half INTEGER NOT NULL);
 CREATE TABLE config_files (team INTEGER NOT NULL, name TEXT NOT NULL, text TEXT NOT NULL,
                            PRIMARY KEY (team, name));
 CREATE TABLE strings (id INTEGER PRIMARY KEY, text TEXT NOT NULL);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/geometry/field_geometry.h"
+#include "core/referee/team_sides.h"
 #include "core/team/team_kind.h"
 #include "core/world/frame.h"
 
@@ -18,23 +19,30 @@ namespace vsss::replay {
 // The version of the file layout. A reader reads every minor version of its major (a minor
 // version only adds tables, columns or meta keys) and refuses a newer major.
 inline constexpr int kLogFormatMajor = 1;
-inline constexpr int kLogFormatMinor = 1;  // 1.1: teams.defends_positive_x, events.reason
+// 1.1: teams.defends_positive_x, events.reason; 1.2: teams.swaps_sides_at_half.
+inline constexpr int kLogFormatMinor = 2;
 inline constexpr const char* kLogSuffix = ".vsslog";
 
 struct TeamInfo {
   TeamColor color = TeamColor::None;
   std::string name;
   TeamKind kind;
-  // The side it defended at kick-off: the goal at +x (true) or at -x. Logs of format 1.0 held it
-  // as the text meta "extra.blue_on_left"; the reader turns that into this.
+  // The side it defended at the first half's kick-off: the goal at +x (true) or at -x. Logs of
+  // format 1.0 held it as the text meta "extra.blue_on_left"; the reader turns that into this.
   bool defends_positive_x = false;
   // Everything the team ran with, file name -> file text: behaviour trees, positioning samples,
   // parameters. Enough to rebuild the team for re-execution without the original files.
   std::map<std::string, std::string> config_files;
+  // Whether it changed ends at half time (core/referee/team_sides.h). Logs before format 1.2
+  // have no such column: their matches were played on one side throughout, and read so.
+  bool swaps_sides_at_half = false;
 
   // The strategy core played this team and the log holds what it ran with: its decisions can be
   // re-executed.
   bool runs_strategy() const { return kind.runs_strategy() && !config_files.empty(); }
+  TeamSides sides() const { return {defends_positive_x, swaps_sides_at_half}; }
+  // The side it defended in `half` (the half of the referee command in force).
+  bool defends_positive_x_in(Half half) const { return sides().defends_positive_x(half); }
   bool operator==(const TeamInfo&) const = default;
 };
 

@@ -385,25 +385,35 @@ void MatchLogReader::Impl::load_meta() {
 void MatchLogReader::Impl::load_teams() {
   std::map<std::int64_t, TeamInfo> teams;
   // Format 1.0 kept the side as text: "extra.blue_on_left", anything but "false" (or no key)
-  // meaning blue defended -x, FIRASim's default.
+  // meaning blue defended -x, FIRASim's default. Before 1.2 no match changed ends at half time.
   const bool typed_side = meta.format_minor >= 1;
+  const bool typed_swap = meta.format_minor >= 2;
   const auto legacy = meta.extra.find("blue_on_left");
   const bool blue_on_left = legacy == meta.extra.end() || legacy->second != "false";
-  scan("teams", typed_side ? "team, name, kind, defends_positive_x" : "team, name, kind",
-       [&](const Statement& s) {
-         const auto color = detail::team_from_code(s.int64(1));
-         if (!color) return note("teams: bad team code " + std::to_string(s.int64(1)));
-         TeamInfo& t = teams[s.int64(1)];
-         t.color = *color;
-         t.name = s.text(2);
-         t.kind = TeamKind::from_record(s.text(3));
-         if (!typed_side)
-           t.defends_positive_x = (*color == TeamColor::Yellow) == blue_on_left;
-         else if (s.int64(4) == 0 || s.int64(4) == 1)
-           t.defends_positive_x = s.int64(4) == 1;
-         else
-           note("teams: bad side " + std::to_string(s.int64(4)) + " for " + to_string(*color));
-       });
+  const std::string columns = !typed_side ? "team, name, kind"
+                              : !typed_swap
+                                  ? "team, name, kind, defends_positive_x"
+                                  : "team, name, kind, defends_positive_x, swaps_sides_at_half";
+  auto flag = [&](const Statement& s, int column, const char* what, TeamColor color, bool& out) {
+    if (s.int64(column) == 0 || s.int64(column) == 1)
+      out = s.int64(column) == 1;
+    else
+      note(std::string("teams: bad ") + what + " " + std::to_string(s.int64(column)) + " for " +
+           std::string(to_string(color)));
+  };
+  scan("teams", columns, [&](const Statement& s) {
+    const auto color = detail::team_from_code(s.int64(1));
+    if (!color) return note("teams: bad team code " + std::to_string(s.int64(1)));
+    TeamInfo& t = teams[s.int64(1)];
+    t.color = *color;
+    t.name = s.text(2);
+    t.kind = TeamKind::from_record(s.text(3));
+    if (!typed_side)
+      t.defends_positive_x = (*color == TeamColor::Yellow) == blue_on_left;
+    else
+      flag(s, 4, "side", *color, t.defends_positive_x);
+    if (typed_swap) flag(s, 5, "swaps_sides_at_half", *color, t.swaps_sides_at_half);
+  });
   scan("config_files", "team, name, text", [&](const Statement& s) {
     const auto color = detail::team_from_code(s.int64(1));
     if (!color) return note("config_files: bad team code " + std::to_string(s.int64(1)));

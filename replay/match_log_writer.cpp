@@ -195,8 +195,8 @@ void MatchLogWriter::Impl::write_metadata(const MatchMetadata& meta) {
   for (const auto& [k, v] : meta.extra) kv("extra." + k, v);
 
   detail::Statement team(db,
-                         "INSERT OR REPLACE INTO teams (team, name, kind, defends_positive_x) "
-                         "VALUES (?1, ?2, ?3, ?4)");
+                         "INSERT OR REPLACE INTO teams (team, name, kind, defends_positive_x, "
+                         "swaps_sides_at_half) VALUES (?1, ?2, ?3, ?4, ?5)");
   detail::Statement file(
       db, "INSERT OR REPLACE INTO config_files (team, name, text) VALUES (?1, ?2, ?3)");
   for (const auto& t : meta.teams) {
@@ -204,6 +204,7 @@ void MatchLogWriter::Impl::write_metadata(const MatchMetadata& meta) {
     team.bind(2, t.name);
     team.bind(3, t.kind.name());
     team.bind(4, std::int64_t{t.defends_positive_x ? 1 : 0});
+    team.bind(5, std::int64_t{t.swaps_sides_at_half ? 1 : 0});
     team.run();
     for (const auto& [name, text] : t.config_files) {
       file.bind(1, team_code(t.color));

@@ -1,5 +1,6 @@
 #include "replay/reexecution.h"
 #include "core/clock/match_timing.h"
+#include "replay/recorded_sides.h"
 
 #include <algorithm>
 #include <chrono>
@@ -88,12 +89,6 @@ std::vector<TeamColor> strategy_teams(const MatchMetadata& meta) {
   return out;
 }
 
-bool recorded_defends_positive_x(const MatchMetadata& meta, TeamColor color) {
-  // A colour the log has no team for gets FIRASim's default side: blue -x, yellow +x.
-  const TeamInfo* t = find_team(meta, color);
-  return t ? t->defends_positive_x : color == TeamColor::Yellow;
-}
-
 std::shared_ptr<const TeamConfig> recorded_config(const MatchMetadata& meta, TeamColor color) {
   const TeamInfo* t = find_team(meta, color);
   if (!t || !t->runs_strategy())
@@ -127,13 +122,24 @@ RefereeCommand RecordedInputs::referee_at(std::int64_t frame) const {
   return it == referee_.begin() ? RefereeCommand{} : std::prev(it)->second;
 }
 
+namespace {
+
+// The team as it played: its colour, seed and sides; the swap makes it follow the recorded
+// referee commands' halves as it did in the match.
+TeamSetup recorded_setup(const MatchMetadata& meta, TeamColor color, bool keep_rrt_trees) {
+  const TeamSides sides = recorded_sides(meta, color);
+  TeamSetup setup{color, sides.first_half_defends_positive_x, meta.match_seed, keep_rrt_trees};
+  setup.swap_sides_at_half = sides.swap_at_half;
+  return setup;
+}
+
+}  // namespace
+
 Reexecution::Reexecution(const MatchMetadata& meta, TeamColor color,
                          std::shared_ptr<const TeamConfig> config, bool keep_rrt_trees,
                          const Clock& clock)
     : team_(config ? std::move(config) : recorded_config(meta, color),
-            TeamSetup{color, recorded_defends_positive_x(meta, color), meta.match_seed,
-                      keep_rrt_trees},
-            clock) {}
+            recorded_setup(meta, color, keep_rrt_trees), clock) {}
 
 VerifyResult verify(const MatchLogReader& log, const RecordedInputs& inputs, const Clock& clock) {
   VerifyResult r;

@@ -1,6 +1,7 @@
 // Re-execution: the strategy core run again over the frames and referee commands of a match log
 // (docs/architecture.md, contracts 1 and 4). Because the core is deterministic, a team rebuilt from
-// the log's configuration files, match seed and side decides exactly what it recorded; verify
+// the log's configuration files, match seed and sides (replay/recorded_sides.h: the first
+// half's side and the change of ends at half time) decides exactly what it recorded; verify
 // checks that, diff runs another configuration over the same inputs, and inspect regenerates
 // what the log does not store (the vertices of every RRT tree).
 #pragma once
@@ -24,9 +25,6 @@ const TeamInfo* find_team(const MatchMetadata& meta, TeamColor color);
 // The colours of the teams that ran the strategy core (TeamInfo::runs_strategy()), yellow
 // first.
 std::vector<TeamColor> strategy_teams(const MatchMetadata& meta);
-// The side a team defended, as sim/match_runner.cpp chose it: yellow defends +x when blue is on
-// the left.
-bool recorded_defends_positive_x(const MatchMetadata& meta, TeamColor color);
 // The configuration a team ran with, rebuilt from the log's copy of its files. Throws
 // std::runtime_error when the log has no strategy team of that colour, ConfigError when the
 // files do not load.

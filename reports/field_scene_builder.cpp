@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "core/planning/ball_prediction.h"
+#include "core/world/team_frame.h"
+#include "replay/recorded_sides.h"
 #include "replay/reexecution.h"
 
 namespace vsss::reports {
@@ -25,7 +27,7 @@ char role_letter(Role r) {
 
 struct FieldSceneBuilder::Positioning {
   std::shared_ptr<const DelaunayPositioning> samples;
-  bool mirrored = false;
+  TeamSides sides;
 };
 
 FieldSceneBuilder::FieldSceneBuilder(const replay::MatchMetadata& meta) : field_(meta.field) {
@@ -34,21 +36,38 @@ FieldSceneBuilder::FieldSceneBuilder(const replay::MatchMetadata& meta) : field_
     if (!config->assistant_positions) continue;
     auto p = std::make_shared<Positioning>();
     p->samples = config->assistant_positions;
-    p->mirrored = replay::recorded_defends_positive_x(meta, team);
-    TriangulationMark mark;
-    mark.team = team;
-    // The team's frame is the field rotated by pi when it defends +x (world_model.h).
-    for (const PositioningSample& s : p->samples->samples())
-      mark.vertex_m.push_back(p->mirrored ? -s.ball_m : s.ball_m);
-    mark.triangles = p->samples->triangles();
-    triangulations_.emplace(team, std::move(mark));
+    p->sides = replay::recorded_sides(meta, team);
     positioning_.emplace(team, std::move(p));
   }
 }
 
+TriangulationMark FieldSceneBuilder::triangulation(TeamColor team, const Positioning& p, Half half,
+                                                   const std::optional<Vec2>& ball_m) const {
+  // The samples are in the team's frame, the field turned by pi for a team defending +x in
+  // this frame's half (core/world/team_frame.h).
+  const TeamFrame side = TeamFrame::defending_positive_x(p.sides.defends_positive_x(half));
+  TriangulationMark mark;
+  mark.team = team;
+  for (const PositioningSample& s : p.samples->samples())
+    mark.vertex_m.push_back(side.to_field(s.ball_m));
+  mark.triangles = p.samples->triangles();
+  if (!ball_m) return mark;
+  const auto where = p.samples->locate(side.to_team(*ball_m));
+  if (!where.inside_hull) return mark;
+  std::array<int, 3> corners = where.sample;
+  std::sort(corners.begin(), corners.end());
+  for (std::size_t k = 0; k < mark.triangles.size(); ++k) {
+    std::array<int, 3> t = mark.triangles[k];
+    std::sort(t.begin(), t.end());
+    if (t == corners) mark.ball_triangle = static_cast<int>(k);
+  }
+  return mark;
+}
+
 FieldScene FieldSceneBuilder::build(
     const Frame& frame, const Frame* previous,
-    const std::vector<std::pair<TeamColor, const TickTrace*>>& traces, std::string caption) const {
+    const std::vector<std::pair<TeamColor, const TickTrace*>>& traces, Half half,
+    std::string caption) const {
   FieldScene scene;
   scene.field = field_;
   scene.caption = std::move(caption);
@@ -98,23 +117,9 @@ FieldScene FieldSceneBuilder::build(
       }
       scene.targets.push_back({team, r.robot_id, r.target_m});
     }
-    const auto tri = triangulations_.find(team);
-    if (tri == triangulations_.end()) continue;
-    TriangulationMark mark = tri->second;
-    if (scene.ball_m) {
-      const Positioning& p = *positioning_.at(team);
-      const auto where = p.samples->locate(p.mirrored ? -*scene.ball_m : *scene.ball_m);
-      if (where.inside_hull) {
-        std::array<int, 3> corners = where.sample;
-        std::sort(corners.begin(), corners.end());
-        for (std::size_t k = 0; k < mark.triangles.size(); ++k) {
-          std::array<int, 3> t = mark.triangles[k];
-          std::sort(t.begin(), t.end());
-          if (t == corners) mark.ball_triangle = static_cast<int>(k);
-        }
-      }
-    }
-    scene.triangulations.push_back(std::move(mark));
+    const auto found = positioning_.find(team);
+    if (found == positioning_.end()) continue;
+    scene.triangulations.push_back(triangulation(team, *found->second, half, scene.ball_m));
   }
   return scene;
 }

@@ -5,11 +5,13 @@
 #pragma once
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/referee/referee_command.h"
+#include "core/referee/team_sides.h"
 #include "core/trace/tick_trace.h"
 #include "core/world/frame.h"
 #include "replay/match_log.h"
@@ -28,18 +30,22 @@ class FieldSceneBuilder {
   explicit FieldSceneBuilder(const replay::MatchMetadata& meta);
 
   // `previous`: the frame before, for the ball's velocity when the frame carries none (null: no
-  // prediction). `traces`: the strategy teams' ticks of this frame.
+  // prediction). `traces`: the strategy teams' ticks of this frame. `half`: that of the referee
+  // command in force at the frame, which says on which side each team played it.
   FieldScene build(const Frame& frame, const Frame* previous,
-                   const std::vector<std::pair<TeamColor, const TickTrace*>>& traces,
+                   const std::vector<std::pair<TeamColor, const TickTrace*>>& traces, Half half,
                    std::string caption) const;
 
  private:
   FieldGeometry field_;
-  std::map<TeamColor, TriangulationMark> triangulations_;
-  // Per strategy team, to locate the ball in its triangulation: mirrored or not, and the
+  // Per strategy team, to locate the ball in its triangulation and draw it: its sides, and the
   // positioning itself.
   struct Positioning;
   std::map<TeamColor, std::shared_ptr<const Positioning>> positioning_;
+  // The team's triangulation drawn in field coordinates for `half`, the triangle holding the
+  // ball marked.
+  TriangulationMark triangulation(TeamColor team, const Positioning& p, Half half,
+                                  const std::optional<Vec2>& ball_m) const;
 };
 
 // "t = 84.70 s  frame 5082  GAME_ON": the caption of a frame.

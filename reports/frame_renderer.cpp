@@ -31,8 +31,9 @@ Canvas render_log_frame(const replay::MatchLogReader& log, const FieldSceneBuild
   const auto previous = log.frame(frame - 1);
   std::vector<std::pair<TeamColor, const TickTrace*>> ticks;
   for (const auto& [team, trace] : traces) ticks.emplace_back(team, &trace);
-  return render_field(builder.build(*f, previous ? &*previous : nullptr, ticks,
-                                    frame_caption(*f, log.referee_at(frame))),
+  const RefereeCommand referee = log.referee_at(frame);
+  return render_field(builder.build(*f, previous ? &*previous : nullptr, ticks, referee.half,
+                                    frame_caption(*f, referee)),
                       settings);
 }
 

@@ -70,9 +70,10 @@ VideoSummary write_match_video(const replay::MatchLogReader& log, const std::str
       if (!canvas) {
         std::vector<std::pair<TeamColor, const TickTrace*>> ticks;
         for (const auto& [team, trace] : shown_traces) ticks.emplace_back(team, &trace);
-        canvas = render_field(builder.build(*shown, before_shown ? &*before_shown : nullptr, ticks,
-                                            frame_caption(*shown, shown_command)),
-                              options.field);
+        canvas =
+            render_field(builder.build(*shown, before_shown ? &*before_shown : nullptr, ticks,
+                                       shown_command.half, frame_caption(*shown, shown_command)),
+                         options.field);
       }
       video.add(*canvas);
     }

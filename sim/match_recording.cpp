@@ -24,8 +24,10 @@ replay::MatchMetadata match_metadata(const MatchSettings& s) {
     replay::TeamInfo info;
     info.color = color;
     info.kind = kind;
-    // Blue defends -x when blue is on the left (sim/match_runner.cpp).
-    info.defends_positive_x = (color == TeamColor::Yellow) == s.referee.blue_on_left;
+    // The referee's sides, as sim/match_runner.cpp gives them to the teams.
+    const TeamSides sides = s.referee.sides(color);
+    info.defends_positive_x = sides.first_half_defends_positive_x;
+    info.swaps_sides_at_half = sides.swap_at_half;
     info.name =
         kind.runs_strategy() && config ? kind.name() + " (" + config->origin + ")" : kind.name();
     if (config) info.config_files = config->files;

@@ -12,7 +12,7 @@
 
 namespace vsss::sim {
 
-// Seed, field, sides (`extra.blue_on_left`, as replay/reexecution.h reads it), the physics
+// Seed, field, sides (each team's first-half side and change of ends, in its TeamInfo), the physics
 // (`extra.physics_profile`, `physics_jitter` and the jitter's `physics_jitter_draw`), and each
 // team's kind, name ("vsss (<config directory>)" for the strategy) and configuration files.
 replay::MatchMetadata match_metadata(const MatchSettings& settings);

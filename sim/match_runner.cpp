@@ -28,10 +28,12 @@ MatchSummary run_match(const MatchSettings& s, MatchObserver* observer, const Cl
   noise.seed ^= s.seed * 0x9e3779b97f4a7c15ull;
   VisionModel vision(noise);
 
-  // Blue defends -x when blue_on_left: in the team's own frame a team defending +x is mirrored.
-  auto yellow = make_team_controller(s.yellow, TeamColor::Yellow, ref_settings.blue_on_left,
-                                     s.yellow_config, s.seed, clock);
-  auto blue = make_team_controller(s.blue, TeamColor::Blue, !ref_settings.blue_on_left,
+  // Each team on the referee's sides: the first half's (blue defends -x when blue_on_left), and
+  // the change of ends at half time when the referee makes it.
+  auto yellow =
+      make_team_controller(s.yellow, TeamColor::Yellow, ref_settings.sides(TeamColor::Yellow),
+                           s.yellow_config, s.seed, clock);
+  auto blue = make_team_controller(s.blue, TeamColor::Blue, ref_settings.sides(TeamColor::Blue),
                                    s.blue_config, s.seed, clock);
   const double dt = s.physics.frame_dt_s;
   const auto total_frames = static_cast<std::int64_t>(s.duration_s / dt + 0.5);

@@ -65,8 +65,7 @@ Referee::Referee(const FieldGeometry& field, RefereeSettings settings)
 }
 
 double Referee::defended_side(TeamColor team) const {
-  const bool left = (team == TeamColor::Blue) == settings_.blue_on_left;
-  return left ? -1.0 : 1.0;
+  return settings_.sides(team).defends_positive_x(command_.half) ? 1.0 : -1.0;
 }
 
 bool Referee::in_goal_area_of(TeamColor team, Vec2 p) const {

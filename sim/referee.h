@@ -3,7 +3,8 @@
 // fouls the league's referee calls (FREE_BALL, PENALTY_KICK, GOAL_KICK), keeps the score and the
 // halves, and runs every restart as VSSReferee does: the set-piece command (teams placed at its
 // start), STOP some time later, then GAME_ON. Field coordinates throughout (blue defends x < 0
-// by default). Deterministic: match time comes in as an argument, nothing is random.
+// in the first half by default; the teams change ends at half time, core/referee/team_sides.h).
+// Deterministic: match time comes in as an argument, nothing is random.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -13,6 +14,7 @@
 #include "core/geometry/field_geometry.h"
 #include "core/geometry/pose.h"
 #include "core/referee/referee_command.h"
+#include "core/referee/team_sides.h"
 #include "core/world/frame.h"
 #include "sim/physics_world.h"
 
@@ -29,7 +31,15 @@ struct RefereeSettings {
   // The set-piece command stays in force this long (teams are placed at its start), then STOP.
   double placement_s = 1.0;
   double stop_s = 0.5;       // STOP lasts this long, then GAME_ON
-  bool blue_on_left = true;  // blue defends the goal at x < 0 (the whole match: no side swap)
+  bool blue_on_left = true;  // blue defends the goal at x < 0 in the first half
+  // The rules: the teams change ends at half time and between the overtime halves. Off: every
+  // half on the first half's ends (how matches were simulated before, to reproduce them).
+  bool swap_sides_at_half = true;
+
+  // The sides `team` plays on over the match.
+  TeamSides sides(TeamColor team) const {
+    return {(team == TeamColor::Blue) != blue_on_left, swap_sides_at_half};
+  }
 };
 
 struct RefereeEvent {
@@ -83,7 +93,8 @@ class Referee {
   bool finished() const { return finished_; }  // after the last half; the command is then HALT
   Half half() const { return command_.half; }
 
-  // The side of the goal `team` defends: -1 (x < 0) or +1.
+  // The side of the goal `team` defends in the current half: -1 (x < 0) or +1. Goals, goal
+  // areas, set-piece marks and default placements all follow it.
   double defended_side(TeamColor team) const;
   // Centre of `p` inside the goal-area rectangle in front of the goal `team` defends.
   bool in_goal_area_of(TeamColor team, Vec2 p) const;

@@ -37,9 +37,9 @@ class StrategyTeam final : public TeamController {
 // with the same differential-drive control as the strategy.
 class Baseline : public TeamController {
  public:
-  Baseline(TeamColor color, bool defends_positive_x)
-      : color_(color), sign_(defends_positive_x ? -1.0 : 1.0) {}
+  Baseline(TeamColor color, TeamSides sides) : color_(color), sides_(sides) {}
   std::vector<std::pair<int, WheelCommand>> tick(const Frame& f, const RefereeCommand& r) override {
+    sign_ = sides_.defends_positive_x(r.half) ? -1.0 : 1.0;  // the ends change at half time
     std::vector<std::pair<int, WheelCommand>> out;
     for (const RobotObservation& robot : f.team(color_)) {
       WheelCommand cmd;
@@ -57,7 +57,8 @@ class Baseline : public TeamController {
     return follow(robot.pose, m, drive_, nullptr);
   }
   TeamColor color_;
-  double sign_;  // +1 when the team attacks +x
+  TeamSides sides_;
+  double sign_ = 1.0;  // +1 when the team attacks +x, in the half of the tick
   DriveSettings drive_;
 };
 
@@ -102,17 +103,19 @@ class WallTeam final : public Baseline {
 }  // namespace
 
 std::unique_ptr<TeamController> make_team_controller(const TeamKind& kind, TeamColor color,
-                                                     bool defends_positive_x,
+                                                     TeamSides sides,
                                                      std::shared_ptr<const TeamConfig> config,
                                                      std::uint64_t match_seed, const Clock& clock) {
   switch (kind.id()) {
-    case TeamKind::Id::Strategy:
+    case TeamKind::Id::Strategy: {
       if (!config) throw std::invalid_argument("the strategy team needs a configuration");
-      return std::make_unique<StrategyTeam>(
-          std::move(config), TeamSetup{color, defends_positive_x, match_seed, false}, clock);
-    case TeamKind::Id::Idle: return std::make_unique<IdleTeam>(color, defends_positive_x);
-    case TeamKind::Id::Chaser: return std::make_unique<ChaserTeam>(color, defends_positive_x);
-    case TeamKind::Id::Wall: return std::make_unique<WallTeam>(color, defends_positive_x);
+      TeamSetup setup{color, sides.first_half_defends_positive_x, match_seed, false};
+      setup.swap_sides_at_half = sides.swap_at_half;
+      return std::make_unique<StrategyTeam>(std::move(config), setup, clock);
+    }
+    case TeamKind::Id::Idle: return std::make_unique<IdleTeam>(color, sides);
+    case TeamKind::Id::Chaser: return std::make_unique<ChaserTeam>(color, sides);
+    case TeamKind::Id::Wall: return std::make_unique<WallTeam>(color, sides);
     case TeamKind::Id::External:
     case TeamKind::Id::Unknown: break;
   }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/referee/referee_command.h"
+#include "core/referee/team_sides.h"
 #include "core/team/team.h"
 #include "core/team/team_kind.h"
 #include "core/world/frame.h"
@@ -28,10 +29,11 @@ class TeamController {
   virtual TeamKind kind() const = 0;
 };
 
-// Makes a controller of `kind` (the registry of core/team/team_kind.h); `config` is used by the
-// strategy only. Throws std::invalid_argument on a kind the simulator cannot play.
+// Makes a controller of `kind` (the registry of core/team/team_kind.h) playing on `sides` (each
+// tick on the side of the referee command's half); `config` is used by the strategy only. Throws
+// std::invalid_argument on a kind the simulator cannot play.
 std::unique_ptr<TeamController> make_team_controller(const TeamKind& kind, TeamColor color,
-                                                     bool defends_positive_x,
+                                                     TeamSides sides,
                                                      std::shared_ptr<const TeamConfig> config,
                                                      std::uint64_t match_seed, const Clock& clock);
 

@@ -91,6 +91,16 @@ void Team::to_field_frame(RobotTrace& t) const {
   }
 }
 
+bool Team::follow_half(Half half) {
+  const bool side = setup_.defends_positive_x_in(half);
+  if (side == world_.defends_positive_x()) return false;
+  // The world model's filters are in field coordinates: only its frame turns round.
+  world_.set_defends_positive_x(side);
+  // What the robots remember lives in their slots: a team that has none yet (replay's warm
+  // start joining a second half) has nothing to forget, and plays at once.
+  return !robots_.empty();
+}
+
 const TickTrace& Team::tick(const Frame& frame, const RefereeCommand& referee) {
   const std::int64_t t_start = clock_.now_ns();
   TickTrace& tr = trace_;
@@ -98,6 +108,7 @@ const TickTrace& Team::tick(const Frame& frame, const RefereeCommand& referee) {
   tr.time_s = frame.time_s;
   tr.switches.clear();
 
+  const bool side_changed = follow_half(referee.half);
   const WorldState& w = world_.update(frame, referee);
   const std::int64_t t_world = clock_.now_ns();
   tr.world_ns = t_world - t_start;
@@ -106,7 +117,12 @@ const TickTrace& Team::tick(const Frame& frame, const RefereeCommand& referee) {
   const std::int64_t t_coach = clock_.now_ns();
   tr.coach_ns = t_coach - t_world;
 
-  const bool playing = w.game.foul == Foul::GameOn;
+  // What the robots remember is in the team frame: the progress monitors' positions and
+  // headings, the conditions' and leaves' hysteresis (one frame long). The tick on which the
+  // frame turns round counts as not playing, so that all of it is forgotten: the monitors are
+  // cleared, the trees halted and not ticked. The referee changes ends with the half-time
+  // KICKOFF, when the trees are halted anyway; a half changed during play costs one frame.
+  const bool playing = w.game.foul == Foul::GameOn && !side_changed;
   tr.robots.resize(w.allies.size());
   for (std::size_t i = 0; i < w.allies.size(); ++i) {
     const RobotState& me = w.allies[i];
@@ -162,10 +178,12 @@ const TickTrace& Team::tick(const Frame& frame, const RefereeCommand& referee) {
 
 std::vector<PlacedRobot> Team::placement(const RefereeCommand& command, const Frame& frame) const {
   const FieldGeometry& f = config_->field;
+  const TeamFrame side =
+      TeamFrame::defending_positive_x(setup_.defends_positive_x_in(command.half));
   // Team frame, in priority order: goalkeeper, main, assistant, others.
   const std::vector<Pose> spots =
       placement_spots(config_->placement, f, command.foul, command.team == setup_.color,
-                      world_.to_team(command.quadrant));
+                      side.to_team(command.quadrant));
   // Goalkeeper first: the robot nearest the own goal; then the others by id.
   std::vector<int> ids;
   for (const RobotObservation& r : frame.team(setup_.color)) ids.push_back(r.id);
@@ -173,7 +191,7 @@ std::vector<PlacedRobot> Team::placement(const RefereeCommand& command, const Fr
   if (ids.empty()) return {};
   auto team_pos = [&](int id) {
     for (const RobotObservation& r : frame.team(setup_.color))
-      if (r.id == id) return world_.to_team(r.pose.position_m);
+      if (r.id == id) return side.to_team(r.pose.position_m);
     return Vec2{};
   };
   const auto keeper = std::min_element(ids.begin(), ids.end(), [&](int a, int b) {
@@ -182,7 +200,7 @@ std::vector<PlacedRobot> Team::placement(const RefereeCommand& command, const Fr
   std::rotate(ids.begin(), keeper, keeper + 1);
   std::vector<PlacedRobot> out;
   for (std::size_t i = 0; i < ids.size() && i < spots.size(); ++i)
-    out.push_back({ids[i], world_.to_field(spots[i])});
+    out.push_back({ids[i], side.to_field(spots[i])});
   return out;
 }
 

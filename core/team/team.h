@@ -11,6 +11,7 @@
 #include "core/bt/bt.h"
 #include "core/clock/clock.h"
 #include "core/coach/coach.h"
+#include "core/referee/team_sides.h"
 #include "core/team/team_config.h"
 #include "core/world/world_model.h"
 
@@ -18,9 +19,16 @@ namespace vsss {
 
 struct TeamSetup {
   TeamColor color = TeamColor::Yellow;
-  bool defends_positive_x = false;  // FIRASim's default: blue defends -x, yellow +x
+  // The first half's side (FIRASim's default: blue defends -x, yellow +x).
+  bool defends_positive_x = false;
   std::uint64_t match_seed = 0;
   bool keep_rrt_trees = false;  // replay: keep every vertex of every RRT tree in the trace
+  // The rules' change of ends at half time (core/referee/team_sides.h); off: one side all match.
+  bool swap_sides_at_half = false;
+
+  TeamSides sides() const { return {defends_positive_x, swap_sides_at_half}; }
+  // The side in `half`, from the referee command's half.
+  bool defends_positive_x_in(Half half) const { return sides().defends_positive_x(half); }
 };
 
 struct PlacedRobot {
@@ -36,11 +44,13 @@ class Team {
   Team& operator=(const Team&) = delete;
 
   // One tick. The trace's RRT paths and targets are in field coordinates; each robot's command
-  // is in trace.robots[i].command.
+  // is in trace.robots[i].command. The side defended is that of the referee command's half: a
+  // new half on the other side turns the team frame round at this tick.
   const TickTrace& tick(const Frame& frame, const RefereeCommand& referee);
 
   // Where this team wants its robots for the set piece `command` (the placement a team sends to
-  // the referee), for the robots of `frame`, in field coordinates.
+  // the referee), for the robots of `frame`, in field coordinates, on the side of command.half
+  // (the half-time kick-off is placed before the team has ticked in the new half).
   std::vector<PlacedRobot> placement(const RefereeCommand& command, const Frame& frame) const;
 
   // Replay's warm start (replay/reexecution.h): a fresh team that joins a recorded match at
@@ -61,6 +71,7 @@ class Team {
  private:
   struct Robot;
   Robot& robot_slot(int id);
+  bool follow_half(Half half);
   void to_field_frame(RobotTrace& t) const;
 
   std::shared_ptr<const TeamConfig> config_;

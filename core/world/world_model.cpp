@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "core/geometry/angle.h"
 
@@ -64,22 +63,11 @@ WorldModel::WorldModel(const FieldGeometry& field, TeamColor color, bool defends
                        WorldModelSettings settings)
     : field_(field),
       color_(color),
-      mirrored_(defends_positive_x),
+      frame_(TeamFrame::defending_positive_x(defends_positive_x)),
       settings_(settings),
       robot_track_(settings.robot_track()),
       ball_(settings.ball_track(field)) {
   state_.field = field;
-}
-
-Pose WorldModel::to_team(const Pose& p) const {
-  if (!mirrored_) return p;
-  return {-p.position_m, wrap_angle_rad(p.heading_rad + std::numbers::pi)};
-}
-
-Quadrant WorldModel::to_team(Quadrant q) const {
-  if (!mirrored_ || q == Quadrant::None) return q;
-  // A half turn maps Q1 <-> Q3 and Q2 <-> Q4.
-  return static_cast<Quadrant>((static_cast<int>(q) + 1) % 4 + 1);
 }
 
 bool WorldModel::valid(Vec2 p) const {

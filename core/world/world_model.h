@@ -12,7 +12,8 @@
 //   computes takes effect (vision latency plus the command's dead time), the team's own robots
 //   with the wheel commands it sent in those frames (commands_sent), the rest by their models.
 // - Mirroring happens here, at the edge: a team that defends the +x goal sees the field rotated
-//   by 180 degrees.
+//   by 180 degrees (core/world/team_frame.h). The filters work in field coordinates, so the
+//   frame can change (the teams change ends at half time) without disturbing them.
 // docs/world-model.md gives the models, the numbers and the rules.
 #pragma once
 #include <cstdint>
@@ -24,6 +25,7 @@
 #include "core/referee/referee_command.h"
 #include "core/world/frame.h"
 #include "core/world/kalman_track.h"
+#include "core/world/team_frame.h"
 #include "core/world/world_state.h"
 
 namespace vsss {
@@ -108,15 +110,18 @@ class WorldModel {
   const WorldModelSettings& settings() const { return settings_; }
 
   TeamColor color() const { return color_; }
-  bool defends_positive_x() const { return mirrored_; }
-  void set_defends_positive_x(bool v) { mirrored_ = v; }
+  bool defends_positive_x() const { return frame_.mirrored; }
+  // The side changes (at half time): the next update's state is in the new team frame. The
+  // filters are in field coordinates and carry on; state() keeps the old frame until then.
+  void set_defends_positive_x(bool v) { frame_ = TeamFrame::defending_positive_x(v); }
+  const TeamFrame& frame() const { return frame_; }
 
   // Field <-> team frame (a rotation by pi when mirrored; its own inverse).
-  Vec2 to_team(Vec2 p) const { return mirrored_ ? -p : p; }
-  Pose to_team(const Pose& p) const;
-  Vec2 to_field(Vec2 p) const { return to_team(p); }
-  Pose to_field(const Pose& p) const { return to_team(p); }
-  Quadrant to_team(Quadrant q) const;
+  Vec2 to_team(Vec2 p) const { return frame_.to_team(p); }
+  Pose to_team(const Pose& p) const { return frame_.to_team(p); }
+  Vec2 to_field(Vec2 p) const { return frame_.to_field(p); }
+  Pose to_field(const Pose& p) const { return frame_.to_field(p); }
+  Quadrant to_team(Quadrant q) const { return frame_.to_team(q); }
 
  private:
   struct Robot {
@@ -138,7 +143,7 @@ class WorldModel {
 
   FieldGeometry field_;
   TeamColor color_;
-  bool mirrored_;
+  TeamFrame frame_;
   WorldModelSettings settings_;
   TrackSettings robot_track_;
   WorldModelCounters counters_;

@@ -9,6 +9,7 @@ vsss_add_test(test_analysis
     quality_live_test.cpp
     quality_test.cpp
     roles_test.cpp
+    sides_test.cpp
     timing_test.cpp
     trees_test.cpp
   LIBS vsss_analysis vsss_sim_recording fmt::fmt)

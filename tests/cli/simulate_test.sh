@@ -26,6 +26,16 @@ if command -v sqlite3 >/dev/null; then
   frames=$(sqlite3 "$dir/a.vsslog" "select count(*) from frames")
   [ "$frames" = 1200 ] || { echo "log holds $frames frames, not 1200"; exit 1; }
 fi
+# The change of ends at half time: on by default (the rules), recorded in the teams rows; with
+# --no-side-swap both halves are played on the first half's ends, another match.
+n=$("$vsss" simulate --seed 5 --duration 20 --yellow vsss --blue chaser --no-side-swap --json --out "$dir/n.vsslog") || { echo "--no-side-swap failed"; exit 1; }
+[ "$(hash_of "$n")" != "$(hash_of "$a")" ] || { echo "--no-side-swap gave the same match"; exit 1; }
+if command -v sqlite3 >/dev/null; then
+  swaps=$(sqlite3 "$dir/a.vsslog" "select group_concat(swaps_sides_at_half) from teams")
+  [ "$swaps" = "1,1" ] || { echo "the swap is not recorded: teams.swaps_sides_at_half $swaps"; exit 1; }
+  swaps=$(sqlite3 "$dir/n.vsslog" "select group_concat(swaps_sides_at_half) from teams")
+  [ "$swaps" = "0,0" ] || { echo "--no-side-swap recorded as teams.swaps_sides_at_half $swaps"; exit 1; }
+fi
 "$vsss" simulate --yellow nobody --duration 1 --out "$dir/c.vsslog" 2>/dev/null && { echo "unknown team accepted"; exit 1; }
 # The physics: a profile and a jitter, both in the log's metadata with the drawn values; another
 # profile or jitter gives another match; an unknown profile or a bad latency is an error that says

@@ -77,7 +77,9 @@ TEST(FieldSceneBuilder, TakesRegeneratedTreesAndMirrorsTheTriangulation) {
   ASSERT_TRUE(trace);
   const FieldSceneBuilder builder(log.metadata());
   const auto f = log.frame(frame);
-  const FieldScene scene = builder.build(*f, nullptr, {{TeamColor::Yellow, &*trace}}, "caption");
+  const Half half = log.referee_at(frame).half;
+  const FieldScene scene =
+      builder.build(*f, nullptr, {{TeamColor::Yellow, &*trace}}, half, "caption");
   bool found = false;
   for (const PlanMark& p : scene.plans)
     found |= p.team == TeamColor::Yellow &&
@@ -86,14 +88,47 @@ TEST(FieldSceneBuilder, TakesRegeneratedTreesAndMirrorsTheTriangulation) {
   EXPECT_EQ(scene.caption, "caption");
 
   // Both teams' triangulations: one team's is the other's rotated by pi (they share samples).
-  const FieldScene both =
-      builder.build(*f, nullptr, {{TeamColor::Yellow, &*trace}, {TeamColor::Blue, &*trace}}, "");
+  const FieldScene both = builder.build(
+      *f, nullptr, {{TeamColor::Yellow, &*trace}, {TeamColor::Blue, &*trace}}, half, "");
   ASSERT_EQ(both.triangulations.size(), 2u);
   const auto& a = both.triangulations[0].vertex_m;
   const auto& b = both.triangulations[1].vertex_m;
   ASSERT_EQ(a.size(), b.size());
   ASSERT_FALSE(a.empty());
   EXPECT_EQ(a[0], -b[0]);
+}
+
+// The teams change ends at half time (the simulated match's second half begins at 6 s): a
+// team's triangulation is drawn on the side it plays the frame's half on.
+TEST(FieldSceneBuilder, DrawsTheTriangulationOnTheSideOfTheHalf) {
+  const auto& log = simulated_log();
+  const std::int64_t frame = 500;
+  ASSERT_EQ(log.referee_at(frame).half, Half::Second);
+  const auto f = log.frame(frame);
+  ASSERT_TRUE(f);
+  const auto trace = log.trace(TeamColor::Yellow, frame);
+  ASSERT_TRUE(trace);
+  const FieldSceneBuilder builder(log.metadata());
+  auto yellow_vertices = [&](Half half) {
+    const FieldScene scene = builder.build(*f, nullptr, {{TeamColor::Yellow, &*trace}}, half, "");
+    for (const TriangulationMark& t : scene.triangulations)
+      if (t.team == TeamColor::Yellow) return t.vertex_m;
+    ADD_FAILURE() << "no yellow triangulation";
+    return std::vector<Vec2>{};
+  };
+  const std::vector<Vec2> first = yellow_vertices(Half::First);
+  const std::vector<Vec2> second = yellow_vertices(Half::Second);
+  ASSERT_FALSE(first.empty());
+  ASSERT_EQ(first.size(), second.size());
+  for (std::size_t i = 0; i < first.size(); ++i) EXPECT_EQ(second[i], -first[i]) << i;
+  // Yellow defends +x in the first half: its samples (own goal at -x in its frame) turned round.
+  double mean_x = 0.0;
+  for (const Vec2& v : first) mean_x += v.x / static_cast<double>(first.size());
+  const auto config = replay::recorded_config(log.metadata(), TeamColor::Yellow);
+  double samples_x = 0.0;
+  for (const PositioningSample& s : config->assistant_positions->samples())
+    samples_x += s.ball_m.x / static_cast<double>(first.size());
+  EXPECT_NEAR(mean_x, -samples_x, 1e-9);
 }
 
 TEST(FrameRenderer, RendersALogFrameAsAPngOfTheSizeAsked) {

@@ -26,23 +26,33 @@ TeamConfig load_config(const std::vector<std::string>& overrides,
 
 Scenario::Scenario(ScenarioOptions options)
     : options_(std::move(options)),
-      mirrored_(options_.defends_positive_x),
       clock_(1),
       config_(std::make_shared<TeamConfig>(load_config(options_.overrides, options_.replace))) {
-  team_ = std::make_unique<Team>(
-      config_, TeamSetup{options_.color, options_.defends_positive_x, options_.match_seed, false},
-      clock_);
+  TeamSetup setup{options_.color, options_.defends_positive_x, options_.match_seed, false};
+  setup.swap_sides_at_half = options_.swap_sides_at_half;
+  team_ = std::make_unique<Team>(config_, setup, clock_);
   referee_.foul = Foul::GameOn;
   referee_.half = Half::First;
 }
 
+TeamFrame Scenario::side() const {
+  const TeamSides sides{options_.defends_positive_x, options_.swap_sides_at_half};
+  return TeamFrame::defending_positive_x(sides.defends_positive_x(referee_.half));
+}
+
 double Scenario::heading_to_field(double h) const {
-  return mirrored_ ? wrap_angle_rad(h + std::numbers::pi) : h;
+  return side().mirrored ? wrap_angle_rad(h + std::numbers::pi) : h;
 }
 
 Quadrant Scenario::quadrant_to_field(Quadrant q) const {
-  if (!mirrored_ || q == Quadrant::None) return q;
+  // Worked out here rather than by TeamFrame, so that the tests check the team's mapping.
+  if (!side().mirrored || q == Quadrant::None) return q;
   return static_cast<Quadrant>((static_cast<int>(q) + 1) % 4 + 1);
+}
+
+Scenario& Scenario::half(Half h) {
+  referee_.half = h;
+  return *this;
 }
 
 Scenario& Scenario::ball(Vec2 position, Vec2 velocity, bool send_velocity) {

@@ -18,6 +18,9 @@ inline constexpr double kFrameDt = 1.0 / 60.0;
 struct ScenarioOptions {
   TeamColor color = TeamColor::Yellow;
   bool defends_positive_x = false;  // true: every team-frame coordinate is rotated by pi
+  // The team changes ends at half time: in a second half (Scenario::half) the team frame is the
+  // other one, and so is the map from the scenario's team-frame coordinates to the field.
+  bool swap_sides_at_half = false;
   std::uint64_t match_seed = 7;
   std::vector<std::string> overrides;          // apply_override assignments
   std::map<std::string, std::string> replace;  // config file name -> text (e.g. a one-leaf tree)
@@ -43,8 +46,11 @@ class Scenario {
   Scenario& ally(int id, Vec2 position, double heading_rad = 0.0);
   Scenario& hide_ally(int id, bool hidden = true);
   Scenario& opponent(int id, Vec2 position, double heading_rad = 0.0);
-  // The referee, `ours`: the command is for this team; the quadrant is in the team frame.
+  // The referee, `ours`: the command is for this team; the quadrant is in the team frame (of
+  // the half in force: set the half first).
   Scenario& referee(Foul foul, bool ours = true, Quadrant quadrant_team = Quadrant::None);
+  // The half the referee's commands name (FIRST_HALF at the start).
+  Scenario& half(Half h);
 
   // One camera frame through the team; the trace of that tick.
   const TickTrace& tick();
@@ -70,7 +76,9 @@ class Scenario {
   const Team& team() const { return *team_; }
   const TeamConfig& config() const { return *config_; }
   const FieldGeometry& field() const { return config_->field; }
-  Vec2 to_field(Vec2 team_frame) const { return mirrored_ ? -team_frame : team_frame; }
+  // The team frame of the current half.
+  TeamFrame side() const;
+  Vec2 to_field(Vec2 team_frame) const { return side().mirrored ? -team_frame : team_frame; }
   Vec2 to_team(Vec2 field_frame) const { return to_field(field_frame); }
   double heading_to_field(double h) const;
   Quadrant quadrant_to_field(Quadrant q) const;
@@ -83,7 +91,6 @@ class Scenario {
   Frame frame() const;
 
   ScenarioOptions options_;
-  bool mirrored_;
   SteppingClock clock_;
   std::shared_ptr<const TeamConfig> config_;
   std::unique_ptr<Team> team_;

@@ -30,6 +30,7 @@ MatchMetadata sample_metadata() {
                   TeamKind::of(TeamKind::Id::Chaser),
                   true,
                   {{"params.json", "{\"speed\": 1}"}}};
+  yellow.swaps_sides_at_half = true;
   m.teams = {blue, yellow};
   m.extra["frame_rate_hz"] = "60";
   m.extra["note"] = "quote ' and \" and newline\n";
@@ -110,6 +111,62 @@ TEST(MatchLogVersion, NewerMinorIsRead) {
   const auto reader = MatchLogReader::open(path);
   EXPECT_EQ(reader.metadata().format_minor, 9);
   EXPECT_EQ(reader.last_frame(), 9);
+}
+
+void sql(const std::string& path, const std::string& statement) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  char* error = nullptr;
+  EXPECT_EQ(sqlite3_exec(db, statement.c_str(), nullptr, nullptr, &error), SQLITE_OK)
+      << (error ? error : "") << ": " << statement;
+  sqlite3_free(error);
+  sqlite3_close(db);
+}
+
+TEST(MatchLogSides, TheTeamsRowRecordsTheChangeOfEnds) {
+  TempDir dir;
+  const std::string path = dir.file("sides.vsslog");
+  { MatchLogWriter writer(path, sample_metadata()); }
+  const auto reader = MatchLogReader::open(path);
+  const TeamInfo* yellow = nullptr;
+  for (const TeamInfo& t : reader.metadata().teams)
+    if (t.color == TeamColor::Yellow) yellow = &t;
+  ASSERT_NE(yellow, nullptr);
+  EXPECT_TRUE(yellow->defends_positive_x);
+  EXPECT_TRUE(yellow->swaps_sides_at_half);
+  EXPECT_TRUE(yellow->defends_positive_x_in(Half::First));
+  EXPECT_FALSE(yellow->defends_positive_x_in(Half::Second));
+  EXPECT_TRUE(reader.damage().empty());
+}
+
+// A log of format 1.1 has the side but no swaps_sides_at_half column: its match was played on
+// one side throughout, and reads so.
+TEST(MatchLogSides, AFormat11LogReadsAsNoSwap) {
+  TempDir dir;
+  const std::string path = dir.file("format_1_1.vsslog");
+  { MatchLogWriter writer(path, sample_metadata()); }
+  sql(path, "ALTER TABLE teams DROP COLUMN swaps_sides_at_half");
+  set_meta(path, "format_minor", "1");
+  const auto reader = MatchLogReader::open(path);
+  EXPECT_EQ(reader.metadata().format_minor, 1);
+  EXPECT_TRUE(reader.damage().empty()) << reader.damage().front();
+  ASSERT_EQ(reader.metadata().teams.size(), 2u);
+  for (const TeamInfo& t : reader.metadata().teams) {
+    EXPECT_FALSE(t.swaps_sides_at_half) << to_string(t.color);
+    EXPECT_EQ(t.defends_positive_x, t.color == TeamColor::Yellow) << to_string(t.color);
+  }
+}
+
+// Format 1.2 reads the column: a value other than 0 or 1 is damage, named.
+TEST(MatchLogSides, ABadSwapFlagIsDamage) {
+  TempDir dir;
+  const std::string path = dir.file("bad.vsslog");
+  { MatchLogWriter writer(path, sample_metadata()); }
+  sql(path, "UPDATE teams SET swaps_sides_at_half = 7 WHERE team = 1");
+  const auto reader = MatchLogReader::open(path);
+  ASSERT_FALSE(reader.damage().empty());
+  EXPECT_NE(reader.damage().front().find("swaps_sides_at_half 7"), std::string::npos)
+      << reader.damage().front();
 }
 
 TEST(MatchLogVersion, NotALogIsRefused) {

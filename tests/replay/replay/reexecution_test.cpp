@@ -71,8 +71,14 @@ TEST_F(ReexecutionTest, TheSimulatedMatchIsRecorded) {
   EXPECT_EQ(frames_, static_cast<std::int64_t>(kDurationS * 60));
   EXPECT_EQ(log.frame_count(), frames_);
   EXPECT_EQ(strategy_teams(log.metadata()), (std::vector{TeamColor::Yellow, TeamColor::Blue}));
-  EXPECT_TRUE(recorded_defends_positive_x(log.metadata(), TeamColor::Yellow));
-  EXPECT_FALSE(recorded_defends_positive_x(log.metadata(), TeamColor::Blue));
+  // The rules' sides: yellow on +x in the first half, and both change ends at half time.
+  EXPECT_EQ(recorded_sides(log.metadata(), TeamColor::Yellow), (TeamSides{true, true}));
+  EXPECT_EQ(recorded_sides(log.metadata(), TeamColor::Blue), (TeamSides{false, true}));
+  // Two halves of 10 s: verify (below) re-executes both teams across the change of ends.
+  bool second_half = false;
+  for (const auto& [frame, command] : log.referee_commands())
+    second_half |= command.half == Half::Second && frame == 600;
+  EXPECT_TRUE(second_half);
 }
 
 TEST_F(ReexecutionTest, RefereeAtIsTheLastCommandSentAtOrBefore) {

@@ -1,6 +1,8 @@
 // Whole simulated matches: deterministic, the strategy plays, the baselines do what they say.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "sim/match_recording.h"
 #include "sim/match_runner.h"
 #include "sim/physics_jitter.h"
@@ -100,7 +102,8 @@ TEST(MatchRunner, UnknownTeamKindIsAnError) {
 TEST(Baselines, ChaserDrivesAtTheBallAndWallGuardsItsGoal) {
   SteadyClock clock;
   for (const Id kind : {Id::Chaser, Id::Wall, Id::Idle}) {
-    auto team = make_team_controller(TeamKind::of(kind), TeamColor::Blue, false, nullptr, 1, clock);
+    auto team =
+        make_team_controller(TeamKind::of(kind), TeamColor::Blue, TeamSides{}, nullptr, 1, clock);
     PhysicsWorld world(FieldGeometry{}, PhysicsSettings{});
     world.set_kickoff_positions(true);
     world.place_ball({0.3, 0.3});
@@ -121,6 +124,69 @@ TEST(Baselines, ChaserDrivesAtTheBallAndWallGuardsItsGoal) {
       EXPECT_NEAR(distance(p, {0.3, 0.3}), before, 1e-9) << TeamKind::of(kind).name();
     }
   }
+}
+
+// The wall baseline takes its side from each tick's half: in the second half of a match that
+// changes ends, blue (on the left in the first) guards the goal at +x.
+TEST(Baselines, TheWallGuardsTheGoalOfTheHalf) {
+  SteadyClock clock;
+  for (const bool swap : {true, false}) {
+    auto team = make_team_controller(TeamKind::of(Id::Wall), TeamColor::Blue,
+                                     TeamSides{false, swap}, nullptr, 1, clock);
+    PhysicsWorld world(FieldGeometry{}, PhysicsSettings{});
+    world.set_kickoff_positions(true);
+    world.place_robot(TeamColor::Blue, 1, Pose{{0.0, 0.0}, 0.0});
+    world.place_ball({0.0, 0.3});
+    RefereeCommand game_on;
+    game_on.foul = Foul::GameOn;
+    game_on.half = Half::Second;
+    for (int i = 0; i < 90; ++i) {
+      for (const auto& [id, w] : team->tick(world.observe(i, i / 60.0), game_on))
+        world.set_command(TeamColor::Blue, id, w);
+      world.step();
+    }
+    const Vec2 p = world.robot(TeamColor::Blue, 1).pose.position_m;
+    if (swap)
+      EXPECT_GT(p.x, 0.3);
+    else
+      EXPECT_LT(p.x, -0.3);
+  }
+}
+
+// Where each team stands on the first frame of each half, the kick-off placed: yellow (on +x in
+// the first half) in the -x half after half time, blue in the +x half; the strategy places
+// itself (Team::placement), the chaser takes the referee's default placement.
+struct HalfStarts final : MatchObserver {
+  Half half = Half::None;
+  std::map<Half, Frame> first_frame;
+  Frame last;
+  void on_frame(const Frame& f) override { last = f; }
+  void on_referee(std::int64_t, const RefereeCommand& c) override {
+    if (c.half != half) first_frame[c.half] = last;
+    half = c.half;
+  }
+};
+
+TEST(MatchRunner, TheHalfTimeKickoffPutsEachTeamInItsNewHalf) {
+  SteadyClock clock;
+  for (const bool swap : {true, false}) {
+    MatchSettings s = settings(Id::Strategy, Id::Chaser, 6.0);
+    s.referee.swap_sides_at_half = swap;
+    HalfStarts seen;
+    run_match(s, &seen, clock);
+    ASSERT_EQ(seen.first_frame.count(Half::Second), 1u);
+    const Frame& second = seen.first_frame.at(Half::Second);
+    EXPECT_EQ(second.number, 180);
+    const double yellow = swap ? -1.0 : 1.0;  // the sign of yellow's half after half time
+    ASSERT_EQ(second.team(TeamColor::Yellow).size(), 3u);
+    for (const RobotObservation& r : second.team(TeamColor::Yellow))
+      EXPECT_GT(r.pose.position_m.x * yellow, 0.0) << swap << " yellow " << r.id;
+    for (const RobotObservation& r : second.team(TeamColor::Blue))
+      EXPECT_LT(r.pose.position_m.x * yellow, 0.0) << swap << " blue " << r.id;
+  }
+  const replay::MatchMetadata meta = match_metadata(settings(Id::Strategy, Id::Chaser, 6.0));
+  ASSERT_EQ(meta.teams.size(), 2u);
+  for (const replay::TeamInfo& t : meta.teams) EXPECT_TRUE(t.swaps_sides_at_half);
 }
 
 // The match log records the physics: the profile, the jitter scale and what it drew.

@@ -3,4 +3,5 @@ vsss_add_test(test_sim_referee
     command_sequence_test.cpp
     fouls_test.cpp
     placement_test.cpp
+    side_swap_test.cpp
   LIBS vsss_sim)
