@@ -32,6 +32,7 @@ struct SimulateOptions {
   std::string physics = "firasim";
   double physics_jitter = 0.0;
   std::string out;
+  bool no_side_swap = false;
   bool json = false;
 };
 
@@ -162,6 +163,7 @@ sim::MatchSettings match_settings(const SimulateOptions& o) {
   s.physics_profile = o.physics;
   s.physics_jitter = o.physics_jitter;
   s.physics.substeps = o.substeps;
+  s.referee.swap_sides_at_half = !o.no_side_swap;
   if (s.yellow.runs_strategy())
     s.yellow_config =
         std::make_shared<const TeamConfig>(load_team_config(o.yellow_config, s.field));
@@ -250,6 +252,9 @@ void add_options(CLI::App& cmd, SimulateOptions& o) {
       ->check(CLI::Range(0.0, sim::PhysicsJitter::kMaxScale));
   cmd.add_option("--substeps", o.substeps, "Physics substeps per frame")->check(CLI::Range(1, 64));
   cmd.add_option("--out", o.out, "Match log to write (.vsslog)")->required();
+  cmd.add_flag("--no-side-swap", o.no_side_swap,
+               "Play every half on the first half's ends (the rules change ends at half time; "
+               "matches simulated before the change did not)");
   cmd.add_flag("--json", o.json, "Print the summary as one JSON object");
 }
 
