@@ -44,6 +44,8 @@ echo "$j" | grep -qE '"tree_vertices":[1-9][0-9]*' || fail "no grown tree at fra
 echo "$j" | grep -qE '"regenerated_tree":\{"vertices":[1-9]' || fail "no regenerated tree at $frame"
 echo "$j" | grep -q '"matches_recorded":false' && fail "regenerated tree differs at frame $frame"
 echo "$j" | grep -q '"trees_match":true' || fail "inspect --json at $frame"
+echo "$j" | grep -q '"ball":\(null\|{"position_m":\[\)' || fail "inspect --json: no ball at $frame"
+echo "$j" | grep -q '"events":\[' || fail "inspect --json: no events at $frame"
 txt=$("$vsss" replay inspect "$log" --frame $frame --team yellow) || fail "inspect text"
 echo "$txt" | grep -q "equals the recorded size" || fail "inspect text lacks the tree check"
 echo "$txt" | grep -q "not ticked" || fail "inspect text lacks the tree drawing"
