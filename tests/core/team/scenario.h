@@ -102,7 +102,8 @@ class Scenario {
   const TickTrace* last_ = nullptr;
 };
 
-// The configuration in config/ with `overrides` applied.
+// The configuration in config/ with `overrides` applied, and no latency compensation
+// (scenario.cpp).
 TeamConfig load_config(const std::vector<std::string>& overrides = {},
                        const std::map<std::string, std::string>& replace = {});
 
