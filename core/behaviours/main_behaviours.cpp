@@ -154,7 +154,11 @@ class SpinPrincipal final : public StrategyAction {
     const Vec2 me = ctx().self().pose.position_m;
     if (distance(me, ball) > param("spin_distance_m"))
       return run(MotionRequest::go_to(ball, param("approach_speed_mps")));
-    const Vec2 push = ball.x < 0 ? Vec2{1.0, 0.0} : Vec2{0.0, ball.y > 0 ? -1.0 : 1.0};
+    // A ball against a side wall between the corners is thrown along the wall toward the enemy
+    // goal: an opponent pinning it there presses it into the wall, and a throw off the wall
+    // would go straight into that opponent.
+    const bool attacking_corner = ball.x > ctx().field().half_length_m() - param("corner_m");
+    const Vec2 push = attacking_corner ? Vec2{0.0, ball.y > 0 ? -1.0 : 1.0} : Vec2{1.0, 0.0};
     return run(MotionRequest::spin(spin_sign_toward(me, ball, push) * param("spin_radps")));
   }
 };
@@ -202,7 +206,9 @@ void register_main_behaviours(bt::Factory<RobotContext>& f) {
       f, "SpinPrincipal",
       {number_param("spin_distance_m", "spin when this close to the ball"),
        number_param("spin_radps", "spin speed"),
-       number_param("approach_speed_mps", "approach speed")},
+       number_param("approach_speed_mps", "approach speed"),
+       number_param("corner_m", "an attacking corner: the ball within this of the end wall",
+                    "0.75")},
       "spin the ball out of a corner");
 }
 

@@ -268,7 +268,7 @@ TEST(Main, SpinPrincipalComesToACornerBall) {
   expect_moves_toward(s, 1, ball, 0.3, 0.95);
 }
 
-TEST(Main, SpinPrincipalPushesToTheCentreInAttackAndForwardInDefence) {
+TEST(Main, SpinPrincipalPushesToTheCentreInAnAttackingCornerElseForward) {
   struct Case {
     Vec2 ball, offset;  // robot = ball + offset
     Vec2 push;          // where the ball should go
@@ -278,6 +278,11 @@ TEST(Main, SpinPrincipalPushesToTheCentreInAttackAndForwardInDefence) {
       {{0.67, -0.55}, {-0.065, 0.0}, {0.0, 1.0}},  // attack, bottom
       {{-0.67, -0.55}, {0.0, 0.065}, {1.0, 0.0}},  // defence: forward
       {{-0.67, 0.55}, {0.0, -0.065}, {1.0, 0.0}},
+      // Against a side wall between the corners, in attack too: along the wall toward the goal
+      // (an opponent pinning it presses it into the wall; a throw off the wall meets it).
+      {{0.30, 0.625}, {0.0, -0.065}, {1.0, 0.0}},
+      {{0.30, -0.625}, {0.0, 0.065}, {1.0, 0.0}},
+      {{-0.30, 0.625}, {0.0, -0.065}, {1.0, 0.0}},
   };
   for (const Case& c : cases) {
     Scenario s = main_scenario(c.ball + c.offset, kPi / 2, {0.0, 0.0});
