@@ -170,7 +170,7 @@ SetPiecePlacement read_placement(const json& root, const std::string& origin,
 }  // namespace
 
 TeamConfig team_config_from_files(const ConfigFiles& files, const std::string& origin,
-                                  const FieldGeometry& field) {
+                                  const FieldGeometry& field, ObsoleteNodeKeys obsolete) {
   TeamConfig cfg;
   cfg.origin = origin;
   cfg.files = files;
@@ -348,6 +348,8 @@ TeamConfig team_config_from_files(const ConfigFiles& files, const std::string& o
       errors.push_back(strategy_path + ": unknown section \"" + k + "\"");
 
   const auto factory = make_strategy_factory();
+  if (obsolete == ObsoleteNodeKeys::Refused)
+    check_node_defaults(defaults, factory.vocabulary(), strategy_path, errors);
   const char* role_names[kRoleCount] = {"goalkeeper", "main", "assistant"};
   for (int r = 0; r < kRoleCount; ++r) {
     const std::string& name = tree_files[role_names[r]];
@@ -393,6 +395,37 @@ TeamConfig team_config_from_files(const ConfigFiles& files, const std::string& o
   return cfg;
 }
 
+namespace {
+
+std::string did_you_mean(const std::string& name, const std::vector<std::string>& candidates) {
+  const auto near = bt::nearest_names(name, candidates);
+  if (near.empty()) return "";
+  std::string out = " (did you mean";
+  for (std::size_t i = 0; i < near.size(); ++i) out += (i ? ", " : " ") + near[i];
+  return out + "?)";
+}
+
+}  // namespace
+
+void check_node_defaults(const bt::ParamDefaults& defaults, const bt::Vocabulary& vocabulary,
+                         const std::string& origin, std::vector<std::string>& errors) {
+  std::vector<std::string> leaves;
+  for (const auto& [name, schema] : vocabulary.leaves()) leaves.push_back(name);
+  for (const auto& [leaf, params] : defaults) {
+    const bt::LeafSchema* schema = vocabulary.leaf(leaf);
+    if (!schema) {
+      errors.push_back(origin + ": nodes." + leaf + ": unknown leaf" + did_you_mean(leaf, leaves));
+      continue;
+    }
+    std::vector<std::string> names;
+    for (const bt::ParamSpec& p : schema->params) names.push_back(p.name);
+    for (const auto& [key, value] : params)
+      if (std::find(names.begin(), names.end(), key) == names.end())
+        errors.push_back(origin + ": nodes." + leaf + "." + key + ": unknown parameter of " + leaf +
+                         did_you_mean(key, names));
+  }
+}
+
 bt::ParamDefaults node_defaults(const std::string& strategy_json, const std::string& origin) {
   json root;
   try {
@@ -429,7 +462,7 @@ TeamConfig load_team_config(const std::string& directory, const FieldGeometry& f
     for (const auto& [k, v] : root[section].items())
       if (v.is_string()) files[v.get<std::string>()] = read_file(dir / v.get<std::string>());
   }
-  return team_config_from_files(files, directory, field);
+  return team_config_from_files(files, directory, field, ObsoleteNodeKeys::Refused);
 }
 
 void apply_override(ConfigFiles& files, const std::string& assignment) {

@@ -43,11 +43,22 @@ inline constexpr const char* kStrategyFile = "strategy.json";
 // Reads strategy.json and every file it names from `directory`. Throws ConfigError with every
 // problem found, each naming its file (and line).
 TeamConfig load_team_config(const std::string& directory, const FieldGeometry& field = {});
-// The same from file texts; `origin` names where they came from in messages.
+// Whether strategy.json's "nodes" may name leaf parameters that no longer exist. A configuration a
+// user gives must not (a misspelt key would be ignored); one recorded in a match log was valid for
+// the program that played it, and a parameter removed since is skipped (no leaf reads it).
+enum class ObsoleteNodeKeys { Refused, Skipped };
+// The same from file texts; `origin` names where they came from in messages. The default suits
+// recorded configurations; load_team_config refuses obsolete keys.
 TeamConfig team_config_from_files(const ConfigFiles& files, const std::string& origin,
-                                  const FieldGeometry& field = {});
+                                  const FieldGeometry& field = {},
+                                  ObsoleteNodeKeys obsolete = ObsoleteNodeKeys::Skipped);
 // The leaf parameter defaults ("nodes") of a strategy.json text; throws ConfigError.
 bt::ParamDefaults node_defaults(const std::string& strategy_json, const std::string& origin);
+
+// Appends an error (naming `origin`, the key and the nearest valid names) for each leaf of
+// `defaults` that `vocabulary` does not know and each parameter its leaf does not take.
+void check_node_defaults(const bt::ParamDefaults& defaults, const bt::Vocabulary& vocabulary,
+                         const std::string& origin, std::vector<std::string>& errors);
 // Sets "section.key=value" (e.g. "coach.switch_margin_s=0.4", "nodes.BallFar.distance_m=0.5")
 // in the strategy.json of `files`. Throws ConfigError on a malformed assignment.
 void apply_override(ConfigFiles& files, const std::string& assignment);

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "core/team/team_config.h"
 #include "tests/live/loop/live_test_support.h"
 
 namespace vsss::live {
@@ -258,14 +259,21 @@ TEST(live_loopback, GarbageInTheVisionStreamChangesNoDecision) {
   // And the same as the clean run's. The referee's commands come on another socket than the
   // frames, and two sockets keep no order between them: on a loaded machine a command can take
   // effect a frame later in one run than in the other (the logs say at which frame). Those
-  // frames aside, every decision is the same; there may be one such frame per command.
+  // frames aside, every decision is the same; there may be one such frame per command. A
+  // different command sent at such a frame moves the own robots in the world model's latency
+  // compensation for the next horizon_frames() frames (docs/world-model.md), so those may
+  // differ too.
+  const int horizon = load_team_config("config").world.horizon_frames();
   int referee_timing = 0;
+  std::int64_t differs_until = -1;
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const auto f = static_cast<std::int64_t>(i);
     if (!same_command(clean_log.referee_at(f), dirty_log.referee_at(f))) {
       ++referee_timing;
+      differs_until = f + horizon;
       continue;
     }
+    if (f <= differs_until) continue;
     ASSERT_EQ(dirty.batches[i], clean.batches[i]) << "frame " << i;
   }
   EXPECT_LE(referee_timing, 4);
