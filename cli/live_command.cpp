@@ -18,6 +18,7 @@
 #include "live/realtime_priority.h"
 #include "live/serial_radio_output.h"
 #include "live/signal_watch.h"
+#include "platform/output_path.h"
 #include "platform/tsc_clock.h"
 #include "replay/match_log_writer.h"
 
@@ -33,6 +34,8 @@ struct LiveOptions {
   std::string interface = "0.0.0.0";
   std::string output;
   std::string record;
+  bool record_given = false;  // --record "" is an error, not the default name
+  bool force = false;
   bool no_record = false;
   std::string config = "config";
   double duration_s = 0.0;
@@ -84,6 +87,18 @@ std::unique_ptr<live::CommandOutput> make_output(const std::string& text, TeamCo
       "--output: expected firasim[:HOST:PORT] or serial:DEVICE[@BAUD], got '{}'", text));
 }
 
+// --record's path, or the default one (logs/ created for it); refused before any socket or
+// serial port is opened when the log could not be written there.
+std::string record_path(const LiveOptions& o) {
+  std::string path = o.record;
+  if (!o.record_given) {
+    std::filesystem::create_directories("logs");
+    path = fmt::format("logs/live-{}-{}.vsslog", utc_now("%Y%m%dT%H%M%SZ"), o.team);
+  }
+  check_output_file({"--record", path, o.force, {}});
+  return path;
+}
+
 nlohmann::ordered_json to_json(const live::LiveSummary& m, const std::string& log_path,
                                const std::string& scheduling) {
   nlohmann::ordered_json j;
@@ -132,21 +147,22 @@ int run_live_command(const LiveOptions& o) {
   s.status_line = !o.no_status;
   s.spin_window_s = o.spin_ms / 1000.0;
   auto config = std::make_shared<const TeamConfig>(load_team_config(o.config));
+  const std::string log_path = o.no_record ? std::string() : record_path(o);
   std::unique_ptr<live::CommandOutput> output = make_output(o.output, s.team, s.interface);
 
   // Before the log writer's thread starts, so that it inherits the blocked signals.
   live::SignalWatch signals;
-  std::string log_path;
   std::unique_ptr<replay::MatchLogWriter> log;
   if (!o.no_record) {
-    log_path = o.record;
-    if (log_path.empty()) {
-      std::filesystem::create_directories("logs");
-      log_path = fmt::format("logs/live-{}-{}.vsslog", utc_now("%Y%m%dT%H%M%SZ"), o.team);
-    }
+    replay::LogWriterOptions writing;
+    writing.option = "--record";
+    writing.replace = o.force;
+    // Under its own name from the start: `vsss replay` reads a live recording while it grows.
+    writing.readable_while_recording = true;
     log = std::make_unique<replay::MatchLogWriter>(
         log_path,
-        live::live_metadata(s, *config, output->description(), utc_now("%Y-%m-%dT%H:%M:%SZ")));
+        live::live_metadata(s, *config, output->description(), utc_now("%Y-%m-%dT%H:%M:%SZ")),
+        writing);
   }
   if (!o.json)
     fmt::print(stderr, "vsss live: {} team, vision {}, referee {}, commands to {}, {}\n", o.team,
@@ -213,7 +229,9 @@ void add_live_command(CLI::App& app, Runner& run) {
   cmd->add_option("--output", o->output, "firasim[:HOST:PORT] | serial:DEVICE[@BAUD]")->required();
   auto* record = cmd->add_option(
       "--record", o->record, "Match log to write (default: logs/live-<UTC time>-<team>.vsslog)");
-  cmd->add_flag("--no-record", o->no_record, "Do not record")->excludes(record);
+  cmd->add_flag("--no-record", o->no_record, "Do not record")
+      ->excludes(record)
+      ->excludes(add_force_flag(*cmd, o->force, "an existing --record log"));
   cmd->add_option("--config", o->config, "Configuration directory")->capture_default_str();
   cmd->add_option("--duration", o->duration_s, "Stop after this many seconds (0: on SIGINT)")
       ->check(CLI::NonNegativeNumber);
@@ -241,7 +259,10 @@ void add_live_command(CLI::App& app, Runner& run) {
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "Print the summary as one JSON object");
   cmd->add_flag("--no-status", o->no_status, "No status line on stderr");
-  cmd->callback([o, &run] { run = [o] { return run_live_command(*o); }; });
+  cmd->callback([o, record, &run] {
+    o->record_given = record->count() > 0;
+    run = [o] { return run_live_command(*o); };
+  });
 }
 
 }  // namespace vsss::cli

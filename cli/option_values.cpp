@@ -16,4 +16,11 @@ TeamKind parse_team_kind(const std::string& value, const std::string& option) {
   throw std::runtime_error(option + ": expected " + TeamKind::names() + ", got '" + value + "'");
 }
 
+CLI::Option* add_force_flag(CLI::App& cmd, bool& force, const std::string& replaced) {
+  return cmd.add_flag("--force", force,
+                      "Replace " + replaced +
+                          " (only ever a regular file: a directory, device, FIFO or symbolic "
+                          "link is refused even so)");
+}
+
 }  // namespace vsss::cli

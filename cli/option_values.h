@@ -1,6 +1,8 @@
-// The values several commands take, parsed one way everywhere: a team colour and a team kind.
-// Each throws std::runtime_error naming the option and what it accepts.
+// The values several commands take, parsed one way everywhere: a team colour and a team kind,
+// each throwing std::runtime_error naming the option and what it accepts; and --force, which
+// every command that writes an output takes (platform/output_path.h has its rule).
 #pragma once
+#include <CLI/CLI.hpp>
 #include <string>
 
 #include "core/referee/team_color.h"
@@ -12,5 +14,9 @@ namespace vsss::cli {
 TeamColor parse_team_color(const std::string& value, const std::string& option = "--team");
 // A kind the simulator plays (TeamKind::names()).
 TeamKind parse_team_kind(const std::string& value, const std::string& option);
+
+// --force: `replaced` (for --help, "an existing --out file") may be replaced; never anything
+// but a regular file.
+CLI::Option* add_force_flag(CLI::App& cmd, bool& force, const std::string& replaced);
 
 }  // namespace vsss::cli

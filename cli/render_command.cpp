@@ -8,6 +8,7 @@
 #include "cli/commands.h"
 #include "cli/option_values.h"
 #include "core/clock/match_timing.h"
+#include "platform/staged_output_file.h"
 #include "replay/reexecution.h"
 #include "reports/reports.h"
 
@@ -24,26 +25,37 @@ TeamColor team_or_first_strategy_team(const MatchLogReader& log, const std::stri
   return teams.front();
 }
 
+// The file a drawing command writes: PATH.partial until drawn, removed when drawing fails.
+// OpenCV's video writer takes the container from the name: a video is NAME.partial.avi.
+StagedOutputFile staged_out(const std::string& path, bool force,
+                            PartialName name = PartialName::Suffix) {
+  return StagedOutputFile({"--out", path, force, {}}, StagedOutputFile::Unfinished::Remove, name);
+}
+
 struct RenderOptions {
   std::string log;
   std::int64_t frame = 0;
   std::string out;
+  bool force = false;
   std::optional<int> tree_robot;
   std::string team;
 };
 
 int run_render(const RenderOptions& o) {
+  StagedOutputFile out = staged_out(o.out, o.force);
   const MatchLogReader log = MatchLogReader::open(o.log);
   if (o.tree_robot) {
     const TeamColor team = team_or_first_strategy_team(log, o.team);
     reports::GraphvizRenderer graphviz;
-    reports::write_tree_at_frame(log, team, *o.tree_robot, o.frame, graphviz, o.out);
+    reports::write_tree_at_frame(log, team, *o.tree_robot, o.frame, graphviz, out.path());
+    out.publish();
     fmt::print("{} robot {} tree at frame {}: {}\n", to_string(team), *o.tree_robot, o.frame,
                o.out);
     return 0;
   }
   const SteadyClock clock;
-  reports::render_log_frame(log, o.frame, clock).write_png(o.out);
+  reports::render_log_frame(log, o.frame, clock).write_png(out.path());
+  out.publish();
   fmt::print("field at frame {}: {}\n", o.frame, o.out);
   return 0;
 }
@@ -51,19 +63,22 @@ int run_render(const RenderOptions& o) {
 struct VideoCommandOptions {
   std::string log;
   std::string out;
+  bool force = false;
   double from_s = 0.0;
   std::optional<double> to_s;
   double fps = kCameraRateHz;
 };
 
 int run_video(const VideoCommandOptions& o) {
+  StagedOutputFile out = staged_out(o.out, o.force, PartialName::BeforeExtension);
   const MatchLogReader log = MatchLogReader::open(o.log);
   reports::VideoOptions options;
   options.from_s = o.from_s;
   options.to_s = o.to_s;
   options.fps = o.fps;
   const SteadyClock clock;
-  const reports::VideoSummary s = reports::write_match_video(log, o.out, options, clock);
+  const reports::VideoSummary s = reports::write_match_video(log, out.path(), options, clock);
+  out.publish();
   fmt::print("{} frames ({:.2f} s to {:.2f} s at {} fps) in {:.1f} s: {}\n", s.frames_written,
              s.from_s, s.to_s, o.fps, s.wall_s, o.out);
   return 0;
@@ -78,6 +93,7 @@ void add_render_commands(CLI::App& replay, Runner& run) {
   c->add_option("log", ren->log, "Match log (.vsslog)")->required();
   c->add_option("--frame", ren->frame, "Frame number")->required();
   c->add_option("--out", ren->out, "PNG file to write")->required();
+  add_force_flag(*c, ren->force, "an existing --out file");
   c->add_option("--tree", ren->tree_robot,
                 "Draw this robot's behaviour tree with each node's status instead (Graphviz)");
   c->add_option("--team", ren->team,
@@ -90,6 +106,7 @@ void add_render_commands(CLI::App& replay, Runner& run) {
                             "The match as a Motion-JPEG AVI with the RRT trees, paths and targets");
   c->add_option("log", vid->log, "Match log (.vsslog)")->required();
   c->add_option("--out", vid->out, "AVI file to write")->required();
+  add_force_flag(*c, vid->force, "an existing --out file");
   c->add_option("--from", vid->from_s, "Start, seconds of match time (default 0)");
   c->add_option("--to", vid->to_s, "End, seconds of match time (default: the end of the log)");
   c->add_option("--fps", vid->fps, "Frames per second, played in real time (default 60)")

@@ -116,7 +116,7 @@ int run_verify(const VerifyOptions& o) {
   const double match_s = static_cast<double>(r.frames_replayed) / kCameraRateHz;
   const double speed = wall_s > 0 ? match_s / wall_s : 0.0;
   ordered_json j;
-  j["ok"] = !r.first;
+  j["ok"] = r.ok();
   j["teams"] = ordered_json::array();
   for (TeamColor c : r.teams) j["teams"].push_back(to_string(c));
   j["frames_checked"] = r.frames_checked;
@@ -125,6 +125,7 @@ int run_verify(const VerifyOptions& o) {
   j["frames_missing"] = inputs.missing_frames();
   j["wall_s"] = wall_s;
   j["real_time_factor"] = speed;
+  j["unverified"] = r.unverified;
   if (r.first)
     j["first_divergence"] = {{"frame", r.first->frame},
                              {"team", to_string(r.first->team)},
@@ -139,6 +140,14 @@ int run_verify(const VerifyOptions& o) {
                    : fmt::format("robot {}", r.first->difference.robot_id),
                r.first->difference.what);
     fmt::print("({} decisions checked before it)\n", r.frames_checked - 1);
+  } else if (!r.ok()) {
+    // Nothing diverged, but nothing (or not every team) was checked either: not an "ok".
+    fmt::print("NOT VERIFIED: {} frames checked of {}\n", r.frames_checked, o.log);
+    for (const std::string& why : r.unverified) fmt::print("  {}\n", why);
+    const auto damage = log.damage();
+    if (!damage.empty())
+      fmt::print("  the log is damaged ({} reports, `vsss replay info` lists them), first: {}\n",
+                 damage.size(), damage.front());
   } else {
     std::string teams;
     for (TeamColor c : r.teams) teams += std::string(teams.empty() ? "" : ", ") + to_string(c);
@@ -150,7 +159,7 @@ int run_verify(const VerifyOptions& o) {
   if (r.traces_missing > 0 || inputs.missing_frames() > 0)
     fmt::print(stderr, "vsss: warning: {} frames and {} traces missing from the log (damage)\n",
                inputs.missing_frames(), r.traces_missing);
-  return r.first ? 1 : 0;
+  return r.ok() ? 0 : 1;
 }
 
 // ---------------------------------------------------------------------------------------- diff

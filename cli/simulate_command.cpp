@@ -32,6 +32,7 @@ struct SimulateOptions {
   std::string physics = "firasim";
   double physics_jitter = 0.0;
   std::string out;
+  bool force = false;
   bool no_side_swap = false;
   bool json = false;
 };
@@ -184,7 +185,10 @@ SimulationResult simulate(const SimulateOptions& o) {
   TscClock clock;
   const auto t0 = std::chrono::steady_clock::now();
   SimulationResult r;
-  r.match = sim::record_match(s, meta, o.out, clock, &observer);
+  replay::LogWriterOptions output;
+  output.option = "--out";
+  output.replace = o.force;
+  r.match = sim::record_match(s, meta, o.out, clock, &observer, output);
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.quality = quality.finish();
   return r;
@@ -251,7 +255,11 @@ void add_options(CLI::App& cmd, SimulateOptions& o) {
                              sim::PhysicsJitter::kMaxScale))
       ->check(CLI::Range(0.0, sim::PhysicsJitter::kMaxScale));
   cmd.add_option("--substeps", o.substeps, "Physics substeps per frame")->check(CLI::Range(1, 64));
-  cmd.add_option("--out", o.out, "Match log to write (.vsslog)")->required();
+  cmd.add_option("--out", o.out,
+                 "Match log to write (.vsslog); written as LOG.partial and renamed when the match "
+                 "is over")
+      ->required();
+  add_force_flag(cmd, o.force, "an existing --out log");
   cmd.add_flag("--no-side-swap", o.no_side_swap,
                "Play every half on the first half's ends (the rules change ends at half time; "
                "matches simulated before the change did not)");

@@ -17,5 +17,7 @@ add_library(vsss_replay STATIC
   step_session.cpp)
 target_link_libraries(vsss_replay
   PUBLIC vsss_core Threads::Threads
-  PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json fmt::fmt vsss_version)
+  PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json fmt::fmt vsss_version
+          # How the log is put on disk without destroying what is at its path.
+          vsss_platform)
 vsss_check_module_headers(vsss_replay)

@@ -673,6 +673,15 @@ void MatchLogReader::for_each_trace(TeamColor team,
   }
 }
 
+bool MatchLogReader::traced(TeamColor team) const {
+  return playing(team) && impl_->traced[static_cast<int>(team)];
+}
+
+std::int64_t MatchLogReader::trace_count(TeamColor team) const {
+  if (!playing(team)) return 0;
+  return static_cast<std::int64_t>(impl_->ticks[static_cast<int>(team)].size());
+}
+
 std::vector<std::string> MatchLogReader::damage() const {
   auto out = impl_->damage;
   if (impl_->damage_dropped)

@@ -71,6 +71,12 @@ class MatchLogReader {
   void for_each_frame(const std::function<void(const Frame&)>& f) const;
   void for_each_trace(TeamColor team, const std::function<void(const TickTrace&)>& f) const;
 
+  // Whether the log says that `team`'s ticks were recorded: meta traced.<colour> (written with
+  // the team's first tick), or tick rows of it were read.
+  bool traced(TeamColor team) const;
+  // The traces of `team` read (inside the window), on complete frames or not.
+  std::int64_t trace_count(TeamColor team) const;
+
   // What was found damaged or unreadable, by open() and by later calls; empty when clean.
   std::vector<std::string> damage() const;
   // A value set with MatchLogWriter::set_final, or "" when absent.

@@ -18,6 +18,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/version.h"
+#include "platform/output_path.h"
+#include "platform/staged_output_file.h"
 #include "replay/log_codec.h"
 #include "replay/log_schema.h"
 #include "replay/log_sqlite.h"
@@ -55,6 +57,10 @@ constexpr double kCommitMatchSeconds = 0.5;
 constexpr auto kCommitWallTime = std::chrono::milliseconds(250);
 constexpr std::int64_t kNoFrame = std::numeric_limits<std::int64_t>::min();
 
+// SQLite's files beside a database: a log replaced takes them along, and a new log never opens
+// beside an old one's journal (SQLite would apply it to the new file).
+const std::vector<std::string> kSqliteCompanions = {"-wal", "-shm", "-journal"};
+
 std::string utc_now() {
   const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   std::tm tm{};
@@ -90,7 +96,11 @@ std::int64_t team_code(TeamColor c) {
 }  // namespace
 
 struct MatchLogWriter::Impl {
-  std::string path;
+  std::string path;  // the log's final name
+  std::string file;  // where it is written: PATH.partial until published, or PATH
+  std::optional<StagedOutputFile> staged;
+  // Exceptions in flight at construction: more at destruction means the stack is unwinding.
+  int uncaught = std::uncaught_exceptions();
   std::uint64_t match_seed = 0;
   detail::Database db;
   detail::Statement insert_frame, insert_tick, insert_switch, delete_switches, insert_referee,
@@ -120,10 +130,11 @@ struct MatchLogWriter::Impl {
   std::atomic<std::size_t> batch_left{0};
   bool stop = false;
   bool closed = false;
-  bool error_reported = false;
+  bool close_reported = false;  // close() threw or published once; later calls do nothing
   std::thread thread;
 
-  Impl(const std::string& p, const MatchMetadata& meta);
+  Impl(const std::string& p, const MatchMetadata& meta, const LogWriterOptions& options);
+  void open_database(const MatchMetadata& meta);
   void write_metadata(const MatchMetadata& meta);
   void prepare();
   void run();
@@ -138,6 +149,8 @@ struct MatchLogWriter::Impl {
   void begin();
   void commit();
   void finish();
+  void stop_thread();
+  void publish();
   std::uint64_t intern(const std::string& s);
 
   template <class T, class... A>
@@ -153,12 +166,40 @@ struct MatchLogWriter::Impl {
   }
 };
 
-MatchLogWriter::Impl::Impl(const std::string& p, const MatchMetadata& meta)
+MatchLogWriter::Impl::Impl(const std::string& p, const MatchMetadata& meta,
+                           const LogWriterOptions& options)
     : path(p), match_seed(meta.match_seed) {
-  std::error_code ec;
-  for (const char* suffix : {"", "-wal", "-shm", "-journal"})
-    std::filesystem::remove(path + suffix, ec);
-  db = detail::Database(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+  const OutputTarget target{options.option.empty() ? "match log" : options.option, p,
+                            options.replace, kSqliteCompanions};
+  if (options.readable_while_recording) {
+    claim_output_file(target);
+    file = p;
+  } else {
+    staged.emplace(target, StagedOutputFile::Unfinished::Keep);
+    file = staged->path();
+  }
+  try {
+    open_database(meta);
+    prepare();
+  } catch (...) {
+    // Nothing of a match is in the file yet: the one this constructor created goes.
+    for (auto* s : {&insert_frame, &insert_tick, &insert_switch, &delete_switches, &insert_referee,
+                    &insert_event, &insert_latency, &put_meta, &insert_string})
+      *s = detail::Statement();
+    db.close();
+    if (staged)
+      staged->discard();
+    else
+      discard_output_file(file, kSqliteCompanions);
+    throw;
+  }
+  queue.reserve(kQueueReserve);
+  thread = std::thread([this] { run(); });
+}
+
+void MatchLogWriter::Impl::open_database(const MatchMetadata& meta) {
+  // The file exists, empty, claimed by this writer: SQLite makes a new database of it.
+  db = detail::Database(file, SQLITE_OPEN_READWRITE);
   // The page size must be set before WAL mode fixes it.
   db.exec(("PRAGMA page_size=" + std::to_string(detail::kPageSize)).c_str());
   // A file system without shared memory keeps a rollback journal: recording still works, only
@@ -170,9 +211,6 @@ MatchLogWriter::Impl::Impl(const std::string& p, const MatchMetadata& meta)
   db.exec(detail::kSchemaSql);
   write_metadata(meta);
   db.exec("COMMIT");
-  prepare();
-  queue.reserve(kQueueReserve);
-  thread = std::thread([this] { run(); });
 }
 
 void MatchLogWriter::Impl::write_metadata(const MatchMetadata& meta) {
@@ -502,11 +540,18 @@ void MatchLogWriter::Impl::finish() {
 
 // ---------------------------------------------------------------------------------------------
 
-MatchLogWriter::MatchLogWriter(const std::string& path, const MatchMetadata& meta)
-    : impl_(std::make_unique<Impl>(path, meta)) {}
+MatchLogWriter::MatchLogWriter(const std::string& path, const MatchMetadata& meta,
+                               const LogWriterOptions& options)
+    : impl_(std::make_unique<Impl>(path, meta, options)) {}
 
 MatchLogWriter::~MatchLogWriter() {
   try {
+    // The run that recorded failed: what was written stays PATH.partial, and an older log at
+    // PATH is not replaced by it.
+    if (std::uncaught_exceptions() > impl_->uncaught) {
+      impl_->stop_thread();
+      return;
+    }
     close();
   } catch (...) {
     // A destructor cannot report; close() explicitly to see the error.
@@ -549,19 +594,41 @@ void MatchLogWriter::set_final(const std::string& key, const std::string& value)
   impl_->push<FinalItem>(FinalItem{key, value});
 }
 
+void MatchLogWriter::Impl::stop_thread() {
+  {
+    std::lock_guard lock(mutex);
+    closed = true;
+    stop = true;
+  }
+  wake.notify_one();
+  if (thread.joinable()) thread.join();
+}
+
+void MatchLogWriter::Impl::publish() {
+  // A reader still attached when the writer closed keeps the WAL: the log is then the partial
+  // file and its -wal together, and renaming the file alone would lose the last commits.
+  std::error_code ec;
+  if (std::filesystem::exists(file + "-wal", ec))
+    throw std::runtime_error(path + ": a reader held " + file + " open as it closed, so " + file +
+                             "-wal was not folded into it; the complete log is those two files");
+  staged->publish();
+}
+
 void MatchLogWriter::close() {
   Impl& d = *impl_;
-  {
-    std::lock_guard lock(d.mutex);
-    d.closed = true;
-    d.stop = true;
-  }
-  d.wake.notify_one();
-  if (d.thread.joinable()) d.thread.join();
-  if (!d.error.empty() && !d.error_reported) {
-    d.error_reported = true;
-    throw std::runtime_error(d.path + ": writing the match log failed: " + d.error);
-  }
+  d.stop_thread();
+  if (d.close_reported) return;
+  d.close_reported = true;
+  if (!d.error.empty())
+    throw std::runtime_error(d.path + ": writing the match log failed: " + d.error +
+                             (d.staged ? "; what was written is in " + d.file : std::string()));
+  if (!d.staged) return;
+  d.publish();
+  d.file = d.path;
+}
+
+const std::string& MatchLogWriter::file_path() const {
+  return impl_->file;
 }
 
 std::size_t MatchLogWriter::pending() const {

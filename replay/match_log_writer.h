@@ -3,6 +3,11 @@
 // writes batches in SQLite transactions, committing at least every 0.5 s of match time (or 30
 // frames, or 0.25 s of wall time when frames stop coming), so a recording killed with SIGKILL
 // still holds everything up to about its last half second.
+// Nothing at the path is ever destroyed (platform/output_path.h): an existing log is replaced
+// only with LogWriterOptions::replace, and only when it is a regular file. A log is written as
+// PATH.partial and renamed onto PATH when closed, so that PATH never holds a log cut short and an
+// old log is replaced only by a complete one; a live recording, which must be readable while it
+// grows, is written under PATH from the start instead (readable_while_recording).
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -15,12 +20,27 @@
 
 namespace vsss::replay {
 
+struct LogWriterOptions {
+  // What named the path, for messages ("--out"); the path alone when empty.
+  std::string option;
+  // A regular file at the path (or at PATH.partial, left by an interrupted recording) and its
+  // SQLite companions (-wal, -shm, -journal) are replaced (--force); anything else is refused.
+  bool replace = false;
+  // Written under PATH from the start, so that a reader can open it during the match (live
+  // play); a recording killed midway then leaves its log, cut short, at PATH.
+  bool readable_while_recording = false;
+};
+
 class MatchLogWriter {
  public:
-  // Creates (overwrites) the file and writes the metadata before returning; throws
-  // std::runtime_error naming the path when the file cannot be created.
-  MatchLogWriter(const std::string& path, const MatchMetadata& meta);
-  ~MatchLogWriter();  // close(), swallowing its error
+  // Claims the file (PATH.partial, or PATH when readable while recording) and writes the
+  // metadata before returning; throws std::runtime_error naming the option and the path when
+  // something is at the path that may not be replaced, or the file cannot be created.
+  MatchLogWriter(const std::string& path, const MatchMetadata& meta,
+                 const LogWriterOptions& options = {});
+  // close(), swallowing its error; while an exception unwinds the stack, closes without
+  // renaming: the log stays PATH.partial, and a failed run never replaces an old log.
+  ~MatchLogWriter();
   MatchLogWriter(const MatchLogWriter&) = delete;
   MatchLogWriter& operator=(const MatchLogWriter&) = delete;
 
@@ -36,9 +56,15 @@ class MatchLogWriter {
   // A meta value written at the end, e.g. the score ("final.<key>" in the meta table).
   void set_final(const std::string& key, const std::string& value);
 
-  // Writes everything queued, checkpoints the WAL into the file, joins the thread; idempotent.
-  // Throws std::runtime_error (once) when the background thread failed to write.
+  // Writes everything queued, checkpoints the WAL into the file, joins the thread, renames
+  // PATH.partial onto PATH; idempotent. Throws std::runtime_error (once) when the background
+  // thread failed to write or the rename failed; the log then stays PATH.partial (the message
+  // names it).
   void close();
+
+  // Where the log is: PATH.partial until close() renamed it, or PATH from the start when
+  // readable while recording.
+  const std::string& file_path() const;
 
   // Items handed over and not yet written (for monitoring a live recording).
   std::size_t pending() const;

@@ -141,11 +141,39 @@ Reexecution::Reexecution(const MatchMetadata& meta, TeamColor color,
     : team_(config ? std::move(config) : recorded_config(meta, color),
             recorded_setup(meta, color, keep_rrt_trees), clock) {}
 
+namespace {
+
+// Why none of `team`'s recorded decisions could be compared.
+std::string nothing_compared(const MatchLogReader& log, TeamColor team) {
+  const std::string c = color_name(team);
+  if (log.trace_count(team) == 0) return c + ": the log holds no " + c + " trace to compare";
+  if (log.frame_count() == 0)
+    return c +
+           ": no decision compared, the log holds no complete frame (a frame row with the "
+           "trace of every traced team)";
+  return c + ": no decision compared, none of its traces is on a complete frame";
+}
+
+// The teams the log says are traced (meta traced.<colour>) of which it holds no trace: their
+// ticks were lost, and with them every frame is incomplete.
+void announced_without_traces(const MatchLogReader& log, std::vector<std::string>& out) {
+  for (TeamColor team : {TeamColor::Yellow, TeamColor::Blue}) {
+    if (!log.traced(team) || log.trace_count(team) > 0) continue;
+    const std::string c = color_name(team);
+    out.push_back(c + ": the log announces " + c + "'s traces (meta traced." + c +
+                  ") but holds none");
+  }
+}
+
+}  // namespace
+
 VerifyResult verify(const MatchLogReader& log, const RecordedInputs& inputs, const Clock& clock) {
   VerifyResult r;
   const auto t0 = std::chrono::steady_clock::now();
   r.teams = strategy_teams(log.metadata());
+  announced_without_traces(log, r.unverified);
   for (TeamColor team : r.teams) {
+    const std::int64_t checked_before = r.frames_checked;
     Reexecution rx(log.metadata(), team, nullptr, false, clock);
     const std::int64_t ticked =
         run_against_recorded(log, inputs, team, rx, r.traces_missing,
@@ -158,6 +186,10 @@ VerifyResult verify(const MatchLogReader& log, const RecordedInputs& inputs, con
                                return false;
                              });
     r.frames_replayed = std::max(r.frames_replayed, ticked);
+    // A team announced without traces has its sentence already.
+    const bool announced_without = log.traced(team) && log.trace_count(team) == 0;
+    if (r.frames_checked == checked_before && !announced_without)
+      r.unverified.push_back(nothing_compared(log, team));
   }
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

@@ -80,7 +80,15 @@ struct VerifyResult {
   std::int64_t frames_replayed = 0;  // frames the slowest team ticked
   std::int64_t traces_missing = 0;   // frames ticked without a recorded trace to compare (damage)
   std::optional<Divergence> first;   // the earliest divergence over all teams
+  // Why the log does not show that its decisions re-execute although none diverged, one
+  // sentence each: a strategy team none of whose decisions could be compared (a log cut short,
+  // its frames or traces gone), a team whose traces the log announces (meta traced.<colour>)
+  // but holds none of.
+  std::vector<std::string> unverified;
   double wall_s = 0.0;
+
+  // Every team's decisions compared, at least one, and all re-executed identically.
+  bool ok() const { return !first && unverified.empty() && frames_checked > 0; }
 };
 
 VerifyResult verify(const MatchLogReader& log, const RecordedInputs& inputs, const Clock& clock);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -195,13 +196,20 @@ void Canvas::write_png(const std::string& path) const {
   // Fastest zlib level: the figures are flat colours and compress well anyway, and the report
   // writes dozens of them.
   const std::vector<int> params{cv::IMWRITE_PNG_COMPRESSION, 1};
+  // Encoded in memory, so that the file is a PNG whatever its name says (imwrite would choose by
+  // the name, and the commands write PATH.partial before renaming it).
+  std::vector<std::uint8_t> png;
   bool ok = false;
   try {
-    ok = cv::imwrite(path, impl_->image, params);
+    ok = cv::imencode(".png", impl_->image, png, params);
   } catch (const cv::Exception& e) {
     throw std::runtime_error("cannot write " + path + ": " + e.what());
   }
-  if (!ok) throw std::runtime_error("cannot write " + path);
+  if (!ok) throw std::runtime_error("cannot write " + path + ": the PNG encoder failed");
+  std::ofstream f(path, std::ios::binary | std::ios::trunc);
+  f.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
+  f.close();
+  if (!f) throw std::runtime_error("cannot write " + path);
 }
 
 struct VideoWriter::Impl {

@@ -62,8 +62,9 @@ void MatchLogRecorder::on_progress(double fraction) {
 }
 
 MatchSummary record_match(const MatchSettings& settings, const replay::MatchMetadata& meta,
-                          const std::string& path, const Clock& clock, MatchObserver* next) {
-  replay::MatchLogWriter log(path, meta);
+                          const std::string& path, const Clock& clock, MatchObserver* next,
+                          const replay::LogWriterOptions& options) {
+  replay::MatchLogWriter log(path, meta, options);
   MatchLogRecorder recorder(log, next);
   const MatchSummary m = run_match(settings, &recorder, clock);
   log.set_final("score_yellow", std::to_string(m.score.yellow));

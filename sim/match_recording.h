@@ -36,8 +36,11 @@ class MatchLogRecorder final : public MatchObserver {
 
 // Plays the match with `settings` and records it into `path` with `meta` (match_metadata() and
 // whatever the caller adds), then the final score, frame count and state hash; closes the log.
+// The log is PATH.partial until then (replay/match_log_writer.h): a match that fails or is
+// killed never leaves a log cut short at `path`, nor replaces one that was there.
 MatchSummary record_match(const MatchSettings& settings, const replay::MatchMetadata& meta,
                           const std::string& path, const Clock& clock,
-                          MatchObserver* next = nullptr);
+                          MatchObserver* next = nullptr,
+                          const replay::LogWriterOptions& options = {});
 
 }  // namespace vsss::sim

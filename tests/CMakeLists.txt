@@ -14,6 +14,7 @@ endfunction()
 set(vsss_test_dirs
     core/bt core/control core/determinism core/geometry core/planning core/positioning core/team
     core/world
+    platform
     sim/physics sim/calibration sim/referee sim/match
     replay/log replay/replay replay/step
     analysis reports

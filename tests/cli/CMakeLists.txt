@@ -11,3 +11,5 @@ add_test(NAME cli.format_1_0_log COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format_1_0_
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME cli.tree_leaves COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tree_leaves_test.sh $<TARGET_FILE:vsss>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+add_test(NAME cli.outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/outputs_test.sh $<TARGET_FILE:vsss>
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

@@ -49,6 +49,24 @@ if command -v sqlite3 > /dev/null; then
   echo "latency p99 from the log: $p99 ns"
   [ "$p99" -gt 0 ] && [ "$p99" -lt 100000000 ] || fail "latency p99 $p99 ns"
 fi
+# An existing log is never recorded over without --force (a live log is written under its name
+# from the start: refused before any socket opens), nor anything but a regular file with it.
+cp "$log" "$dir/m.copy"
+mkfifo "$dir/fifo.vsslog"
+refused() {
+  out=$("$vsss" live --team blue --vision 127.0.0.1:$vport --referee none \
+    --output firasim:127.0.0.1:$cport --frames 10 --no-status "$@" 2>&1)
+  local rc=$?
+  [ $rc = 2 ] || fail "live $* exited $rc: $out"
+}
+refused --record "$log"
+echo "$out" | grep -qF -- "--record $log: exists; use --force to replace it" || fail "message: $out"
+refused --record ""
+echo "$out" | grep -qF -- "--record: the path is empty" || fail "empty --record: $out"
+refused --record "$dir/fifo.vsslog" --force
+echo "$out" | grep -qF -- "--record $dir/fifo.vsslog: is a FIFO" || fail "FIFO message: $out"
+cmp -s "$log" "$dir/m.copy" || fail "a refused live run changed the log"
+[ -p "$dir/fifo.vsslog" ] || fail "the FIFO was touched"
 # Recording by default into logs/ under the working directory, the status line into a pipe, and
 # SIGTERM: zero speeds, the log closed, exit 0.
 config=$PWD/config

@@ -4,6 +4,7 @@ vsss_add_test(test_replay_log
     damage_test.cpp
     kill_test.cpp
     metadata_test.cpp
+    output_test.cpp
     reencode_test.cpp
     round_trip_test.cpp
     size_test.cpp

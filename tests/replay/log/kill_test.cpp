@@ -1,11 +1,14 @@
 // A recording killed mid-match (SIGKILL, or an exit that never closes the writer) opens
-// afterwards with every frame up to about half a second before the kill, exactly as written;
-// and a reader may open a recording in progress.
+// afterwards with every frame up to about half a second before the kill, exactly as written:
+// as PATH.partial, the log that was at PATH untouched, for a simulated match; at PATH for a live
+// one, written there from the start so that a reader may open a recording in progress.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <fstream>
+#include <iterator>
 #include <thread>
 
 #include "tests/replay/log/log_test_util.h"
@@ -19,12 +22,17 @@ constexpr double kFrameRateHz = 60.0;
 constexpr double kPlaybackSpeed = 2.0;
 
 enum class Death { Sigkill, ExitWithoutClose };
+enum class Recording { Simulated, Live };
 
 // In the child: records the synthetic match, paced, and dies right after handing over the
-// traces of frame kFramesBeforeKill - 1, without closing the writer.
-[[noreturn]] void record_and_die(const std::string& path, Death death) {
+// traces of frame kFramesBeforeKill - 1, without closing the writer. A log already at `path`
+// is to be replaced.
+[[noreturn]] void record_and_die(const std::string& path, Death death, Recording recording) {
   SyntheticMatch match({.seed = 21});
-  MatchLogWriter* writer = new MatchLogWriter(path, match.metadata());
+  LogWriterOptions options;
+  options.replace = true;
+  options.readable_while_recording = recording == Recording::Live;
+  MatchLogWriter* writer = new MatchLogWriter(path, match.metadata(), options);
   const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < kFramesBeforeKill; ++i) {
     std::this_thread::sleep_until(
@@ -37,12 +45,21 @@ enum class Death { Sigkill, ExitWithoutClose };
   _exit(0);
 }
 
-void check_killed_recording(Death death) {
+std::string file_bytes(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(f), {});
+}
+
+void check_killed_recording(Death death, Recording recording) {
   TempDir dir;
   const std::string path = dir.file("killed.vsslog");
+  // The log of an earlier match at the path, which a simulated recording replaces only once
+  // complete (a live one, written in place, replaces it when it starts).
+  write_synthetic_match(path, 10, {.seed = 3});
+  const std::string old_log = file_bytes(path);
   const pid_t child = fork();
   ASSERT_GE(child, 0);
-  if (child == 0) record_and_die(path, death);
+  if (child == 0) record_and_die(path, death, recording);
   int status = 0;
   ASSERT_EQ(waitpid(child, &status, 0), child);
   if (death == Death::Sigkill) {
@@ -52,7 +69,13 @@ void check_killed_recording(Death death) {
     ASSERT_TRUE(WIFEXITED(status));
   }
 
-  const auto reader = MatchLogReader::open(path);
+  std::string killed = path;
+  if (recording == Recording::Simulated) {
+    EXPECT_EQ(file_bytes(path), old_log) << "the old log was touched";
+    killed = path + ".partial";
+    ASSERT_TRUE(std::filesystem::exists(killed));
+  }
+  const auto reader = MatchLogReader::open(killed);
   // T is the match time of the last frame handed over; everything up to T - 1 s must be there.
   const double t_kill = (kFramesBeforeKill - 1) / kFrameRateHz;
   const auto must_have = static_cast<std::int64_t>((t_kill - 1.0) * kFrameRateHz);
@@ -80,12 +103,16 @@ void check_killed_recording(Death death) {
   EXPECT_TRUE(reader.damage().empty()) << reader.damage().front();
 }
 
-TEST(MatchLogKilled, SigkillKeepsAllButTheLastHalfSecond) {
-  check_killed_recording(Death::Sigkill);
+TEST(MatchLogKilled, SigkillKeepsAllButTheLastHalfSecondInThePartialFile) {
+  check_killed_recording(Death::Sigkill, Recording::Simulated);
 }
 
-TEST(MatchLogKilled, ExitWithoutCloseKeepsAllButTheLastHalfSecond) {
-  check_killed_recording(Death::ExitWithoutClose);
+TEST(MatchLogKilled, ExitWithoutCloseKeepsAllButTheLastHalfSecondInThePartialFile) {
+  check_killed_recording(Death::ExitWithoutClose, Recording::Simulated);
+}
+
+TEST(MatchLogKilled, SigkillOfALiveRecordingKeepsAllButTheLastHalfSecond) {
+  check_killed_recording(Death::Sigkill, Recording::Live);
 }
 
 // A reader opening the file during a live recording (WAL mode) sees every frame committed so
@@ -94,7 +121,10 @@ TEST(MatchLogLive, ReaderDuringRecordingSeesCommittedFrames) {
   TempDir dir;
   const std::string path = dir.file("live.vsslog");
   SyntheticMatch match({.seed = 8});
-  MatchLogWriter writer(path, match.metadata());
+  LogWriterOptions options;
+  options.readable_while_recording = true;
+  MatchLogWriter writer(path, match.metadata(), options);
+  EXPECT_EQ(writer.file_path(), path);
   for (int i = 0; i < 100; ++i) {
     writer.add_frame(match.next_frame());
     writer.add_trace(TeamColor::Yellow, match.trace(TeamColor::Yellow));

@@ -2,6 +2,7 @@
 // frame of a tampered row; diff finds nothing with the recorded configuration and frames with a
 // changed one; regenerated RRT trees have the recorded sizes, and a warm start a few seconds
 // before a frame regenerates the same trees as a re-execution from the first frame.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
@@ -57,6 +58,17 @@ class ReexecutionTest : public ::testing::Test {
     EXPECT_EQ(sqlite3_changes(db), 1) << statement;
     sqlite3_close(db);
   }
+  // Statements that change any number of rows (at least one).
+  static void sql_rows(const std::string& file, const std::string& statements) {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
+    char* error = nullptr;
+    const int rc = sqlite3_exec(db, statements.c_str(), nullptr, nullptr, &error);
+    EXPECT_EQ(rc, SQLITE_OK) << (error ? error : "");
+    sqlite3_free(error);
+    EXPECT_GT(sqlite3_total_changes(db), 0) << statements;
+    sqlite3_close(db);
+  }
 
   static test::TempDir* dir_;
   static std::int64_t frames_;
@@ -103,6 +115,60 @@ TEST_F(ReexecutionTest, VerifyPassesOnTheLogAsWritten) {
   EXPECT_EQ(r.frames_checked, 2 * frames_);
   EXPECT_EQ(r.frames_replayed, frames_);
   EXPECT_EQ(r.traces_missing, 0);
+  EXPECT_TRUE(r.unverified.empty()) << r.unverified.front();
+  EXPECT_TRUE(r.ok());
+}
+
+// A verification that compared nothing is no verification: every frame gone, the log still
+// opens (metadata, traces), and verify says why it could not check.
+TEST_F(ReexecutionTest, VerifyOfALogWithoutFramesIsNotOk) {
+  const std::string file = copy("no_frames.vsslog");
+  sql_rows(file, "DELETE FROM frames");
+  const auto log = MatchLogReader::open(file);
+  const auto r = verify(log, RecordedInputs::load(log), clock_);
+  EXPECT_FALSE(r.first);
+  EXPECT_EQ(r.frames_checked, 0);
+  EXPECT_FALSE(r.ok());
+  ASSERT_EQ(r.unverified.size(), 2u);
+  EXPECT_EQ(r.unverified[0],
+            "yellow: no decision compared, the log holds no complete frame (a frame row with the "
+            "trace of every traced team)");
+  EXPECT_EQ(r.unverified[1].substr(0, 6), "blue: ");
+}
+
+// Blue's ticks lost, its meta traced.blue left: every frame is incomplete without them, and the
+// log says that it should hold them.
+TEST_F(ReexecutionTest, VerifyOfATeamAnnouncedWithoutTracesIsNotOk) {
+  const std::string file = copy("no_blue.vsslog");
+  sql_rows(file,
+           "DELETE FROM ticks WHERE team = " + std::to_string(static_cast<int>(TeamColor::Blue)));
+  const auto log = MatchLogReader::open(file);
+  EXPECT_TRUE(log.traced(TeamColor::Blue));
+  EXPECT_EQ(log.trace_count(TeamColor::Blue), 0);
+  const auto r = verify(log, RecordedInputs::load(log), clock_);
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.frames_checked, 0);
+  EXPECT_THAT(r.unverified,
+              ::testing::Contains("blue: the log announces blue's traces (meta traced.blue) but "
+                                  "holds none"));
+  EXPECT_EQ(r.unverified.size(), 2u);  // and yellow, with no complete frame, checked nothing
+}
+
+// Without the meta key too, yellow's frames are complete and verify; blue, a strategy team the
+// log holds nothing of, is not verified, and the result says so rather than "ok".
+TEST_F(ReexecutionTest, VerifyOfAStrategyTeamWithoutTracesIsNotOk) {
+  const std::string file = copy("blue_gone.vsslog");
+  sql_rows(file,
+           "DELETE FROM ticks WHERE team = " + std::to_string(static_cast<int>(TeamColor::Blue)) +
+               "; DELETE FROM meta WHERE key = 'traced.blue'");
+  const auto log = MatchLogReader::open(file);
+  EXPECT_FALSE(log.traced(TeamColor::Blue));
+  const auto r = verify(log, RecordedInputs::load(log), clock_);
+  EXPECT_FALSE(r.first);
+  EXPECT_EQ(r.frames_checked, frames_);  // yellow's
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.unverified,
+            (std::vector<std::string>{"blue: the log holds no blue trace to compare"}));
 }
 
 TEST_F(ReexecutionTest, VerifyNamesTheFrameOfAChangedRefereeCommand) {

@@ -1,0 +1,1 @@
+vsss_add_test(test_platform SOURCES output_path_test.cpp staged_output_test.cpp LIBS vsss_platform)

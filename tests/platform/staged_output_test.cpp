@@ -1,0 +1,165 @@
+// Staged outputs (platform/staged_output_file.h, staged_output_directory.h): the final name only
+// ever holds a complete output; an unfinished one is removed or kept as asked; a report's
+// directory keeps every file that is not the report's, and is left as it was when a file of the
+// report may not be written.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "platform/staged_output_directory.h"
+#include "platform/staged_output_file.h"
+#include "tests/support/temp_dir.h"
+
+namespace vsss {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> entries(const std::string& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(StagedOutputFile, WrittenUnderPartialThenRenamed) {
+  test::TempDir dir;
+  const std::string p = dir / "a.png";
+  StagedOutputFile out({"--out", p, false, {}}, StagedOutputFile::Unfinished::Remove);
+  EXPECT_EQ(out.path(), p + ".partial");
+  EXPECT_TRUE(fs::exists(out.path()));
+  EXPECT_FALSE(fs::exists(p));
+  write_file(out.path(), "image");
+  out.publish();
+  EXPECT_EQ(read_file(p), "image");
+  EXPECT_FALSE(fs::exists(p + ".partial"));
+}
+
+TEST(StagedOutputFile, UnfinishedIsRemovedOrKeptAndTheOldOutputStays) {
+  test::TempDir dir;
+  const std::string p = dir / "a.vsslog";
+  write_file(p, "old");
+  {
+    StagedOutputFile out({"--out", p, true, {}}, StagedOutputFile::Unfinished::Remove);
+    write_file(out.path(), "half");
+  }
+  EXPECT_FALSE(fs::exists(p + ".partial"));
+  EXPECT_EQ(read_file(p), "old");
+  {
+    StagedOutputFile out({"--out", p, true, {}}, StagedOutputFile::Unfinished::Keep);
+    write_file(out.path(), "half");
+  }
+  EXPECT_EQ(read_file(p + ".partial"), "half");
+  EXPECT_EQ(read_file(p), "old");
+}
+
+TEST(StagedOutputFile, RefusedBeforeAnythingIsCreated) {
+  test::TempDir dir;
+  const std::string p = dir / "a.png";
+  write_file(p, "old");
+  EXPECT_THROW(StagedOutputFile({"--out", p, false, {}}, StagedOutputFile::Unfinished::Remove),
+               std::runtime_error);
+  EXPECT_FALSE(fs::exists(p + ".partial"));
+  EXPECT_EQ(read_file(p), "old");
+}
+
+TEST(StagedOutputFile, VideoNameKeepsItsExtension) {
+  test::TempDir dir;
+  StagedOutputFile out({"--out", dir / "clip.avi", false, {}}, StagedOutputFile::Unfinished::Remove,
+                       PartialName::BeforeExtension);
+  EXPECT_EQ(out.path(), dir / "clip.partial.avi");
+}
+
+TEST(StagedOutputDirectory, CreatesTheDirectoryAndMovesTheFilesIn) {
+  test::TempDir dir;
+  const std::string p = dir / "report";
+  {
+    StagedOutputDirectory out({"--out", p, false, {}});
+    EXPECT_THAT(out.path(), HasSubstr(p + "/partial-"));
+    write_file(out.path() + "/index.html", "page");
+    write_file(out.path() + "/a.csv", "table");
+    EXPECT_EQ(out.publish(), (std::vector<std::string>{"a.csv", "index.html"}));
+  }
+  EXPECT_EQ(entries(p), (std::vector<std::string>{"a.csv", "index.html"}));
+  EXPECT_EQ(read_file(p + "/index.html"), "page");
+}
+
+TEST(StagedOutputDirectory, FailedRunLeavesNothing) {
+  test::TempDir dir;
+  const std::string p = dir / "report";
+  {
+    StagedOutputDirectory out({"--out", p, false, {}});
+    write_file(out.path() + "/index.html", "page");
+  }
+  EXPECT_FALSE(fs::exists(p));  // created for the run, removed with it
+  fs::create_directory(p);
+  {
+    StagedOutputDirectory out({"--out", p, false, {}});
+    write_file(out.path() + "/index.html", "page");
+  }
+  EXPECT_TRUE(entries(p).empty());  // the user's directory stays, empty as it was
+}
+
+TEST(StagedOutputDirectory, NonEmptyNeedsForceAndKeepsOtherFiles) {
+  test::TempDir dir;
+  const std::string p = dir / "report";
+  fs::create_directory(p);
+  write_file(p + "/notes.txt", "mine");
+  write_file(p + "/index.html", "old page");
+  EXPECT_THROW(StagedOutputDirectory({"--out", p, false, {}}), std::runtime_error);
+  EXPECT_EQ(entries(p), (std::vector<std::string>{"index.html", "notes.txt"}));
+  StagedOutputDirectory out({"--out", p, true, {}});
+  write_file(out.path() + "/index.html", "new page");
+  out.publish();
+  EXPECT_EQ(entries(p), (std::vector<std::string>{"index.html", "notes.txt"}));
+  EXPECT_EQ(read_file(p + "/index.html"), "new page");
+  EXPECT_EQ(read_file(p + "/notes.txt"), "mine");
+}
+
+TEST(StagedOutputDirectory, OneFileThatMayNotBeReplacedStopsThemAll) {
+  test::TempDir dir;
+  const std::string p = dir / "report";
+  fs::create_directories(p + "/index.html");  // a directory where the report writes a file
+  write_file(p + "/a.csv", "old table");
+  StagedOutputDirectory out({"--out", p, true, {}});
+  write_file(out.path() + "/a.csv", "new table");
+  write_file(out.path() + "/index.html", "page");
+  try {
+    out.publish();
+    ADD_FAILURE() << "published over a directory";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr(p + "/index.html: is a directory"));
+    EXPECT_THAT(e.what(), HasSubstr("nothing was written into " + p));
+  }
+  EXPECT_EQ(entries(p), (std::vector<std::string>{"a.csv", "index.html"}));
+  EXPECT_EQ(read_file(p + "/a.csv"), "old table");
+  EXPECT_TRUE(fs::is_directory(p + "/index.html"));
+}
+
+TEST(StagedOutputDirectory, SomethingElseThanADirectoryIsRefused) {
+  test::TempDir dir;
+  const std::string file = dir / "report";
+  write_file(file, "x");
+  EXPECT_THROW(StagedOutputDirectory({"--out", file, true, {}}), std::runtime_error);
+  EXPECT_EQ(read_file(file), "x");
+}
+
+}  // namespace
+}  // namespace vsss
