@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <utility>
 
-#include "tests/sim/physics/physics_test_support.h"
+#include "sim/physics_profile.h"
+#include "tests/sim/physics/physics_scenarios.h"
 
 namespace vsss::sim {
 namespace {
@@ -22,24 +24,26 @@ class Ball : public ::testing::Test {
   PhysicsWorld world_;
 };
 
-// Returns the first ball_in_goal() that is not 0, and the frames it took.
-std::pair<int, int> shoot(PhysicsWorld& world, Vec2 from, Vec2 velocity_mps) {
-  world.place_ball(from, velocity_mps);
-  for (int frames = 1; frames <= 90; ++frames) {
-    world.step();
-    if (world.ball_in_goal() != 0) return {world.ball_in_goal(), frames};
-  }
-  return {0, 90};
-}
+using test::shoot;
 
-TEST_F(Ball, ShotAtTheRightGoalEndsInTheRightPocket) {
+// The goal pockets, under each profile: a shot ends in the pocket it was aimed at; the pocket's
+// back wall returns a hard one, so that it is in for a few frames only and a referee must look at
+// every frame.
+class Pockets : public ::testing::TestWithParam<std::string> {
+ protected:
+  Pockets() : world_(FieldGeometry::division_b(), physics_profile(GetParam())) {
+    test::park_other_robots(world_);
+    world_.place_robot(TeamColor::Blue, 0, Pose{{-0.3, 0.45}, 0.0});
+  }
+  PhysicsWorld world_;
+};
+
+TEST_P(Pockets, ShotAtTheRightGoalEndsInTheRightPocket) {
   const auto [goal, frames] = shoot(world_, {0.3, 0.05}, {2.0, -0.1});
   EXPECT_EQ(goal, 1);
   EXPECT_GT(world_.ball().pose.position_m.x, 0.75 + 0.0215);
   // 0.47 m to cross at about 2 m/s: a quarter of a second.
   EXPECT_NEAR(frames / 60.0, 0.24, 0.03);
-  // The pocket's back wall returns it: a hard shot is in for a few frames only, so a referee must
-  // look at every frame.
   int frames_inside = 1;
   while (world_.ball_in_goal() == 1 && frames_inside < 60) {
     world_.step();
@@ -49,10 +53,12 @@ TEST_F(Ball, ShotAtTheRightGoalEndsInTheRightPocket) {
   EXPECT_LT(world_.ball().velocity_mps.x, 0.0);
 }
 
-TEST_F(Ball, ShotAtTheLeftGoalEndsInTheLeftPocket) {
+TEST_P(Pockets, ShotAtTheLeftGoalEndsInTheLeftPocket) {
   EXPECT_EQ(shoot(world_, {-0.3, -0.05}, {-2.0, 0.0}).first, -1);
   EXPECT_LT(world_.ball().pose.position_m.x, -0.75 - 0.0215);
 }
+
+INSTANTIATE_TEST_SUITE_P(Profiles, Pockets, ::testing::Values("firasim", "legacy"));
 
 TEST_F(Ball, GentleShotStaysInThePocket) {
   EXPECT_EQ(shoot(world_, {0.65, 0.1}, {0.3, 0.0}).first, 1);
@@ -62,25 +68,16 @@ TEST_F(Ball, GentleShotStaysInThePocket) {
 }
 
 TEST_F(Ball, ShotBesideTheGoalBouncesOffTheEndWall) {
-  world_.place_ball({0.4, 0.35}, {1.0, 0.0});
-  double before = 0.0, after = 0.0;
-  for (int i = 0; i < 40 && after == 0.0; ++i) {
-    const double vx = world_.ball().velocity_mps.x;
-    world_.step();
-    EXPECT_EQ(world_.ball_in_goal(), 0);
-    if (vx > 0.0 && world_.ball().velocity_mps.x < 0.0) {
-      before = vx;
-      after = world_.ball().velocity_mps.x;
-    }
-  }
-  ASSERT_LT(after, 0.0) << "never bounced";
+  const test::EndWallBounce r = test::bounce_off_the_end_wall(world_);
+  EXPECT_FALSE(r.goal);
+  ASSERT_LT(r.after_mps, 0.0) << "never bounced";
   // The wall's restitution, less one frame of rolling resistance: in the air after a hit at
   // 1 m/s, it does not feel its spin yet.
-  EXPECT_NEAR(-after / before, world_.settings().ball_wall_restitution, 0.03);
+  EXPECT_NEAR(-r.after_mps / r.before_mps, world_.settings().ball_wall_restitution, 0.03);
   EXPECT_NEAR(world_.ball().velocity_mps.y, 0.0, 1e-3);
   // Landed 0.06 s later, its spin has taken the rebound down (FIRASim C8: 0.28 x the speed in).
   run_frames(world_, 8);
-  EXPECT_NEAR(-world_.ball().velocity_mps.x / before,
+  EXPECT_NEAR(-world_.ball().velocity_mps.x / r.before_mps,
               world_.settings().ball_wall_rolling_restitution, 0.02);
 }
 

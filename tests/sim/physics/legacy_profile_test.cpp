@@ -10,7 +10,7 @@
 
 #include "core/geometry/angle.h"
 #include "sim/physics_profile.h"
-#include "tests/sim/physics/physics_test_support.h"
+#include "tests/sim/physics/physics_scenarios.h"
 
 namespace vsss::sim {
 namespace {
@@ -120,58 +120,26 @@ TEST_F(LegacyDrive, BrakesToAStandstillAndStays) {
 // heading line. Only the substep of the impact moves it (Box2D integrates that substep with the
 // contact's velocity); the next one drops the sideways velocity.
 TEST_F(LegacyDrive, SideImpactDoesNotPushTheRobotOffItsHeadingLine) {
-  const double heading = std::numbers::pi / 4.0;
-  const Vec2 start{-0.2, -0.2};
-  world_.place_robot(TeamColor::Blue, 0, Pose{start, heading});
-  const Vec2 left = Pose{start, heading}.forward().perpendicular();
-  world_.place_ball(start + left * 0.2, left * -2.0);
-  double worst_off_line = 0.0;
-  bool hit = false;
-  for (int i = 0; i < 40; ++i) {
-    world_.step();
-    worst_off_line =
-        std::max(worst_off_line, std::abs((blue0().pose.position_m - start).dot(left)));
-    hit = hit || world_.ball().velocity_mps.dot(left) > 0.0;
-  }
-  EXPECT_TRUE(hit) << "the ball never bounced off the robot";
-  EXPECT_LT(worst_off_line, 0.0025);
-  EXPECT_NEAR(blue0().pose.heading_rad, heading, 1e-3);
-  std::printf("side impact on a standing robot: %.2e m off the heading line\n", worst_off_line);
+  const test::SideImpact r = test::side_impact_on_a_standing_robot(world_);
+  EXPECT_TRUE(r.hit) << "the ball never bounced off the robot";
+  EXPECT_LT(r.worst_off_line_m, 0.0025);
+  EXPECT_NEAR(r.heading_rad, r.start_heading_rad, 1e-3);
+  std::printf("side impact on a standing robot: %.2e m off the heading line\n", r.worst_off_line_m);
 }
 
 // Driving, and hit off-centre so that it also turns: whatever the heading becomes, the robot
 // moves along it, never sideways (summed frame by frame across its own heading).
 TEST_F(LegacyDrive, HitWhileDrivingTurnsTheRobotButNeverSlidesIt) {
-  const Vec2 start{-0.2, -0.2};
-  world_.place_robot(TeamColor::Blue, 0, Pose{start, std::numbers::pi / 4.0});
-  world_.set_command(TeamColor::Blue, 0, {10.0, 10.0});
-  const Pose p0 = blue0().pose;
-  const Vec2 left = p0.forward().perpendicular();
-  world_.place_ball(start + p0.forward() * 0.02 + left * 0.2, left * -2.0);
-  double sideways = 0.0;
-  for (int i = 0; i < 40; ++i) {
-    const Pose before = blue0().pose;
-    world_.step();
-    const Pose after = blue0().pose;
-    const double mid_heading =
-        before.heading_rad + angle_difference_rad(after.heading_rad, before.heading_rad) / 2.0;
-    sideways += std::abs((after.position_m - before.position_m)
-                             .dot(Vec2::from_polar(1.0, mid_heading).perpendicular()));
-  }
-  EXPECT_GT(std::abs(angle_difference_rad(blue0().pose.heading_rad, p0.heading_rad)), 0.05)
-      << "the hit was meant to turn the robot";
-  EXPECT_LT(sideways, 0.003);
-  EXPECT_NEAR(forward_speed(), 0.1877, 0.005);  // and drives on at its steady speed
-  std::printf("hit while driving: turned %.3f rad, slid %.2e m sideways in all\n",
-              angle_difference_rad(blue0().pose.heading_rad, p0.heading_rad), sideways);
+  const test::DrivingHit r = test::hit_while_driving(world_);
+  EXPECT_GT(std::abs(r.turned_rad), 0.05) << "the hit was meant to turn the robot";
+  EXPECT_LT(r.sideways_m, 0.003);
+  EXPECT_NEAR(r.forward_mps, 0.1877, 0.005);  // and drives on at its steady speed
+  std::printf("hit while driving: turned %.3f rad, slid %.2e m sideways in all\n", r.turned_rad,
+              r.sideways_m);
 }
 
 TEST_F(LegacyDrive, WallStopsTheRobotAtItsFace) {
-  world_.place_robot(TeamColor::Blue, 0, Pose{{0.0, 0.3}, std::numbers::pi / 2.0});
-  world_.set_command(TeamColor::Blue, 0, {30.0, 30.0});
-  run_frames(world_, 120);
-  const double face_gap = world_.field().half_width_m() -
-                          (blue0().pose.position_m.y + world_.settings().robot.size_m / 2);
+  const double face_gap = test::face_gap_pushing_a_wall(world_);
   EXPECT_LT(std::abs(face_gap), 0.001);  // within a millimetre of the wall, either way
   std::printf("robot face to wall while pushing: %.2e m\n", face_gap);
 }
@@ -185,37 +153,9 @@ class LegacyBall : public ::testing::Test {
   PhysicsWorld world_;
 };
 
-// Returns the first ball_in_goal() that is not 0, and the frames it took.
-std::pair<int, int> shoot(PhysicsWorld& world, Vec2 from, Vec2 velocity_mps) {
-  world.place_ball(from, velocity_mps);
-  for (int frames = 1; frames <= 90; ++frames) {
-    world.step();
-    if (world.ball_in_goal() != 0) return {world.ball_in_goal(), frames};
-  }
-  return {0, 90};
-}
+using test::shoot;
 
-TEST_F(LegacyBall, ShotAtTheRightGoalEndsInTheRightPocket) {
-  const auto [goal, frames] = shoot(world_, {0.3, 0.05}, {2.0, -0.1});
-  EXPECT_EQ(goal, 1);
-  EXPECT_GT(world_.ball().pose.position_m.x, 0.75 + 0.0215);
-  // 0.47 m to cross at about 2 m/s: a quarter of a second.
-  EXPECT_NEAR(frames / 60.0, 0.24, 0.03);
-  // The pocket's back wall returns it (restitution 0.6): a hard shot is in for a few frames only,
-  // so a referee must look at every frame.
-  int frames_inside = 1;
-  while (world_.ball_in_goal() == 1 && frames_inside < 60) {
-    world_.step();
-    ++frames_inside;
-  }
-  EXPECT_GE(frames_inside, 3);
-  EXPECT_LT(world_.ball().velocity_mps.x, 0.0);
-}
-
-TEST_F(LegacyBall, ShotAtTheLeftGoalEndsInTheLeftPocket) {
-  EXPECT_EQ(shoot(world_, {-0.3, -0.05}, {-2.0, 0.0}).first, -1);
-  EXPECT_LT(world_.ball().pose.position_m.x, -0.75 - 0.0215);
-}
+// The goal pockets under this profile: ball_test.cpp (Pockets, both profiles).
 
 TEST_F(LegacyBall, GentleShotStaysInThePocket) {
   EXPECT_EQ(shoot(world_, {0.65, 0.1}, {0.4, 0.0}).first, 1);
@@ -225,20 +165,11 @@ TEST_F(LegacyBall, GentleShotStaysInThePocket) {
 }
 
 TEST_F(LegacyBall, ShotBesideTheGoalBouncesOffTheEndWall) {
-  world_.place_ball({0.4, 0.35}, {1.0, 0.0});
-  double before = 0.0, after = 0.0;
-  for (int i = 0; i < 40 && after == 0.0; ++i) {
-    const double vx = world_.ball().velocity_mps.x;
-    world_.step();
-    EXPECT_EQ(world_.ball_in_goal(), 0);
-    if (vx > 0.0 && world_.ball().velocity_mps.x < 0.0) {
-      before = vx;
-      after = world_.ball().velocity_mps.x;
-    }
-  }
-  ASSERT_LT(after, 0.0) << "never bounced";
+  const test::EndWallBounce r = test::bounce_off_the_end_wall(world_);
+  EXPECT_FALSE(r.goal);
+  ASSERT_LT(r.after_mps, 0.0) << "never bounced";
   // The wall's restitution, less one frame of rolling resistance.
-  EXPECT_NEAR(-after / before, world_.settings().ball_wall_restitution, 0.03);
+  EXPECT_NEAR(-r.after_mps / r.before_mps, world_.settings().ball_wall_restitution, 0.03);
   EXPECT_NEAR(world_.ball().velocity_mps.y, 0.0, 1e-3);
 }
 

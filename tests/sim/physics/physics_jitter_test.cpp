@@ -1,5 +1,6 @@
 // The per-match physics jitter: none at scale 0, the same draw for the same seed, within the
-// documented ranges, and applied to the fields it names (sim/match/ checks that the log records it).
+// documented ranges, and applied to the fields it names (sim/match/ checks that the log records
+// it).
 #include "sim/physics_jitter.h"
 
 #include <gtest/gtest.h>

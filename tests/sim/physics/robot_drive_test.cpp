@@ -9,7 +9,7 @@
 #include <numbers>
 
 #include "core/geometry/angle.h"
-#include "tests/sim/physics/physics_test_support.h"
+#include "tests/sim/physics/physics_scenarios.h"
 
 namespace vsss::sim {
 namespace {
@@ -179,58 +179,26 @@ TEST_F(RobotDrive, CommandPersistsUntilChanged) {
 // A ball hitting a standing robot's side at 2 m/s, aimed at its centre: the robot stays on its
 // heading line (its wheels' sideways grip stops the little the ball gives it at once).
 TEST_F(RobotDrive, SideImpactDoesNotPushTheRobotOffItsHeadingLine) {
-  const double heading = std::numbers::pi / 4.0;
-  const Vec2 start{-0.2, -0.2};
-  world_.place_robot(TeamColor::Blue, 0, Pose{start, heading});
-  const Vec2 left = Pose{start, heading}.forward().perpendicular();
-  world_.place_ball(start + left * 0.2, left * -2.0);
-  double worst_off_line = 0.0;
-  bool hit = false;
-  for (int i = 0; i < 40; ++i) {
-    world_.step();
-    worst_off_line =
-        std::max(worst_off_line, std::abs((blue0().pose.position_m - start).dot(left)));
-    hit = hit || world_.ball().velocity_mps.dot(left) > 0.0;
-  }
-  EXPECT_TRUE(hit) << "the ball never bounced off the robot";
-  EXPECT_LT(worst_off_line, 0.001);
-  EXPECT_NEAR(blue0().pose.heading_rad, heading, 1e-3);
-  std::printf("side impact on a standing robot: %.2e m off the heading line\n", worst_off_line);
+  const test::SideImpact r = test::side_impact_on_a_standing_robot(world_);
+  EXPECT_TRUE(r.hit) << "the ball never bounced off the robot";
+  EXPECT_LT(r.worst_off_line_m, 0.001);
+  EXPECT_NEAR(r.heading_rad, r.start_heading_rad, 1e-3);
+  std::printf("side impact on a standing robot: %.2e m off the heading line\n", r.worst_off_line_m);
 }
 
 // Driving, and hit off-centre so that it also turns: whatever the heading becomes, the robot
 // moves along it, but for the millimetre its grip lets it slide.
 TEST_F(RobotDrive, HitWhileDrivingTurnsTheRobotButHardlySlidesIt) {
-  const Vec2 start{-0.2, -0.2};
-  world_.place_robot(TeamColor::Blue, 0, Pose{start, std::numbers::pi / 4.0});
-  world_.set_command(TeamColor::Blue, 0, {10.0, 10.0});
-  const Pose p0 = blue0().pose;
-  const Vec2 left = p0.forward().perpendicular();
-  world_.place_ball(start + p0.forward() * 0.02 + left * 0.2, left * -2.0);
-  double sideways = 0.0;
-  for (int i = 0; i < 40; ++i) {
-    const Pose before = blue0().pose;
-    world_.step();
-    const Pose after = blue0().pose;
-    const double mid_heading =
-        before.heading_rad + angle_difference_rad(after.heading_rad, before.heading_rad) / 2.0;
-    sideways += std::abs((after.position_m - before.position_m)
-                             .dot(Vec2::from_polar(1.0, mid_heading).perpendicular()));
-  }
-  EXPECT_GT(std::abs(angle_difference_rad(blue0().pose.heading_rad, p0.heading_rad)), 0.01)
-      << "the hit was meant to turn the robot";
-  EXPECT_LT(sideways, 0.002);
-  EXPECT_NEAR(forward_speed(), 0.2, 0.005);  // and drives on at its steady speed
-  std::printf("hit while driving: turned %.3f rad, slid %.2e m sideways in all\n",
-              angle_difference_rad(blue0().pose.heading_rad, p0.heading_rad), sideways);
+  const test::DrivingHit r = test::hit_while_driving(world_);
+  EXPECT_GT(std::abs(r.turned_rad), 0.01) << "the hit was meant to turn the robot";
+  EXPECT_LT(r.sideways_m, 0.002);
+  EXPECT_NEAR(r.forward_mps, 0.2, 0.005);  // and drives on at its steady speed
+  std::printf("hit while driving: turned %.3f rad, slid %.2e m sideways in all\n", r.turned_rad,
+              r.sideways_m);
 }
 
 TEST_F(RobotDrive, WallStopsTheRobotDeadAtItsFace) {
-  world_.place_robot(TeamColor::Blue, 0, Pose{{0.0, 0.3}, std::numbers::pi / 2.0});
-  world_.set_command(TeamColor::Blue, 0, {30.0, 30.0});
-  run_frames(world_, 120);
-  const double face_gap = world_.field().half_width_m() -
-                          (blue0().pose.position_m.y + world_.settings().robot.size_m / 2);
+  const double face_gap = test::face_gap_pushing_a_wall(world_);
   EXPECT_LT(std::abs(face_gap), 0.001);  // within a millimetre of the wall, either way
   EXPECT_LT(blue0().velocity_mps.norm(), 1e-3);
   std::printf("robot face to wall while pushing: %.2e m\n", face_gap);
