@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "tests/support/file_text.h"
 #include "tests/support/temp_dir.h"
 
 namespace vsss {
@@ -20,16 +21,8 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-}
-
-std::string read_file(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using test::read_file;
+using test::write_file;
 
 // The message of what `f` throws, or "" when it throws nothing.
 template <class F>

@@ -13,6 +13,7 @@
 
 #include "platform/staged_output_directory.h"
 #include "platform/staged_output_file.h"
+#include "tests/support/file_text.h"
 #include "tests/support/temp_dir.h"
 
 namespace vsss {
@@ -21,16 +22,8 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-}
-
-std::string read_file(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using test::read_file;
+using test::write_file;
 
 std::vector<std::string> entries(const std::string& dir) {
   std::vector<std::string> out;

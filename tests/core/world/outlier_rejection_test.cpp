@@ -25,18 +25,8 @@ RefereeCommand command(Foul foul) {
   return r;
 }
 
-Frame frame_at(int n) {
-  Frame f;
-  f.number = n;
-  f.time_s = n * kDt;
-  return f;
-}
-
-Frame ball_frame(int n, Vec2 p) {
-  Frame f = frame_at(n);
-  f.ball = {true, p, false, {}};
-  return f;
-}
+using test::ball_frame;
+using test::frame_at;
 
 // A varied stretch of play (SyntheticFrames: the ball and six robots moving over the whole
 // field, a few lost detections, shots), positions only for the ball as from a camera.

@@ -22,18 +22,8 @@ RefereeCommand game_on() {
   return r;
 }
 
-Frame frame_at(int n) {
-  Frame f;
-  f.number = n;
-  f.time_s = n * kDt;
-  return f;
-}
-
-Frame ball_frame(int n, Vec2 p) {
-  Frame f = frame_at(n);
-  f.ball = {true, p, false, {}};
-  return f;
-}
+using test::ball_frame;
+using test::frame_at;
 
 RobotObservation robot(int id, Vec2 p, double heading) {
   return test::seen_robot(id, p, heading);

@@ -259,11 +259,12 @@ TEST(live_loopback, GarbageInTheVisionStreamChangesNoDecision) {
   // And the same as the clean run's. The referee's commands come on another socket than the
   // frames, and two sockets keep no order between them: on a loaded machine a command can take
   // effect a frame later in one run than in the other (the logs say at which frame). Those
-  // frames aside, every decision is the same; there may be one such frame per command. A
-  // different command sent at such a frame moves the own robots in the world model's latency
-  // compensation for the next horizon_frames() frames (docs/world-model.md), so those may
-  // differ too.
-  const int horizon = load_team_config("config").world.horizon_frames();
+  // frames aside, every decision is the same; there may be one such frame per command. The
+  // world model's filters restart at each new referee command (core/world/kalman_track.h), and
+  // its latency compensation replays the commands sent: after such a frame its estimate may
+  // differ in the last bits until it has forgotten that frame, memory_frames() later
+  // (docs/world-model.md), and so may the decisions.
+  const int horizon = load_team_config("config").world.memory_frames();
   int referee_timing = 0;
   std::int64_t differs_until = -1;
   for (std::size_t i = 0; i < frames.size(); ++i) {
