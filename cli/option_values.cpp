@@ -1,5 +1,9 @@
 #include "cli/option_values.h"
 
+#include <fmt/core.h>
+
+#include <cmath>
+
 #include <stdexcept>
 
 namespace vsss::cli {
@@ -14,6 +18,25 @@ TeamKind parse_team_kind(const std::string& value, const std::string& option) {
   for (const TeamKind::Entry& e : TeamKind::registry())
     if (kind && e.id == kind->id() && e.simulated) return *kind;
   throw std::runtime_error(option + ": expected " + TeamKind::names() + ", got '" + value + "'");
+}
+
+CLI::Validator finite_in(double lo, double hi, const std::string& unit) {
+  const std::string range =
+      fmt::format("a finite number in [{:g}, {:g}]{}", lo, hi, unit.empty() ? "" : " " + unit);
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        double v = 0.0;
+        std::size_t used = 0;
+        try {
+          v = std::stod(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != text.size() || used == 0 || !std::isfinite(v) || v < lo || v > hi)
+          return "'" + text + "' is not " + range;
+        return "";
+      },
+      range);
 }
 
 CLI::Option* add_force_flag(CLI::App& cmd, bool& force, const std::string& replaced) {

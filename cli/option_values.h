@@ -15,6 +15,10 @@ TeamColor parse_team_color(const std::string& value, const std::string& option =
 // A kind the simulator plays (TeamKind::names()).
 TeamKind parse_team_kind(const std::string& value, const std::string& option);
 
+// A check for a number option: a finite number (not nan, not inf) within [lo, hi], `unit` for the
+// message and --help ("s", "ms", ""): CLI11's own range checks let NaN through.
+CLI::Validator finite_in(double lo, double hi, const std::string& unit);
+
 // --force: `replaced` (for --help, "an existing --out file") may be replaced; never anything
 // but a regular file.
 CLI::Option* add_force_flag(CLI::App& cmd, bool& force, const std::string& replaced);

@@ -267,7 +267,8 @@ CLI::App& add_replay_command(CLI::App& app, Runner& run) {
                           "Move through the match frame by frame, switch by switch (commands on "
                           "stdin, h for help)");
   c->add_option("log", step->log, "Match log (.vsslog)")->required();
-  c->add_option("--budget-ms", step->budget_ms, "Tick budget for 'b' (default 10 ms)");
+  c->add_option("--budget-ms", step->budget_ms, "Tick budget for 'b' (default 10 ms)")
+      ->check(finite_in(0.001, 1000.0, "ms"));
   c->callback([step, &run] { run = [step] { return run_step(*step); }; });
 
   auto ver = std::make_shared<VerifyOptions>();

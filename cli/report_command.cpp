@@ -51,7 +51,7 @@ void add_report_command(CLI::App& app, Runner& run) {
       ->required();
   add_force_flag(*c, o->force, "the report's files in a non-empty --out directory");
   c->add_option("--budget-ms", o->budget_ms, "The team tick's budget, milliseconds (default 10)")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_in(0.001, 1000.0, "ms"));
   c->callback([o, &run] { run = [o] { return run_report(*o); }; });
 }
 

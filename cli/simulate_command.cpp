@@ -10,6 +10,7 @@
 #include "analysis/quality_analysis_builder.h"
 #include "cli/commands.h"
 #include "cli/option_values.h"
+#include "core/clock/match_timing.h"
 #include "core/version.h"
 #include "platform/tsc_clock.h"
 #include "replay/match_log_writer.h"
@@ -36,6 +37,9 @@ struct SimulateOptions {
   bool no_side_swap = false;
   bool json = false;
 };
+
+// The longest match --duration takes: a day of play (a real match is 600 s).
+constexpr double kMaxMatchS = 86400.0;
 
 // The most frames of camera latency --noise takes: 10 frames is 0.17 s, past any real setup.
 constexpr int kMaxLatencyFrames = 10;
@@ -231,8 +235,8 @@ void print_result(const SimulationResult& r, const SimulateOptions& o) {
 
 void add_options(CLI::App& cmd, SimulateOptions& o) {
   cmd.add_option("--seed", o.seed, "Match seed (planner, vision noise)");
-  cmd.add_option("--duration", o.duration_s, "Match length in seconds (two halves)")
-      ->check(CLI::PositiveNumber);
+  cmd.add_option("--duration", o.duration_s, "Match length in seconds (two halves; a day at most)")
+      ->check(finite_in(kCameraPeriodS, kMaxMatchS, "s"));
   cmd.add_option("--yellow", o.yellow, TeamKind::names());
   cmd.add_option("--blue", o.blue, TeamKind::names());
   cmd.add_option("--yellow-config", o.yellow_config,
@@ -253,7 +257,7 @@ void add_options(CLI::App& cmd, SimulateOptions& o) {
                              "braking +-20 %, robot mass +-15 %, ball rolling +-15 %, ball "
                              "restitution +-0.1 (docs/physics.md)",
                              sim::PhysicsJitter::kMaxScale))
-      ->check(CLI::Range(0.0, sim::PhysicsJitter::kMaxScale));
+      ->check(finite_in(0.0, sim::PhysicsJitter::kMaxScale, ""));
   cmd.add_option("--substeps", o.substeps, "Physics substeps per frame")->check(CLI::Range(1, 64));
   cmd.add_option("--out", o.out,
                  "Match log to write (.vsslog); written as LOG.partial and renamed when the match "

@@ -13,3 +13,5 @@ add_test(NAME cli.tree_leaves COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tree_leaves_te
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME cli.outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/outputs_test.sh $<TARGET_FILE:vsss>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+add_test(NAME cli.option_values COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/option_values_test.sh $<TARGET_FILE:vsss>
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

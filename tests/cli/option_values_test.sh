@@ -1,0 +1,34 @@
+#!/bin/bash
+# Number options are checked before anything runs: NaN, infinities and values out of range are
+# refused with exit 2, the option and the allowed range named, and nothing is written.
+set -uo pipefail
+VSSS=$1
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+expect_refused() {  # option-name, then the command line
+  local option=$1; shift
+  local err
+  err=$("$VSSS" "$@" 2>&1 >/dev/null)
+  local status=$?
+  [ "$status" -eq 2 ] || fail "$* exited $status, not 2"
+  grep -q -- "$option: .* is not a finite number in" <<<"$err" || fail "$*: message: $err"
+}
+expect_refused --duration simulate --duration nan --out "$tmp/a.vsslog"
+expect_refused --duration simulate --duration inf --out "$tmp/a.vsslog"
+expect_refused --duration simulate --duration 1e12 --out "$tmp/a.vsslog"
+expect_refused --duration simulate --duration -5 --out "$tmp/a.vsslog"
+expect_refused --duration simulate --duration 1e-9 --out "$tmp/a.vsslog"
+expect_refused --physics-jitter simulate --physics-jitter nan --out "$tmp/a.vsslog"
+[ -e "$tmp/a.vsslog" ] || [ -e "$tmp/a.vsslog.partial" ] && fail "a refused simulate wrote a log"
+"$VSSS" simulate --duration 1 --out "$tmp/ok.vsslog" > /dev/null || fail "a valid simulate failed"
+expect_refused --budget-ms report "$tmp/ok.vsslog" --out "$tmp/r" --budget-ms nan
+expect_refused --budget-ms report "$tmp/ok.vsslog" --out "$tmp/r" --budget-ms 1e308
+[ -e "$tmp/r" ] && fail "a refused report wrote its directory"
+expect_refused --fps replay video "$tmp/ok.vsslog" --out "$tmp/v.avi" --fps 1e9
+expect_refused --to replay video "$tmp/ok.vsslog" --out "$tmp/v.avi" --to nan
+expect_refused --duration live --team yellow --output firasim --duration nan
+"$VSSS" simulate --bogus > /dev/null 2>&1
+[ $? -eq 2 ] || fail "an unknown option did not exit 2"
+"$VSSS" --help > /dev/null || fail "--help did not exit 0"
+echo "option values: ok"
