@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/option_values.h"
 #include "core/clock/match_timing.h"
 #include "core/team/team.h"
 #include "core/trace/timing_summary.h"
@@ -28,7 +29,8 @@ void add_bench_command(CLI::App& app, Runner& run) {
   CLI::App* cmd = app.add_subcommand("bench", "Time the team's tick over varied game situations");
   cmd->add_option("--frames", o->frames, "Situations to tick (at least 2000)")
       ->check(CLI::Range(2000, 10000000));
-  cmd->add_option("--seed", o->seed, "Seed of the situations and of the planner");
+  cmd->add_option("--seed", o->seed, "Seed of the situations and of the planner")
+      ->check(seed_value());
   cmd->add_option("--config", o->config, "Team configuration directory");
   cmd->add_flag("--json", o->json, "One JSON object instead of a table");
   cmd->callback([o, &run] {

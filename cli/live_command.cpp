@@ -237,7 +237,9 @@ void add_live_command(CLI::App& app, Runner& run) {
       ->check(finite_in(0.0, 1e7, "s"));
   cmd->add_option("--frames", o->frames, "Stop after this many frames ticked (0: no limit)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--seed", o->seed, "Match seed (planner)")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Match seed (planner)")
+      ->capture_default_str()
+      ->check(seed_value());
   cmd->add_option("--side", o->side,
                   "The goal the team defends in the first half: left (-x) or right (+x); "
                   "default FIRASim's (blue left, yellow right)")

@@ -39,6 +39,24 @@ CLI::Validator finite_in(double lo, double hi, const std::string& unit) {
       range);
 }
 
+CLI::Validator seed_value() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const bool digits =
+            !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+        bool fits = digits;
+        if (digits) {
+          try {
+            std::stoull(text);
+          } catch (const std::exception&) {
+            fits = false;
+          }
+        }
+        return fits ? "" : "'" + text + "' is not a whole number from 0 to 18446744073709551615";
+      },
+      "a whole number from 0 to 2^64-1");
+}
+
 CLI::Option* add_force_flag(CLI::App& cmd, bool& force, const std::string& replaced) {
   return cmd.add_flag("--force", force,
                       "Replace " + replaced +

@@ -19,6 +19,10 @@ TeamKind parse_team_kind(const std::string& value, const std::string& option);
 // message and --help ("s", "ms", ""): CLI11's own range checks let NaN through.
 CLI::Validator finite_in(double lo, double hi, const std::string& unit);
 
+// A check for a seed: a whole number from 0 to 2^64 - 1, digits only ("-1" would otherwise wrap
+// round to 2^64 - 1).
+CLI::Validator seed_value();
+
 // --force: `replaced` (for --help, "an existing --out file") may be replaced; never anything
 // but a regular file.
 CLI::Option* add_force_flag(CLI::App& cmd, bool& force, const std::string& replaced);

@@ -234,7 +234,7 @@ void print_result(const SimulationResult& r, const SimulateOptions& o) {
 }
 
 void add_options(CLI::App& cmd, SimulateOptions& o) {
-  cmd.add_option("--seed", o.seed, "Match seed (planner, vision noise)");
+  cmd.add_option("--seed", o.seed, "Match seed (planner, vision noise)")->check(seed_value());
   cmd.add_option("--duration", o.duration_s, "Match length in seconds (two halves; a day at most)")
       ->check(finite_in(kCameraPeriodS, kMaxMatchS, "s"));
   cmd.add_option("--yellow", o.yellow, TeamKind::names());

@@ -28,6 +28,10 @@ expect_refused --budget-ms report "$tmp/ok.vsslog" --out "$tmp/r" --budget-ms 1e
 expect_refused --fps replay video "$tmp/ok.vsslog" --out "$tmp/v.avi" --fps 1e9
 expect_refused --to replay video "$tmp/ok.vsslog" --out "$tmp/v.avi" --to nan
 expect_refused --duration live --team yellow --output firasim --duration nan
+err=$("$VSSS" simulate --seed -1 --out "$tmp/s.vsslog" 2>&1 >/dev/null); status=$?
+[ $status -eq 2 ] && grep -q -- "--seed: '-1' is not a whole number" <<<"$err" || fail "--seed -1: $status $err"
+[ -e "$tmp/s.vsslog" ] && fail "a refused seed wrote a log"
+"$VSSS" simulate --seed 18446744073709551615 --duration 0.1 --out "$tmp/s.vsslog" > /dev/null || fail "the largest seed was refused"
 "$VSSS" simulate --bogus > /dev/null 2>&1
 [ $? -eq 2 ] || fail "an unknown option did not exit 2"
 "$VSSS" --help > /dev/null || fail "--help did not exit 0"
