@@ -51,9 +51,13 @@ bool check_one(const OutputTarget& t, const std::string& p, const std::string& w
   return true;
 }
 
+void require_path(const OutputTarget& t) {
+  if (t.path.empty()) throw std::runtime_error(t.option + ": the path is empty");
+}
+
 void check_with_companions(const OutputTarget& t, const std::string& p,
                            const std::string& what_it_is = {}) {
-  if (t.path.empty()) throw std::runtime_error(t.option + ": the path is empty");
+  require_path(t);
   check_one(t, p, what_it_is);
   for (const std::string& suffix : t.companions) check_one(t, p + suffix, what_it_is);
 }
@@ -133,7 +137,7 @@ std::string partial_path(const std::string& path, PartialName name) {
 }
 
 std::string claim_partial_file(const OutputTarget& t, PartialName name) {
-  if (t.path.empty()) throw std::runtime_error(t.option + ": the path is empty");
+  // An empty t.path is refused by claim's check before anything is created.
   const std::string p = partial_path(t.path, name);
   claim(t, p, " (the output of a run that did not finish: look at it before replacing it)");
   return p;
@@ -170,7 +174,7 @@ void discard_output_file(const std::string& path,
 }
 
 void check_output_directory(const OutputTarget& t) {
-  if (t.path.empty()) throw std::runtime_error(t.option + ": the path is empty");
+  require_path(t);
   struct stat st {};
   if (::stat(t.path.c_str(), &st) != 0) {
     // A dangling symbolic link is not nothing: creating the directory would fail on it anyway.

@@ -124,13 +124,11 @@ std::string inspection_json(const FrameInspection& f, double wall_s) {
   j["referee"] = referee_json(f.referee);
   j["budget_ms"] = ms(f.budget_ns);
   // The frame as the camera gave it: the ball (null when not seen) and the events recorded at it.
-  j["ball"] =
-      f.ball.seen
-          ? ordered_json{{"position_m", {f.ball.position_m.x, f.ball.position_m.y}},
-                         {"velocity_mps", f.ball.has_velocity ? ordered_json{f.ball.velocity_mps.x,
-                                                                             f.ball.velocity_mps.y}
-                                                              : ordered_json(nullptr)}}
-          : ordered_json(nullptr);
+  j["ball"] = f.ball.seen
+                  ? ordered_json{{"position_m", vec(f.ball.position_m)},
+                                 {"velocity_mps", f.ball.has_velocity ? vec(f.ball.velocity_mps)
+                                                                      : ordered_json(nullptr)}}
+                  : ordered_json(nullptr);
   j["events"] = ordered_json::array();
   for (const MatchEvent& e : f.events)
     j["events"].push_back({{"kind", e.kind},

@@ -137,6 +137,9 @@ struct MatchLogWriter::Impl {
   void open_database(const MatchMetadata& meta);
   void write_metadata(const MatchMetadata& meta);
   void prepare();
+  // Finalizes every prepared statement: they hold the schema, and must go before the database
+  // closes or its journal mode changes.
+  void release_statements();
   void run();
   void write(Item& item);
   void write_frame(const Frame& f);
@@ -183,9 +186,7 @@ MatchLogWriter::Impl::Impl(const std::string& p, const MatchMetadata& meta,
     prepare();
   } catch (...) {
     // Nothing of a match is in the file yet: the one this constructor created goes.
-    for (auto* s : {&insert_frame, &insert_tick, &insert_switch, &delete_switches, &insert_referee,
-                    &insert_event, &insert_latency, &put_meta, &insert_string})
-      *s = detail::Statement();
+    release_statements();
     db.close();
     if (staged)
       staged->discard();
@@ -211,6 +212,12 @@ void MatchLogWriter::Impl::open_database(const MatchMetadata& meta) {
   db.exec(detail::kSchemaSql);
   write_metadata(meta);
   db.exec("COMMIT");
+}
+
+void MatchLogWriter::Impl::release_statements() {
+  for (auto* s : {&insert_frame, &insert_tick, &insert_switch, &delete_switches, &insert_referee,
+                  &insert_event, &insert_latency, &put_meta, &insert_string})
+    *s = detail::Statement();
 }
 
 void MatchLogWriter::Impl::write_metadata(const MatchMetadata& meta) {
@@ -527,9 +534,7 @@ void MatchLogWriter::Impl::finish() {
   }
   attempt([this] { commit(); });
   // Statements hold the schema; they go before the journal mode changes.
-  for (auto* s : {&insert_frame, &insert_tick, &insert_switch, &delete_switches, &insert_referee,
-                  &insert_event, &insert_latency, &put_meta, &insert_string})
-    *s = detail::Statement();
+  release_statements();
   // Fold the WAL into the file and leave WAL mode, so that the finished log is one
   // self-contained file that opens read-only anywhere. With a live reader still attached the
   // WAL stays (busy): the data is safe either way.

@@ -46,6 +46,14 @@ std::vector<std::string> nearest_names(const std::string& name,
   return out;
 }
 
+std::string did_you_mean(const std::string& name, const std::vector<std::string>& candidates) {
+  const auto near = nearest_names(name, candidates);
+  if (near.empty()) return "";
+  std::string out = " (did you mean";
+  for (std::size_t i = 0; i < near.size(); ++i) out += (i ? ", " : " ") + near[i];
+  return out + "?)";
+}
+
 namespace {
 
 constexpr int kMaxDepth = 200;
@@ -206,14 +214,7 @@ class Loader {
                       (*explicit_kind == NodeKind::Action ? "an action" : "a condition"));
       }
     } else {
-      std::string msg = "unknown node '" + tag + "'";
-      const auto near = nearest_names(tag, vocabulary_.all_names());
-      if (!near.empty()) {
-        msg += " (did you mean";
-        for (std::size_t i = 0; i < near.size(); ++i) msg += (i ? ", " : " ") + near[i];
-        msg += "?)";
-      }
-      error(at, msg);
+      error(at, "unknown node '" + tag + "'" + did_you_mean(tag, vocabulary_.all_names()));
       return -1;
     }
 

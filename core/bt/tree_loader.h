@@ -37,5 +37,8 @@ LoadResult load_tree_text(const std::string& xml, const std::string& origin,
 std::vector<std::string> nearest_names(const std::string& name,
                                        const std::vector<std::string>& candidates,
                                        std::size_t count = 3);
+// " (did you mean A, B, C?)" with nearest_names(name, candidates), or "" when there are none:
+// the suggestion every "unknown ..." message ends with.
+std::string did_you_mean(const std::string& name, const std::vector<std::string>& candidates);
 
 }  // namespace vsss::bt

@@ -395,18 +395,6 @@ TeamConfig team_config_from_files(const ConfigFiles& files, const std::string& o
   return cfg;
 }
 
-namespace {
-
-std::string did_you_mean(const std::string& name, const std::vector<std::string>& candidates) {
-  const auto near = bt::nearest_names(name, candidates);
-  if (near.empty()) return "";
-  std::string out = " (did you mean";
-  for (std::size_t i = 0; i < near.size(); ++i) out += (i ? ", " : " ") + near[i];
-  return out + "?)";
-}
-
-}  // namespace
-
 void check_node_defaults(const bt::ParamDefaults& defaults, const bt::Vocabulary& vocabulary,
                          const std::string& origin, std::vector<std::string>& errors) {
   std::vector<std::string> leaves;
@@ -414,7 +402,8 @@ void check_node_defaults(const bt::ParamDefaults& defaults, const bt::Vocabulary
   for (const auto& [leaf, params] : defaults) {
     const bt::LeafSchema* schema = vocabulary.leaf(leaf);
     if (!schema) {
-      errors.push_back(origin + ": nodes." + leaf + ": unknown leaf" + did_you_mean(leaf, leaves));
+      errors.push_back(origin + ": nodes." + leaf + ": unknown leaf" +
+                       bt::did_you_mean(leaf, leaves));
       continue;
     }
     std::vector<std::string> names;
@@ -422,7 +411,7 @@ void check_node_defaults(const bt::ParamDefaults& defaults, const bt::Vocabulary
     for (const auto& [key, value] : params)
       if (std::find(names.begin(), names.end(), key) == names.end())
         errors.push_back(origin + ": nodes." + leaf + "." + key + ": unknown parameter of " + leaf +
-                         did_you_mean(key, names));
+                         bt::did_you_mean(key, names));
   }
 }
 
