@@ -234,7 +234,7 @@ void add_live_command(CLI::App& app, Runner& run) {
       ->excludes(add_force_flag(*cmd, o->force, "an existing --record log"));
   cmd->add_option("--config", o->config, "Configuration directory")->capture_default_str();
   cmd->add_option("--duration", o->duration_s, "Stop after this many seconds (0: on SIGINT)")
-      ->check(finite_in(0.0, 1e7, "s"));
+      ->check(finite_in(0.0, kMaxTimeOptionS, "s"));
   cmd->add_option("--frames", o->frames, "Stop after this many frames ticked (0: no limit)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--seed", o->seed, "Match seed (planner)")

@@ -18,6 +18,9 @@ TeamKind parse_team_kind(const std::string& value, const std::string& option);
 // A check for a number option: a finite number (not nan, not inf) within [lo, hi], `unit` for the
 // message and --help ("s", "ms", ""): CLI11's own range checks let NaN through.
 CLI::Validator finite_in(double lo, double hi, const std::string& unit);
+// The longest match or recording time an option takes (live --duration, video --from/--to):
+// about 115 days, past any real use, so that a typo cannot ask for forever.
+inline constexpr double kMaxTimeOptionS = 1e7;
 
 // A check for a seed: a whole number from 0 to 2^64 - 1, digits only ("-1" would otherwise wrap
 // round to 2^64 - 1).

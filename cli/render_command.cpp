@@ -108,9 +108,9 @@ void add_render_commands(CLI::App& replay, Runner& run) {
   c->add_option("--out", vid->out, "AVI file to write")->required();
   add_force_flag(*c, vid->force, "an existing --out file");
   c->add_option("--from", vid->from_s, "Start, seconds of match time (default 0)")
-      ->check(finite_in(0.0, 1e7, "s"));
+      ->check(finite_in(0.0, kMaxTimeOptionS, "s"));
   c->add_option("--to", vid->to_s, "End, seconds of match time (default: the end of the log)")
-      ->check(finite_in(0.0, 1e7, "s"));
+      ->check(finite_in(0.0, kMaxTimeOptionS, "s"));
   c->add_option("--fps", vid->fps, "Frames per second, played in real time (default 60)")
       ->check(finite_in(1.0, 240.0, ""));
   c->callback([vid, &run] { run = [vid] { return run_video(*vid); }; });
