@@ -15,7 +15,7 @@ set(vsss_test_dirs
     core/bt core/control core/determinism core/geometry core/planning core/positioning core/team
     core/world
     platform
-    sim/physics sim/calibration sim/referee sim/match
+    sim/physics sim/calibration sim/referee sim/match sim/univector
     replay/log replay/replay replay/step
     analysis reports
     live/codec live/loop live/feeder

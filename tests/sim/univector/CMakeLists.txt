@@ -1,0 +1,4 @@
+vsss_add_test(test_sim_univector
+  SOURCES
+    univector_field_test.cpp
+  LIBS vsss_sim)
