@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/control/differential_drive.h"
+#include "sim/univector_team.h"
 
 namespace vsss::sim {
 
@@ -116,6 +117,7 @@ std::unique_ptr<TeamController> make_team_controller(const TeamKind& kind, TeamC
     case TeamKind::Id::Idle: return std::make_unique<IdleTeam>(color, sides);
     case TeamKind::Id::Chaser: return std::make_unique<ChaserTeam>(color, sides);
     case TeamKind::Id::Wall: return std::make_unique<WallTeam>(color, sides);
+    case TeamKind::Id::Univector: return std::make_unique<UnivectorTeam>(color, sides);
     case TeamKind::Id::External:
     case TeamKind::Id::Unknown: break;
   }

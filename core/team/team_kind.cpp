@@ -8,6 +8,9 @@ constexpr TeamKind::Entry kRegistry[] = {
     {TeamKind::Id::Idle, "idle", "robots that never move", true},
     {TeamKind::Id::Chaser, "chaser", "every robot drives at the ball", true},
     {TeamKind::Id::Wall, "wall", "a keeper on its line and two robots guarding the goal", true},
+    {TeamKind::Id::Univector, "univector",
+     "univector-field navigation: a keeper, a defender and an attacker, as most VSSS teams play",
+     true},
     {TeamKind::Id::External, "opponent", "another program's team, in live play", false},
 };
 }  // namespace

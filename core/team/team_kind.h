@@ -17,6 +17,7 @@ class TeamKind {
     Idle,      // the simulator's baselines
     Chaser,
     Wall,
+    Univector,
     External,  // a team this program does not control: the opponent in live play
     Unknown,   // a kind a log names that this registry does not know
   };
@@ -29,7 +30,8 @@ class TeamKind {
   };
   // Every kind a match can be played with, the strategy first.
   static std::span<const Entry> registry();
-  // The kinds the simulator plays, "vsss | idle | chaser | wall": for help texts and errors.
+  // The kinds the simulator plays, "vsss | idle | chaser | wall | univector": for help texts
+  // and errors.
   static std::string names();
 
   // A kind the registry knows; nullopt otherwise.
