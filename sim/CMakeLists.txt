@@ -15,7 +15,7 @@ add_library(vsss_sim_physics STATIC
 target_link_libraries(vsss_sim_physics PUBLIC vsss_control vsss_geometry vsss_world
                                        PRIVATE box2d::box2d fmt::fmt)
 
-add_library(vsss_sim STATIC match_runner.cpp referee.cpp team_controller.cpp univector_field.cpp
+add_library(vsss_sim STATIC match_runner.cpp referee.cpp team_controller.cpp
                            univector_team.cpp)
 target_link_libraries(vsss_sim PUBLIC vsss_sim_physics vsss_core)
 
@@ -29,6 +29,5 @@ endforeach()
 vsss_check_headers(vsss_sim_physics ${physics_headers})
 vsss_check_headers(vsss_sim ${CMAKE_CURRENT_SOURCE_DIR}/match_runner.h
                    ${CMAKE_CURRENT_SOURCE_DIR}/referee.h ${CMAKE_CURRENT_SOURCE_DIR}/team_controller.h
-                   ${CMAKE_CURRENT_SOURCE_DIR}/univector_field.h
                    ${CMAKE_CURRENT_SOURCE_DIR}/univector_team.h)
 vsss_check_headers(vsss_sim_recording ${CMAKE_CURRENT_SOURCE_DIR}/match_recording.h)

@@ -3,7 +3,7 @@
 // rules each tick: the robot nearest its own goal keeps (on its line, at the ball's predicted y,
 // within the goal mouth; it spins the ball away when it reaches it, and pushes a ball resting in
 // its area out before the 3 s hold rule); the robot nearest the ball of the other two attacks
-// (it follows the univector field of Lim et al. 2008, sim/univector_field.h, to the ball,
+// (it follows the univector field of Lim et al. 2008, core/control/univector_field.h, to the ball,
 // arriving along the line to the enemy goal, with the other robots and the walls as obstacles);
 // the third defends, between the ball and its goal in its own half, outside the goal area. A
 // robot that makes no progress for a second while driving backs off briefly. The field's
@@ -20,8 +20,8 @@
 #include <vector>
 
 #include "core/control/differential_drive.h"
+#include "core/control/univector_field.h"
 #include "sim/team_controller.h"
-#include "sim/univector_field.h"
 
 namespace vsss::sim {
 

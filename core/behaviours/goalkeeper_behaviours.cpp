@@ -112,6 +112,13 @@ class GoalClear final : public StrategyAction {
       return run(
           MotionRequest::spin(spin_sign_toward(me, b.position_m, push) * param("spin_radps")));
     const Vec2 contact = b.position_m - push * param("approach_m");
+    // Steered by the univector field, the keeper comes round the ball and meets it moving along
+    // the push, at speed: it pushes the ball out instead of arriving beside it to spin.
+    if (param("field_speed_mps") > 0.0) {
+      ctx().approach(b.position_m, push.angle_rad(), param("field_speed_mps"),
+                     {.avoid_own_goal_area = false});
+      return bt::Status::Running;
+    }
     // Near the ball the planner, which keeps clear of it, cannot bring the keeper into reach:
     // the last stretch is driven straight, slowly (against a wall the robot stops on it, close
     // enough to spin).
@@ -156,7 +163,11 @@ void register_goalkeeper_behaviours(bt::Factory<RobotContext>& f) {
        number_param("approach_m", "the point behind the ball, from its centre", "0.06"),
        number_param("direct_m", "within this of the ball, the keeper drives straight", "0.15"),
        number_param("approach_speed_mps", "speed of that last stretch", "0.3"),
-       number_param("end_wall_m", "a ball this close to the end wall is thrown along it", "0.05")},
+       number_param("end_wall_m", "a ball this close to the end wall is thrown along it", "0.05"),
+       number_param("field_speed_mps",
+                    "steer to the ball by the univector field at this speed (0: plan, then drive "
+                    "straight the last stretch)",
+                    "0")},
       "clear a ball out of the own goal area (the 3 s rule)");
   register_action<GoalCatch>(f, "GoalCatch", {line, max_y, number_param("lead_s", "look-ahead")},
                              "follow the ball along the goal line");

@@ -19,6 +19,43 @@ double axis_error_rad(double robot_heading_rad, double heading_rad) {
   return std::min(e, std::numbers::pi - e);
 }
 
+// The last stretch to a ball at `ball_m`, within field_radius_m of it: steered by the univector
+// field so that the robot arrives behind the ball already moving along `aim` (the design's "behind
+// the ball with direction pointing to the goal"), instead of stopping at the point behind it and
+// turning there, which a pressing opponent never leaves time for.
+void approach_ball(RobotContext& c, Vec2 ball_m, Vec2 aim, double speed_mps) {
+  const BehaviourSettings& s = *c.settings;
+  const FieldGeometry& f = c.field();
+  // Where the robot's centre can be: a ball against a wall is met from beside it.
+  const double reach_y = f.half_width_m() - f.robot_size_m / 2.0 - s.wall_clearance_m;
+  ball_m.y = std::clamp(ball_m.y, -reach_y, reach_y);
+  const double approach = aim.angle_rad();
+  const Vec2 to_ball = ball_m - c.self().pose.position_m;
+  const double lined_up =
+      std::max(0.0, std::cos(angle_difference_rad(to_ball.angle_rad(), approach)));
+  if (to_ball.norm() < s.approach_slow_m)
+    speed_mps *= s.approach_min_share + (1.0 - s.approach_min_share) * lined_up;
+  // Not yet lined up behind the ball (more than ball_avoid_angle_rad off the approach line), the
+  // robot should not meet it on its way round: the ball is an obstacle too (0: never).
+  const bool ahead = s.ball_avoid_angle_rad > 0.0 && lined_up < std::cos(s.ball_avoid_angle_rad);
+  c.approach(ball_m - Vec2::from_polar(s.contact_offset_m * (1.0 - lined_up), approach), approach,
+             speed_mps, {.avoid_ball = ahead});
+}
+
+// Whether the field steers this tick: within field_radius_m of the ball (0: never), held out to
+// 1.25 times that once in, so that the hand-over between path and field does not flicker.
+// Not for a ball at the own goal area (within the keep-out margin and the contact offset of it):
+// coming round it there would take the robot into the area, and the RRT keeps out of it.
+bool in_field_reach(const RobotContext& c, double radius_m, bool held) {
+  const FieldGeometry& f = c.field();
+  const Vec2 ball = c.ball().position_m;
+  const double near_area_m = c.settings->own_goal_area_keep_out_m + c.settings->contact_offset_m;
+  const bool at_area = ball.x < -f.half_length_m() + f.goal_area_depth_m + near_area_m &&
+                       std::abs(ball.y) < f.goal_area_width_m / 2.0 + near_area_m;
+  return radius_m > 0.0 && !at_area &&
+         distance(c.self().pose.position_m, ball) < radius_m * (held ? 1.25 : 1.0);
+}
+
 // Wait for Ball to leave Ally Goalie Area: hold the user-calibrated position for this ball
 // position (Delaunay-interpolated, main_wait.txt), outside the area: a second defender inside it
 // is a penalty.
@@ -70,6 +107,11 @@ class RrtToBall final : public StrategyAction {
                                param("aligned_lateral_m"), param("behind_m") + param("near_m"));
     });
     if (arrived) return bt::Status::Success;
+    field_ = in_field_reach(ctx(), param("field_radius_m"), field_);
+    if (field_) {
+      approach_ball(ctx(), ctx().ball().position_m, aim, param("field_speed_mps"));
+      return bt::Status::Running;
+    }
     ctx().plan_and_follow(behind, purpose_,
                           {.avoid_ball = true, .final_heading_rad = aim.angle_rad()});
     return bt::Status::Running;
@@ -79,6 +121,7 @@ class RrtToBall final : public StrategyAction {
   Aim aim_;
   const char* purpose_;
   bool near_needs_heading_;
+  bool field_ = false;
 };
 
 // Predictive RRT to Ball: like RRT to Ball, but toward where the ball will be when the robot
@@ -104,11 +147,19 @@ class PredictiveRrtToBall final : public StrategyAction {
                  distance(me.pose.position_m, b.position_m) / param("approach_speed_mps"));
     const BallPrediction pred =
         predict_ball(ctx().field(), b.position_m, b.velocity_mps, eta_s, 0.0, false);
+    field_ = in_field_reach(ctx(), param("field_radius_m"), field_);
+    if (field_) {
+      approach_ball(ctx(), pred.position_m, aim, param("field_speed_mps"));
+      return bt::Status::Running;
+    }
     const Vec2 behind = pred.position_m - aim * param("behind_m");
     ctx().plan_and_follow(behind, "PredictiveRRTToBall",
                           {.avoid_ball = true, .final_heading_rad = aim.angle_rad()});
     return bt::Status::Running;
   }
+
+ private:
+  bool field_ = false;
 };
 
 // Shoot (to the goal, or far from the own goal): already aligned; accelerate in a straight line
@@ -177,19 +228,25 @@ void register_main_behaviours(bt::Factory<RobotContext>& f) {
       number_param("hold_lateral_m", "once there, lateral tolerance that still holds", "0.06");
   const auto h_dist =
       number_param("hold_distance_m", "once there, distance behind the ball that holds", "0.30");
+  const auto field_radius = number_param(
+      "field_radius_m", "this near the ball, steer by the univector field (0: never)", "0.3");
+  const auto field_speed =
+      number_param("field_speed_mps", "cruise when steered by the univector field", "0.9");
   register_action<WaitForBallToLeaveAllyGoalieArea>(f, "WaitForBallToLeaveAllyGoalieArea", {},
                                                     "hold outside the own goal area");
-  register_action<RrtToBall>(f, "RRTToBallAimingEnemyGoal",
-                             {behind, near, a_angle, a_lat, h_angle, h_lat, h_dist},
-                             "get behind the ball, aiming at the enemy goal", Aim::EnemyGoal,
-                             "RRTToBallAimingEnemyGoal", false);
-  register_action<RrtToBall>(f, "RRTToBallAimingFarFromAllyGoal",
-                             {behind, near, a_angle, a_lat, h_angle, h_lat, h_dist},
-                             "get behind the ball, aiming away from the own goal",
-                             Aim::FarFromAllyGoal, "RRTToBallAimingFarFromAllyGoal", true);
+  register_action<RrtToBall>(
+      f, "RRTToBallAimingEnemyGoal",
+      {behind, near, a_angle, a_lat, h_angle, h_lat, h_dist, field_radius, field_speed},
+      "get behind the ball, aiming at the enemy goal", Aim::EnemyGoal, "RRTToBallAimingEnemyGoal",
+      false);
+  register_action<RrtToBall>(
+      f, "RRTToBallAimingFarFromAllyGoal",
+      {behind, near, a_angle, a_lat, h_angle, h_lat, h_dist, field_radius, field_speed},
+      "get behind the ball, aiming away from the own goal", Aim::FarFromAllyGoal,
+      "RRTToBallAimingFarFromAllyGoal", true);
   register_action<PredictiveRrtToBall>(
       f, "PredictiveRRTToBall",
-      {behind, a_angle, a_lat, h_angle, h_lat, h_dist,
+      {behind, a_angle, a_lat, h_angle, h_lat, h_dist, field_radius, field_speed,
        number_param("max_distance_m", "aligned at most this far"),
        number_param("approach_speed_mps", "for the time to reach the ball"),
        number_param("max_horizon_s", "longest prediction")},

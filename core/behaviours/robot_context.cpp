@@ -1,5 +1,8 @@
 #include "core/behaviours/robot_context.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace vsss {
 
 void RobotContext::plan_and_follow(Vec2 goal_m, const char* purpose, const PathOptions& o) {
@@ -43,6 +46,58 @@ void RobotContext::plan_and_follow(Vec2 goal_m, const char* purpose, const PathO
   if (m.path_m.empty()) m.kind = MotionRequest::Kind::Stop;
   motion = m;
   if (trace) trace->rrt_calls.push_back(std::move(call));
+}
+
+void RobotContext::approach(Vec2 target_m, double approach_rad, double speed_mps,
+                            const ApproachOptions& o) {
+  const bool avoid_own_goal_area = o.avoid_own_goal_area;
+  const RobotState& me = self();
+  const FieldGeometry& f = field();
+  const double hx = f.half_length_m(), hy = f.half_width_m();
+  // Rules: a second defender in the own goal area with the ball in it is a penalty. The target
+  // is kept out of the area grown by the keep-out margin (to the nearest point outside it), and
+  // the area's nearest point is an obstacle to the field.
+  const double area_x = -hx + f.goal_area_depth_m, area_y = f.goal_area_width_m / 2.0;
+  const double keep_out = settings->own_goal_area_keep_out_m;
+  if (avoid_own_goal_area && target_m.x < area_x + keep_out &&
+      std::abs(target_m.y) < area_y + keep_out) {
+    const double out_x = area_x + keep_out - target_m.x;
+    const double out_y = area_y + keep_out - std::abs(target_m.y);
+    if (out_x < out_y)
+      target_m.x = area_x + keep_out;
+    else
+      target_m.y = std::copysign(area_y + keep_out, target_m.y == 0.0 ? 1.0 : target_m.y);
+  }
+  MotionRequest m = MotionRequest::approach(target_m, approach_rad, speed_mps);
+  m.velocity_mps = me.velocity_mps;
+  const Vec2 ball = world->ball.position_m;
+  auto add = [&](const RobotState& r) {
+    if (!r.present || distance(r.pose.position_m, ball) < settings->contest_radius_m) return;
+    m.obstacles.push_back({r.pose.position_m, r.velocity_mps});
+  };
+  for (const RobotState& r : world->allies)
+    if (r.id != me.id) add(r);
+  for (const RobotState& r : world->opponents) add(r);
+  if (o.avoid_ball && world->ball.present)
+    m.obstacles.push_back({world->ball.position_m, world->ball.velocity_mps, f.ball_radius_m});
+  const Vec2 p = me.pose.position_m;
+  if (avoid_own_goal_area) {
+    if (p.x > area_x || std::abs(p.y) > area_y)
+      m.obstacles.push_back({{std::min(p.x, area_x), std::clamp(p.y, -area_y, area_y)}, {}});
+    m.keep_out = KeepOutBox{{-hx - f.goal_depth_m, -area_y},
+                            {area_x, area_y},
+                            f.robot_size_m / 2.0 + settings->own_goal_area_exit_margin_m};
+  }
+  // The walls, as the point of each nearest the robot: a robot that meets a wall at an angle
+  // jams there, its corner against it.
+  const double keep = settings->wall_obstacle_m;
+  if (hy - target_m.y > keep) m.obstacles.push_back({{p.x, hy}, {}});
+  if (hy + target_m.y > keep) m.obstacles.push_back({{p.x, -hy}, {}});
+  if (std::abs(p.y) > f.goal_width_m / 2.0) {
+    if (hx - target_m.x > keep) m.obstacles.push_back({{hx, p.y}, {}});
+    if (hx + target_m.x > keep) m.obstacles.push_back({{-hx, p.y}, {}});
+  }
+  motion = std::move(m);
 }
 
 }  // namespace vsss

@@ -23,8 +23,23 @@ struct BehaviourSettings {
   // a margin); one found inside leaves to a point this much further out.
   double own_goal_area_keep_out_m = 0.08;
   double own_goal_area_exit_margin_m = 0.005;
-  ProgressSettings progress;    // when a robot counts as stuck, and how long it backs off
-  bool keep_rrt_trees = false;  // replay: regenerate every vertex of every tree
+  // Approaches steered by the univector field leave out the robots this near the ball (the
+  // robot contests the ball instead of shying away from an opponent at it), and take a wall as
+  // an obstacle unless the target is this near it (a ball at a wall is pushed along it).
+  double contest_radius_m = 0.12;
+  double wall_obstacle_m = 0.12;
+  // The field leads to this far behind the ball, times how far the robot is from lined up
+  // behind it (its centre is 0.059 m behind the ball when they touch): its last turn onto the
+  // line ends before its body meets the ball. Lined up, it charges at the ball itself. Within
+  // approach_slow_m it slows to approach_min_share of its speed unless lined up: circling the
+  // ball at full speed it cannot turn tightly enough and meets it from the side.
+  double contact_offset_m = 0.06;
+  double wall_clearance_m = 0.0175;  // beyond the robot's half width: room to turn at a wall
+  double approach_slow_m = 0.15;
+  double approach_min_share = 0.4;
+  double ball_avoid_angle_rad = 0.0;  // further off the line, the ball is an obstacle (0: never)
+  ProgressSettings progress;          // when a robot counts as stuck, and how long it backs off
+  bool keep_rrt_trees = false;        // replay: regenerate every vertex of every tree
 };
 
 struct RobotContext {
@@ -57,6 +72,15 @@ struct RobotContext {
   // Plans with RRT from the robot to `goal_m` (recording the call in the trace) and sets this
   // tick's motion to follow the path.
   void plan_and_follow(Vec2 goal_m, const char* purpose, const PathOptions& options);
+  // Sets this tick's motion to arrive at `target_m` moving along `approach_rad`, steered by the
+  // univector field round the other robots, the walls and, as told, the ball and the own goal
+  // area.
+  struct ApproachOptions {
+    bool avoid_ball = false;
+    bool avoid_own_goal_area = true;  // every robot but the goalkeeper
+  };
+  void approach(Vec2 target_m, double approach_rad, double speed_mps,
+                const ApproachOptions& options);
 };
 
 }  // namespace vsss

@@ -1,3 +1,3 @@
-add_library(vsss_control STATIC differential_drive.cpp)
+add_library(vsss_control STATIC differential_drive.cpp univector_field.cpp)
 target_link_libraries(vsss_control PUBLIC vsss_geometry)
 vsss_check_module_headers(vsss_control)

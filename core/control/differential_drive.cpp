@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "core/geometry/angle.h"
 
@@ -64,6 +65,70 @@ WheelCommand drive_to(const Pose& pose, Vec2 aim, Vec2 final_target, double crui
   return wheels_from_twist(direction * speed, w, s);
 }
 
+// Drives along `direction_rad`, forwards or backwards, turning by `curvature_radpm` (the path's
+// own bend, fed forward) and correcting the heading error. A robot already moving one way
+// (`moving_sign`: +1 forwards, -1 backwards, 0 barely moving) keeps that way until the direction
+// is reverse_hysteresis_rad past the side: at a right angle to the field the choice would
+// otherwise flip every frame and the robot rock on the spot.
+WheelCommand steer(const Pose& pose, double direction_rad, double speed_mps, double curvature_radpm,
+                   bool allow_reverse, double moving_sign, const DriveSettings& s) {
+  double error = angle_difference_rad(direction_rad, pose.heading_rad);
+  double sign = 1.0;
+  const double side = std::numbers::pi / 2 + moving_sign * s.reverse_hysteresis_rad;
+  if (allow_reverse && std::abs(error) > side) {
+    sign = -1.0;
+    error = wrap_angle_rad(error + std::numbers::pi);
+  }
+  const double v = sign * speed_mps * std::max(0.0, std::cos(error));
+  const double w = std::clamp(curvature_radpm * std::abs(v) + s.heading_gain * error,
+                              -s.max_turn_radps, s.max_turn_radps);
+  return wheels_from_twist(v, w, s);
+}
+
+// Near the keep-out box (outside it), the part of `direction` into the box is taken away: the
+// robot slides along it, toward the side of `target_m`.
+std::optional<double> along_box(Vec2 p, double direction_rad, Vec2 target_m,
+                                const KeepOutBox& box) {
+  const Vec2 nearest{std::clamp(p.x, box.min_m.x, box.max_m.x),
+                     std::clamp(p.y, box.min_m.y, box.max_m.y)};
+  const Vec2 out = p - nearest;
+  const double gap = out.norm();
+  if (gap <= 0.0 || gap >= box.margin_m) return std::nullopt;  // inside (it leaves) or clear
+  const Vec2 n = out * (1.0 / gap);
+  Vec2 d = Vec2::from_polar(1.0, direction_rad);
+  const double into = d.dot(n);
+  if (into >= 0.0) return std::nullopt;
+  d = d - n * into;
+  if (d.squared_norm() < 1e-12) {
+    const Vec2 t = n.perpendicular();
+    d = t.dot(target_m - p) >= 0.0 ? t : t * -1.0;
+  }
+  return d.angle_rad();
+}
+
+WheelCommand approach(const Pose& pose, const MotionRequest& r, double cruise_mps,
+                      const DriveSettings& s, Vec2* aim_m) {
+  const Vec2 at = pose.position_m + r.velocity_mps * s.field_lookahead_s;
+  auto field = [&](Vec2 p) {
+    return univector_rad(p, r.velocity_mps, r.target_m, r.approach_rad, r.obstacles, s.field);
+  };
+  double direction = field(at);
+  const Vec2 further = at + Vec2::from_polar(s.curvature_step_m, direction);
+  const double most = 1.0 / s.min_turn_radius_m;
+  double curvature =
+      std::clamp(angle_difference_rad(field(further), direction) / s.curvature_step_m, -most, most);
+  if (r.keep_out) {
+    if (const auto slid = along_box(pose.position_m, direction, r.target_m, *r.keep_out)) {
+      direction = *slid;
+      curvature = 0.0;  // the field's bend would turn it back in
+    }
+  }
+  if (aim_m) *aim_m = pose.position_m + Vec2::from_polar(s.lookahead_m, direction);
+  const double along = r.velocity_mps.dot(pose.forward());
+  const double moving_sign = along > s.moving_mps ? 1.0 : along < -s.moving_mps ? -1.0 : 0.0;
+  return steer(pose, direction, cruise_mps, curvature, r.allow_reverse, moving_sign, s);
+}
+
 WheelCommand align(const Pose& pose, double heading, const DriveSettings& s) {
   // Symmetric robot: either end may face `heading`.
   double error = angle_difference_rad(heading, pose.heading_rad);
@@ -85,6 +150,7 @@ WheelCommand follow(const Pose& pose, const MotionRequest& r, const DriveSetting
     case MotionRequest::Kind::Spin:
       report(pose.position_m);
       return wheels_from_twist(0.0, r.spin_radps, s);
+    case MotionRequest::Kind::Approach: return approach(pose, r, cruise, s, aim_m);
     case MotionRequest::Kind::Drive:
       report(pose.position_m + pose.forward() * r.v_mps);
       return wheels_from_twist(r.v_mps, r.w_radps, s);

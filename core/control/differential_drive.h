@@ -1,6 +1,7 @@
 // Differential-drive control: from a motion request to the two wheel speeds in rad/s. Path
-// following by pure pursuit, driving backwards when the target is behind (VSSS robots are
-// symmetric), saturation that scales both wheels alike so the curvature is kept.
+// following by pure pursuit, approaches by the univector field (core/control/univector_field.h),
+// driving backwards when the target is behind (VSSS robots are symmetric), saturation that scales
+// both wheels alike so the curvature is kept.
 #pragma once
 #include "core/control/motion_request.h"
 #include "core/control/wheel_command.h"
@@ -19,6 +20,17 @@ struct DriveSettings {
   double arrive_radius_m = 0.015;  // within this, a target is reached
   double slow_radius_m = 0.12;     // decelerate inside this distance of the final target
   double align_tolerance_rad = 0.08;
+  // Approach requests: the univector field, read where the robot will be this long ahead (the
+  // camera's and the radio's delays); its curvature, measured over a step along it, is fed
+  // forward into the turn rate, at most that of a circle of min_turn_radius_m.
+  UnivectorParams field{};
+  double field_lookahead_s = 0.05;
+  double curvature_step_m = 0.01;
+  double min_turn_radius_m = 0.04;
+  // An approaching robot moving faster than moving_mps one way keeps that way until the field
+  // points reverse_hysteresis_rad past its side.
+  double moving_mps = 0.05;
+  double reverse_hysteresis_rad = 0.35;
 };
 
 // v (m/s, forward positive) and w (rad/s, counter-clockwise positive) to wheel rad/s.

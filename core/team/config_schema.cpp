@@ -159,6 +159,47 @@ std::vector<ConfigKey> make_schema() {
           "control", "align_tolerance_rad", "rad", kPi,
           "a final heading is reached within this (either end of the robot)",
           [](auto& v) -> auto& { return v.control.align_tolerance_rad; }),
+      // The univector field of approaches (core/control/univector_field.h, Lim et al. 2008).
+      positive(
+          "control", "field_de_m", "m", 0.5,
+          "univector field: radius of the spirals' limit circles (de)",
+          [](auto& v) -> auto& { return v.control.field.de_m; }),
+      positive(
+          "control", "field_kr_m", "m", 0.5,
+          "univector field: how gently a spiral turns in from far away (Kr)",
+          [](auto& v) -> auto& { return v.control.field.kr_m; }),
+      number(
+          "control", "field_k0_s", "s", 0, 2,
+          "univector field: how far ahead an obstacle's relative motion counts (K0)",
+          [](auto& v) -> auto& { return v.control.field.k0_s; }),
+      number(
+          "control", "field_dmin_m", "m", 0, 0.5,
+          "univector field: within this of an obstacle, only avoid it",
+          [](auto& v) -> auto& { return v.control.field.dmin_m; }),
+      positive(
+          "control", "field_delta_m", "m", 0.5,
+          "univector field: width of the Gaussian that blends avoidance in beyond dmin",
+          [](auto& v) -> auto& { return v.control.field.delta_m; }),
+      number(
+          "control", "field_lookahead_s", "s", 0, 1,
+          "the field is read where the robot will be this long ahead (camera and radio delays)",
+          [](auto& v) -> auto& { return v.control.field_lookahead_s; }),
+      positive(
+          "control", "curvature_step_m", "m", 0.2,
+          "the field's bend, fed forward into the turn rate, is measured over this step",
+          [](auto& v) -> auto& { return v.control.curvature_step_m; }),
+      positive(
+          "control", "min_turn_radius_m", "m", 1,
+          "the bend fed forward is at most that of a circle of this radius",
+          [](auto& v) -> auto& { return v.control.min_turn_radius_m; }),
+      number(
+          "control", "moving_mps", "m/s", 0, 5,
+          "an approaching robot moving faster than this one way (forwards or backwards) ...",
+          [](auto& v) -> auto& { return v.control.moving_mps; }),
+      number(
+          "control", "reverse_hysteresis_rad", "rad", 0, kPi / 2,
+          "... keeps that way until the field points this far past its side",
+          [](auto& v) -> auto& { return v.control.reverse_hysteresis_rad; }),
   };
   ConfigKey algorithm{"planning",
                       "algorithm",
@@ -222,6 +263,34 @@ std::vector<ConfigKey> make_schema() {
           "behaviour", "own_goal_area_exit_margin_m", "m", 0, 0.3,
           "one found inside leaves to a point this far beyond the grown area",
           [](auto& v) -> auto& { return v.behaviour.own_goal_area_exit_margin_m; }),
+      number(
+          "behaviour", "contest_radius_m", "m", 0, 0.5,
+          "approaches by the univector field leave out robots this near the ball (contest it)",
+          [](auto& v) -> auto& { return v.behaviour.contest_radius_m; }),
+      number(
+          "behaviour", "wall_obstacle_m", "m", 0, 0.5,
+          "... and take a wall as an obstacle unless the target is this near it",
+          [](auto& v) -> auto& { return v.behaviour.wall_obstacle_m; }),
+      number(
+          "behaviour", "contact_offset_m", "m", 0, 0.3,
+          "the field leads this far behind the ball, times how far from lined up the robot is",
+          [](auto& v) -> auto& { return v.behaviour.contact_offset_m; }),
+      number(
+          "behaviour", "wall_clearance_m", "m", 0, 0.2,
+          "a ball at a side wall is met this far beyond the robot's half width from the wall",
+          [](auto& v) -> auto& { return v.behaviour.wall_clearance_m; }),
+      number(
+          "behaviour", "approach_slow_m", "m", 0, 1,
+          "within this of the ball an approach slows down unless lined up behind it ...",
+          [](auto& v) -> auto& { return v.behaviour.approach_slow_m; }),
+      number(
+          "behaviour", "approach_min_share", "", 0, 1,
+          "... to this share of its speed when beside or ahead of the ball",
+          [](auto& v) -> auto& { return v.behaviour.approach_min_share; }),
+      number(
+          "behaviour", "ball_avoid_angle_rad", "rad", 0, kPi,
+          "an approach further than this off the line behind the ball keeps off it (0: never)",
+          [](auto& v) -> auto& { return v.behaviour.ball_avoid_angle_rad; }),
       positive(
           "behaviour", "stuck_window_s", "s", 10,
           "the Stuck condition: over this long (core/behaviours/progress_monitor.h) ...",

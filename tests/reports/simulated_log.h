@@ -12,6 +12,7 @@
 #include "replay/match_log_writer.h"
 #include "sim/match_recording.h"
 #include "sim/physics_profile.h"
+#include "tests/support/config_overrides.h"
 #include "tests/support/temp_dir.h"
 
 namespace vsss::reports::testing {
@@ -45,7 +46,8 @@ inline const std::string& simulated_log_path() {
     s.seed = 3;
     s.duration_s = kMatchS;
     s.yellow = s.blue = TeamKind::strategy();
-    s.yellow_config = std::make_shared<const TeamConfig>(load_team_config("config", s.field));
+    // RRT all the way (no univector field near the ball): the figures draw RRT trees.
+    s.yellow_config = std::make_shared<const TeamConfig>(vsss::test::rrt_only_config(s.field));
     s.blue_config = s.yellow_config;
     // The figures need RRT trees on both sides: the strategy, tuned to the simulator before its
     // FIRASim calibration, grows them in these 12 s with that physics (with the calibrated one

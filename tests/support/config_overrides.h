@@ -25,4 +25,15 @@ inline std::string config_error_of(const std::vector<std::string>& assignments) 
   return "";
 }
 
+// The shipped configuration with the approaches by the univector field off (docs/control.md): the
+// ball leaves plan with RRT all the way, for tests of what is drawn or regenerated from RRT trees
+// (a log holds the configuration it was played with, so re-execution uses the same).
+inline TeamConfig rrt_only_config(const FieldGeometry& field) {
+  ConfigFiles files = shipped_config_files();
+  for (const char* leaf :
+       {"RRTToBallAimingEnemyGoal", "RRTToBallAimingFarFromAllyGoal", "PredictiveRRTToBall"})
+    apply_override(files, std::string("nodes.") + leaf + ".field_radius_m=0");
+  return team_config_from_files(files, "config", field);
+}
+
 }  // namespace vsss::test

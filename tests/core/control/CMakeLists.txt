@@ -1,1 +1,1 @@
-vsss_add_test(test_core_control SOURCES differential_drive_test.cpp LIBS vsss_control)
+vsss_add_test(test_core_control SOURCES differential_drive_test.cpp univector_field_test.cpp LIBS vsss_control)

@@ -1,5 +1,6 @@
 // Differential-drive control: twist to wheels with curvature-keeping saturation, driving
-// backwards to a target behind, spinning in place, arriving and aligning with a final heading.
+// backwards to a target behind, spinning in place, arriving and aligning with a final heading,
+// approaching a target along a direction by the univector field.
 #include "core/control/differential_drive.h"
 
 #include <gtest/gtest.h>
@@ -177,6 +178,68 @@ TEST(Follow, SlowsDownNearTheTarget) {
   EXPECT_LT(near, far / 2);
   // A requested speed is honoured.
   EXPECT_NEAR(forward_mps(follow(p, MotionRequest::go_to({0.5, 0.0}, 0.4), kDrive)), 0.4, 1e-9);
+}
+
+// Runs an Approach request on the unicycle until the robot passes the target (or 4 s): where it
+// passed nearest, and the direction it was moving there.
+struct Passage {
+  double miss_m = 1e9;
+  double travel_rad = 0.0;
+  double nearest_obstacle_m = 1e9;
+};
+Passage run_approach(Pose p, MotionRequest m) {
+  Passage out;
+  Vec2 velocity;
+  for (int i = 0; i < 240; ++i) {
+    m.velocity_mps = velocity;
+    const Pose before = p;
+    p = step(p, follow(p, m, kDrive));
+    velocity = (p.position_m - before.position_m) * (1.0 / kDt);
+    for (const UnivectorObstacle& o : m.obstacles)
+      out.nearest_obstacle_m =
+          std::min(out.nearest_obstacle_m, distance(p.position_m, o.position_m));
+    const double d = distance(p.position_m, m.target_m);
+    if (d < out.miss_m && velocity.norm() > 1e-6) {
+      out.miss_m = d;
+      out.travel_rad = velocity.angle_rad();
+    }
+    if (out.miss_m < 0.01) break;
+  }
+  return out;
+}
+
+TEST(Approach, ArrivesAtTheTargetMovingAlongTheApproachFromEverySide) {
+  // From ahead of the target, beside it and behind it, facing every way: the robot reaches the
+  // target moving along +x (either end first: the robot is symmetric).
+  for (const Vec2 start : {Vec2{-0.4, 0.0}, Vec2{-0.3, 0.25}, Vec2{0.0, -0.3}, Vec2{0.3, 0.2},
+                           Vec2{0.35, -0.05}, Vec2{0.25, 0.0}}) {
+    for (const double heading : {0.0, kPi / 2, 2.5, -2.0}) {
+      const Passage r = run_approach({start, heading}, MotionRequest::approach({0, 0}, 0.0, 0.6));
+      EXPECT_LT(r.miss_m, 0.02) << start.x << "," << start.y << " heading " << heading;
+      const double along = std::abs(angle_difference_rad(r.travel_rad, 0.0));
+      // Within the field's turn limits (the bend fed forward is at most a 4 cm circle).
+      EXPECT_LT(std::min(along, kPi - along), 0.4)
+          << start.x << "," << start.y << " heading " << heading << ": travel " << r.travel_rad;
+    }
+  }
+}
+
+TEST(Approach, StraightBehindTheTargetItDrivesStraightAtFullSpeed) {
+  const WheelCommand c =
+      follow({{-0.3, 0.0}, 0.0}, MotionRequest::approach({0.0, 0.0}, 0.0, 0.6), kDrive);
+  EXPECT_NEAR(forward_mps(c), 0.6, 1e-9);
+  EXPECT_NEAR(turn_radps(c), 0.0, 1e-9);
+}
+
+TEST(Approach, GoesRoundAnObstacleOnTheWay) {
+  MotionRequest m = MotionRequest::approach({0.0, 0.0}, 0.0, 0.6);
+  m.obstacles.push_back({{-0.2, 0.01}, {}});
+  const Passage r = run_approach({{-0.45, 0.0}, 0.0}, m);
+  EXPECT_GT(r.nearest_obstacle_m, 0.03);  // never drives through it
+  EXPECT_LT(r.miss_m, 0.03);              // and still arrives
+  // Without the obstacle the same run goes straight through where it stood.
+  EXPECT_LT(run_approach({{-0.45, 0.0}, 0.0}, MotionRequest::approach({0.0, 0.0}, 0.0, 0.6)).miss_m,
+            0.01);
 }
 
 }  // namespace

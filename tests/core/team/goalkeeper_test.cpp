@@ -236,15 +236,16 @@ TEST(Goalkeeper, GoalClearThrowsABallInTheAreaOutEvenWithAnOpponentNear) {
 
 TEST(Goalkeeper, GoalCatchFollowsTheBallAlongTheLine) {
   Scenario s = keeper_scenario();
-  s.ball({-0.35, -0.15}, {0.0, -0.2});  // near enough, slow, not toward the goal
+  s.ball({-0.35, -0.10}, {0.0, -0.2});  // near enough, slow, not toward the goal
   s.tick();
   const RobotTrace& k = s.robot(0);
   EXPECT_TRUE(ticked_with(s.team(), k, "BallFar", Status::Failure));
   EXPECT_TRUE(ticked_with(s.team(), k, "BallFast", Status::Failure));
   EXPECT_TRUE(ticked_with(s.team(), k, "BallNearRobot", Status::Failure));
   EXPECT_EQ(running_action(s.team(), k), "GoalCatch");
-  // The ball's height, led by lead_s = 0.15 s: -0.15 - 0.2 * 0.15.
-  EXPECT_NEAR(s.target(0).y, -0.18, 1e-9);
+  // The ball's height, led by lead_s = 0.15 s: -0.10 - 0.2 * 0.15 (within max_y_m).
+  ASSERT_GT(leaf_param(s.team(), Role::Goalkeeper, "GoalCatch", "max_y_m"), 0.13);
+  EXPECT_NEAR(s.target(0).y, -0.13, 1e-9);
   EXPECT_NEAR(s.target(0).x, -0.70, 1e-9);
   EXPECT_LT(s.motion(0).velocity_mps.y, -0.2);
 }
@@ -254,7 +255,7 @@ TEST(Goalkeeper, GoalCatchStaysBetweenThePosts) {
   s.ball({-0.50, 0.45});  // 0.51 m from the goal centre: not far
   s.tick();
   EXPECT_EQ(running_action(s.team(), s.robot(0)), "GoalCatch");
-  EXPECT_NEAR(s.target(0).y, 0.20, 1e-9);  // max_y_m
+  EXPECT_NEAR(s.target(0).y, leaf_param(s.team(), Role::Goalkeeper, "GoalCatch", "max_y_m"), 1e-9);
 }
 
 TEST(Goalkeeper, FastBallAwayFromTheGoalIsNotPredicted) {

@@ -137,6 +137,8 @@ TEST(Main, RrtToBallAimingEnemyGoalPlansBehindTheBall) {
 TEST(Main, RrtToBallGoesAroundABallItIsInFrontOf) {
   ScenarioOptions o;
   o.drive_allies = true;
+  o.overrides = {"nodes.RRTToBallAimingEnemyGoal.field_radius_m=0",
+                 "nodes.PredictiveRRTToBall.field_radius_m=0"};  // the RRT all the way
   // In front of the ball (between it and the enemy goal), facing it.
   Scenario s = main_scenario({0.35, 0.0}, kPi, {-0.45, -0.45}, o);
   s.hide_ally(2);  // no assistant to take over the ball meanwhile
@@ -161,9 +163,12 @@ TEST(Main, RrtToBallGoesAroundABallItIsInFrontOf) {
 TEST(Main, PredictiveRrtToBallPlansToWhereTheBallWillBe) {
   const Vec2 ball{0.15, -0.05}, v{0.0, 0.15};
   const Vec2 aim = enemy_aim(ball);
-  // Near the point behind the ball, but turned 0.6 rad off the aim: not aligned yet.
+  // Near the point behind the ball, but turned 0.6 rad off the aim: not aligned yet. The
+  // univector field, which would steer this near the ball, is off: this is the RRT.
   const Vec2 me = ball - aim * 0.13;
-  Scenario s = main_scenario(me, aim.angle_rad() + 0.6);
+  ScenarioOptions o;
+  o.overrides = {"nodes.PredictiveRRTToBall.field_radius_m=0"};
+  Scenario s = main_scenario(me, aim.angle_rad() + 0.6, {-0.45, -0.45}, o);
   s.ball(ball, v);
   s.tick();
   ASSERT_EQ(s.role(1), Role::Main);
@@ -184,6 +189,78 @@ TEST(Main, PredictiveRrtToBallPlansToWhereTheBallWillBe) {
   EXPECT_NEAR(goal.y, expected.y, 1e-9);
   EXPECT_GT(goal.y, ball.y - aim.y * param("behind_m"));  // ahead of the ball's present position
   expect_moves_toward(s, 1, expected, 0.02, 0.3);
+}
+
+// Runs the main from `start` (facing +y) to a still ball; at the first touch, how far the push
+// (ball centre from robot centre) is off the aim, and whether the robot was moving toward the
+// enemy goal. Fails the test if the first tick planned with RRT or the robot never touches.
+struct FirstTouch {
+  double off_rad = 0.0;
+  bool moving_goalward = false;
+};
+FirstTouch first_touch(Vec2 start, Vec2 ball, std::vector<std::string> overrides = {}) {
+  ScenarioOptions o;
+  o.drive_allies = true;
+  o.overrides = std::move(overrides);
+  Scenario s = main_scenario(start, kPi / 2, {-0.45, -0.45}, o);
+  s.hide_ally(2);  // no assistant to take over the ball meanwhile
+  s.ball(ball);
+  s.tick();
+  EXPECT_EQ(s.robot(1).role, Role::Main);
+  EXPECT_TRUE(s.robot(1).rrt_calls.empty()) << "from " << start.x << ", " << start.y;
+  const Vec2 aim = enemy_aim(ball);
+  for (int i = 0; i < 240; ++i) {
+    s.tick();
+    const Vec2 p = s.ally_pose(1).position_m;
+    if (distance(p, ball) <= kNoContact)
+      return {std::abs(angle_difference_rad((ball - p).angle_rad(), aim.angle_rad())),
+              s.motion(1).velocity_mps.dot(aim) > 0.1};
+  }
+  ADD_FAILURE() << "from " << start.x << ", " << start.y << ": never reached the ball";
+  return {kPi, false};
+}
+
+// Within field_radius_m of the ball the last stretch is steered by the univector field: no RRT
+// call, and from in front of the ball, from behind it and from beside it the robot comes round
+// and first meets the ball from behind, moving toward the enemy goal: the push is within 45
+// degrees of the aim, so the ball goes toward the goal.
+TEST(Main, NearTheBallTheFieldBringsTheMainBehindItMovingAlongTheAim) {
+  const Vec2 ball{0.15, -0.05};
+  for (const Vec2 start : {Vec2{0.35, 0.02}, Vec2{-0.10, -0.20}, Vec2{-0.05, 0.15}}) {
+    const FirstTouch t = first_touch(start, ball);
+    EXPECT_LT(t.off_rad, kPi / 4) << "from " << start.x << ", " << start.y;
+    EXPECT_TRUE(t.moving_goalward) << "from " << start.x << ", " << start.y;
+  }
+}
+
+// Close beside the ball, nearer than the spirals turn at speed, the robot brushes the ball's side
+// first (it goes off sideways). behaviour.ball_avoid_angle_rad makes the ball an obstacle until
+// the robot is lined up: then it comes round and meets it from behind. Shipped off: in matches
+// against univector the robot that keeps off the ball loses it (docs/control.md).
+TEST(Main, BallAvoidAngleKeepsARobotBesideTheBallOffItUntilLinedUp) {
+  const Vec2 ball{0.15, -0.05}, beside{0.05, 0.20};
+  EXPECT_GT(first_touch(beside, ball).off_rad, kPi / 4);
+  const FirstTouch t = first_touch(beside, ball, {"behaviour.ball_avoid_angle_rad=0.52"});
+  EXPECT_LT(t.off_rad, kPi / 4);
+  EXPECT_TRUE(t.moving_goalward);
+}
+
+// A ball just in front of the own goal area: the main, beside the goal, comes round outside the
+// area (a second defender in it is a penalty); the field, which would take it round the ball
+// through the area, does not steer there.
+TEST(Main, AtItsOwnGoalAreaTheMainKeepsOutOfIt) {
+  ScenarioOptions o;
+  o.drive_allies = true;
+  const Vec2 ball{-0.50, 0.05};
+  Scenario s = main_scenario({-0.45, 0.42}, 0.0, {-0.45, -0.45}, o);
+  s.hide_ally(2);
+  s.ball(ball);
+  for (int i = 0; i < 180; ++i) {
+    s.tick();
+    const Vec2 p = s.ally_pose(1).position_m;
+    ASSERT_FALSE(s.field().in_own_goal_area(p)) << "frame " << i << " at " << p.x << ", " << p.y;
+  }
+  EXPECT_LT(distance(s.ally_pose(1).position_m, ball), kNoContact + 0.05);
 }
 
 TEST(Main, ShootToGoalWhenAligned) {
@@ -394,6 +471,11 @@ TEST(Assistant, PositionAtOptimalPlaceHoldsTheTrainedPose) {
 TEST(Assistant, ReachesItsPlace) {
   ScenarioOptions o;
   o.drive_allies = true;
+  // The scenario's ball is not pushed: the main drives through it and comes round again, and
+  // by the univector field it comes round close enough to the assistant for the coach to swap
+  // them; with the RRT it keeps away and the assistant holds its role.
+  o.overrides = {"nodes.RRTToBallAimingEnemyGoal.field_radius_m=0",
+                 "nodes.PredictiveRRTToBall.field_radius_m=0"};
   Scenario s = main_scenario({0.05, 0.0}, 0.0, {-0.30, -0.50}, o);
   s.ball({0.20, 0.0});
   s.run(150);

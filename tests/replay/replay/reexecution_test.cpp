@@ -11,6 +11,7 @@
 #include "replay/replay.h"
 #include "sim/match_recording.h"
 #include "sim/physics_profile.h"
+#include "tests/support/config_overrides.h"
 #include "tests/support/temp_dir.h"
 
 namespace vsss::replay {
@@ -29,7 +30,9 @@ class ReexecutionTest : public ::testing::Test {
     s.seed = 7;
     s.duration_s = kDurationS;
     s.yellow = s.blue = TeamKind::strategy();
-    s.yellow_config = std::make_shared<const TeamConfig>(load_team_config("config", s.field));
+    // The approaches by the univector field plan no tree near the ball: off, so that both teams
+    // plan RRT trees for the trees' tests.
+    s.yellow_config = std::make_shared<const TeamConfig>(test::rrt_only_config(s.field));
     s.blue_config = s.yellow_config;
     // These tests need both teams to grow RRT trees well into the match. The strategy, tuned to
     // the simulator before its FIRASim calibration, does so in these 20 s with that physics; with

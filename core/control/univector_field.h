@@ -29,7 +29,7 @@
 
 #include "core/geometry/vec2.h"
 
-namespace vsss::sim {
+namespace vsss {
 
 struct UnivectorParams {
   // Lim et al.'s evolved values (in centimetres there: 5.37, 4.15, 0.12, 3.48, 4.57) are the
@@ -44,6 +44,9 @@ struct UnivectorParams {
 struct UnivectorObstacle {
   Vec2 position_m;
   Vec2 velocity_mps;
+  // Distances are measured from this far out of the centre (0: Lim et al.'s point obstacles):
+  // an obstacle the robot's body must not touch has the contact distance here.
+  double radius_m = 0.0;
 };
 
 // The direction of the hyperbolic spiral centred at the origin, at `offset_m` from it.
@@ -65,8 +68,9 @@ double avoid_obstacle_rad(Vec2 position_m, Vec2 obstacle_m);
 // the Gaussian beyond.
 double avoidance_weight(double distance_m, const UnivectorParams& p);
 
-// The composed field: move-to-goal, turned away from the nearest (virtual) obstacle.
+// The composed field: move-to-goal, turned away from the nearest (virtual) obstacle, nearest by
+// the distance to its radius.
 double univector_rad(Vec2 position_m, Vec2 velocity_mps, Vec2 target_m, double approach_rad,
                      std::span<const UnivectorObstacle> obstacles, const UnivectorParams& p);
 
-}  // namespace vsss::sim
+}  // namespace vsss

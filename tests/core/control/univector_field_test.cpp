@@ -1,15 +1,15 @@
-// The univector field's properties (Lim et al. 2008, sim/univector_field.h): at the target it
-// points along the approach, a point that follows it from anywhere arrives at the target along
+// The univector field's properties (Lim et al. 2008, core/control/univector_field.h): at the target
+// it points along the approach, a point that follows it from anywhere arrives at the target along
 // the approach, and it turns away from an obstacle near it while ignoring one far away.
 #include <gtest/gtest.h>
 
 #include <numbers>
 #include <vector>
 
+#include "core/control/univector_field.h"
 #include "core/geometry/angle.h"
-#include "sim/univector_field.h"
 
-namespace vsss::sim {
+namespace vsss {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -159,5 +159,28 @@ TEST(AvoidObstacle, APathPastAnObstacleKeepsClearOfItAndArrives) {
   EXPECT_LT(straight_closest, 0.01);
 }
 
+TEST(UnivectorField, AnObstacleWithARadiusIsKeptThatMuchFurther) {
+  // The same path round a point obstacle and round one of radius 0.05 m: the second keeps
+  // clear of its edge as the first of its centre.
+  const Vec2 target{0.5, 0.0};
+  double closest[2] = {1e9, 1e9};
+  for (const int i : {0, 1}) {
+    const std::vector<UnivectorObstacle> obstacles{{{0.0, 0.0}, {}, i == 0 ? 0.0 : 0.05}};
+    const std::vector<Vec2> path = trace_path({-0.5, 0.001}, target, [&](Vec2 p) {
+      return univector_rad(p, {}, target, 0.0, obstacles, kParams);
+    });
+    EXPECT_LT(distance(path.back(), target), kReachM);
+    for (const Vec2 p : path) closest[i] = std::min(closest[i], distance(p, {0.0, 0.0}));
+  }
+  EXPECT_GT(closest[0], kParams.dmin_m);
+  EXPECT_GT(closest[1], 0.05 + kParams.dmin_m);
+  // Far from both, the field is the same.
+  const UnivectorObstacle point{{0.0, 0.0}, {}}, round{{0.0, 0.0}, {}, 0.05};
+  EXPECT_NEAR(univector_rad({-0.4, 0.4}, {}, target, 0.0, std::span(&point, 1), kParams),
+              univector_rad({-0.4, 0.4}, {}, target, 0.0, std::span(&round, 1), kParams), 1e-9);
+  EXPECT_NE(univector_rad({-0.08, 0.02}, {}, target, 0.0, std::span(&point, 1), kParams),
+            univector_rad({-0.08, 0.02}, {}, target, 0.0, std::span(&round, 1), kParams));
+}
+
 }  // namespace
-}  // namespace vsss::sim
+}  // namespace vsss

@@ -1,4 +1,4 @@
-#include "sim/univector_field.h"
+#include "core/control/univector_field.h"
 
 #include <cmath>
 #include <limits>
@@ -6,7 +6,7 @@
 
 #include "core/geometry/angle.h"
 
-namespace vsss::sim {
+namespace vsss {
 
 namespace {
 constexpr double kHalfPi = std::numbers::pi / 2.0;
@@ -70,7 +70,7 @@ double univector_rad(Vec2 position_m, Vec2 velocity_mps, Vec2 target_m, double a
   Vec2 nearest;
   for (const UnivectorObstacle& o : obstacles) {
     const Vec2 v = virtual_obstacle_m(o, position_m, velocity_mps, p);
-    const double d = distance(v, position_m);
+    const double d = std::max(0.0, distance(v, position_m) - o.radius_m);
     if (d < nearest_m) nearest_m = d, nearest = v;
   }
   if (!std::isfinite(nearest_m)) return to_goal;
@@ -79,4 +79,4 @@ double univector_rad(Vec2 position_m, Vec2 velocity_mps, Vec2 target_m, double a
   return wrap_angle_rad(to_goal + g * angle_difference_rad(away, to_goal));
 }
 
-}  // namespace vsss::sim
+}  // namespace vsss
