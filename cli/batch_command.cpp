@@ -34,7 +34,8 @@ struct PlanOptions {
   std::string seeds = "1-10";
   double duration_s = 600.0;
   std::string yellow = TeamKind::strategy().name();
-  std::vector<std::string> blue{TeamKind::of(TeamKind::Id::Chaser).name()};
+  // The opponent the league plays like (docs/baselines.md), unless told otherwise.
+  std::vector<std::string> blue{TeamKind::of(TeamKind::Id::Univector).name()};
   std::string yellow_config = "config", blue_config = "config";
   std::vector<std::string> sets;
   bool swap_sides = false;
@@ -100,7 +101,8 @@ void add_plan(CLI::App& batch, Runner& run) {
   c->add_option("--duration", o->duration_s, "Match length in seconds (default 600)")
       ->check(finite_in(kCameraPeriodS, kMaxMatchS, "s"));
   c->add_option("--yellow", o->yellow, "The team under test: " + TeamKind::names());
-  c->add_option("--blue", o->blue, "Its opponents, comma-separated: " + TeamKind::names())
+  c->add_option("--blue", o->blue,
+                "Its opponents, comma-separated (default univector): " + TeamKind::names())
       ->delimiter(',');
   c->add_option("--yellow-config", o->yellow_config,
                 "Configuration directory of the team under test (copied into the plan)");
