@@ -14,6 +14,19 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # whatever the optimiser decides (the habit Box2D's determinism tests rely on).
 add_compile_options(-Wall -Wextra -ffp-contract=off)
 
+# make test's second build (build-asan, docs/testing.md): AddressSanitizer, LeakSanitizer and
+# UndefinedBehaviorSanitizer, plus float-cast-overflow, which GCC's -fsanitize=undefined leaves out
+# although NaN and huge doubles reach integer conversions. Any finding stops the process
+# (-fno-sanitize-recover). -O1 -g1 whatever the build type: ASan's usual level, quicker to build
+# than -O3, and line tables for the reports' stack traces at a fraction of -g's cost.
+option(VSSS_SANITIZE "Build with ASan + UBSan for the test suite (make test's build-asan)" OFF)
+if(VSSS_SANITIZE)
+  set(vsss_sanitizers -fsanitize=address,undefined,float-cast-overflow)
+  add_compile_options(${vsss_sanitizers} -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g1)
+  add_link_options(${vsss_sanitizers})
+endif()
+include(cmake/sanitizers.cmake)
+
 find_package(Threads REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -42,4 +55,10 @@ add_subdirectory(live)
 add_subdirectory(batch)
 add_subdirectory(cli)
 add_subdirectory(tests)
-add_subdirectory(bench)
+# Benchmarks time code, which is meaningless under the sanitizers: not built there.
+if(NOT VSSS_SANITIZE)
+  add_subdirectory(bench)
+endif()
+if(VSSS_SANITIZE)
+  vsss_sanitize_programs(${CMAKE_SOURCE_DIR})
+endif()

@@ -1,9 +1,12 @@
 # Thin wrapper around CMake: `make demo` and `make test` work on a fresh Debian 12 machine.
 BUILD_DIR ?= build
 BUILD_TYPE ?= Release
+# make test's second build: the same tests under ASan + UBSan (docs/testing.md).
+SANITIZE_BUILD_DIR ?= build-asan
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps configure build test demo bench format clean
+.PHONY: all deps configure build test configure-sanitize build-sanitize test-sanitize demo bench \
+        format clean
 
 all: build
 
@@ -16,8 +19,19 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 
+# Every test in the normal build, then every test again in the sanitizer build.
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+	@$(MAKE) --no-print-directory test-sanitize
+
+configure-sanitize: deps
+	@cmake -S . -B $(SANITIZE_BUILD_DIR) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DVSSS_SANITIZE=ON >/dev/null
+
+build-sanitize: configure-sanitize
+	@cmake --build $(SANITIZE_BUILD_DIR) -j $(JOBS)
+
+test-sanitize: build-sanitize
+	@cd $(SANITIZE_BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
 demo: build
 	@./scripts/demo.sh $(BUILD_DIR)
@@ -29,4 +43,4 @@ format:
 	@git ls-files '*.cpp' '*.h' | xargs clang-format -i
 
 clean:
-	@rm -rf $(BUILD_DIR)
+	@rm -rf $(BUILD_DIR) $(SANITIZE_BUILD_DIR)

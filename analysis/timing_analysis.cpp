@@ -7,6 +7,7 @@
 
 #include "analysis/table_cells.h"
 #include "analysis/timing_analysis_builder.h"
+#include "core/saturating.h"
 
 namespace vsss::analysis {
 
@@ -24,20 +25,21 @@ TickBreakdown breakdown(TeamColor team, const TickTrace& t) {
   b.total_us = us(t.total_ns);
   b.world_us = us(t.world_ns);
   b.coach_us = us(t.coach_ns);
-  std::int64_t accounted_ns = t.world_ns + t.coach_ns;
+  // Times read from a log may be absurd: their sums saturate rather than overflow.
+  std::int64_t accounted_ns = saturating_add(t.world_ns, t.coach_ns);
   for (const RobotTrace& r : t.robots) {
     RobotTiming rt;
     rt.robot_id = r.robot_id;
     rt.tree_us = us(r.tree_ns);
     rt.control_us = us(r.control_ns);
     std::int64_t rrt_ns = 0;
-    for (const RrtCall& c : r.rrt_calls) rrt_ns += c.duration_ns;
+    for (const RrtCall& c : r.rrt_calls) rrt_ns = saturating_add(rrt_ns, c.duration_ns);
     rt.rrt_us = us(rrt_ns);
     rt.rrt_calls = static_cast<int>(r.rrt_calls.size());
-    accounted_ns += r.tree_ns + r.control_ns;
+    accounted_ns = saturating_add(accounted_ns, saturating_add(r.tree_ns, r.control_ns));
     b.robots.push_back(rt);
   }
-  b.other_us = us(t.total_ns - accounted_ns);
+  b.other_us = us(saturating_sub(t.total_ns, accounted_ns));
   return b;
 }
 
@@ -63,10 +65,10 @@ void TimingAnalysisBuilder::add(TeamColor team, const TickTrace& t) {
   for (const RobotTrace& r : t.robots) {
     s.tree_us[r.robot_id].push_back(us(r.tree_ns));
     s.robot_control_us[r.robot_id].push_back(us(r.control_ns));
-    control_ns += r.control_ns;
+    control_ns = saturating_add(control_ns, r.control_ns);
     for (const RrtCall& c : r.rrt_calls) {
       s.rrt_call_us.push_back(us(c.duration_ns));
-      rrt_ns += c.duration_ns;
+      rrt_ns = saturating_add(rrt_ns, c.duration_ns);
     }
   }
   s.control_us.push_back(us(control_ns));

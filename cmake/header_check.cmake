@@ -40,6 +40,11 @@ function(_vsss_public_closure target out)
 endfunction()
 
 function(vsss_check_headers target)
+  # The sanitizer build compiles no header on its own: these objects never run, and the normal
+  # build checks the same headers.
+  if(VSSS_SANITIZE)
+    return()
+  endif()
   _vsss_public_closure(${target} public)
   get_target_property(type ${target} TYPE)
   set(private "")

@@ -5,7 +5,8 @@
 # module starts to include one. core depends on nothing of the project and does no I/O besides
 # reading its configuration.
 
-# core/config_error.h: the error type every configuration reader throws.
+# core/config_error.h: the error type every configuration reader throws; core/saturating.h:
+# overflow-free integer sums for values read from outside.
 add_library(vsss_core_base INTERFACE)
 target_include_directories(vsss_core_base INTERFACE ${CMAKE_SOURCE_DIR})
 
@@ -26,4 +27,5 @@ add_subdirectory(team)
 add_library(vsss_core INTERFACE)
 target_link_libraries(vsss_core INTERFACE vsss_team)
 
-vsss_check_headers(vsss_core_base ${CMAKE_CURRENT_SOURCE_DIR}/config_error.h)
+vsss_check_headers(vsss_core_base ${CMAKE_CURRENT_SOURCE_DIR}/config_error.h
+                   ${CMAKE_CURRENT_SOURCE_DIR}/saturating.h)

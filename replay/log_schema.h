@@ -23,9 +23,13 @@ extern const char* const kSchemaSql;
 // live in the trace blob only.
 inline constexpr int kRobotColumnSlots = 3;
 
-// The key of a (team, frame) row in the tables that have one row per team tick.
-inline std::int64_t team_frame_id(std::int64_t frame, TeamColor team) {
-  return frame * 2 + static_cast<std::int64_t>(team);
+// The key of a (team, frame) row in the tables that have one row per team tick; nullopt for a
+// frame number whose key would overflow (only a damaged or forged row holds one: the reader
+// compares a row's key with this, and a nullopt matches no key).
+inline std::optional<std::int64_t> team_frame_id(std::int64_t frame, TeamColor team) {
+  std::int64_t twice = 0;
+  if (__builtin_mul_overflow(frame, 2, &twice)) return std::nullopt;
+  return twice + static_cast<std::int64_t>(team);  // twice is even, so below INT64_MAX
 }
 
 // A REAL column keeps a double exactly unless it is NaN (stored as NULL) or -0.0 (stored as 0).

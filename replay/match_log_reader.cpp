@@ -529,7 +529,8 @@ void MatchLogReader::Impl::load_frames_and_ticks(const ReadWindow& window) {
           note("ticks: " + key_text("ticks", s.int64(0)) + " damaged (" + e.what() + ")");
         }
       },
-      detail::team_frame_id(from, TeamColor::Blue), detail::team_frame_id(to, TeamColor::Yellow));
+      // from and to are clamped far inside the keys' range.
+      *detail::team_frame_id(from, TeamColor::Blue), *detail::team_frame_id(to, TeamColor::Yellow));
   if (missing_strings)
     note("strings: " + std::to_string(missing_strings) +
          " RRT purposes refer to a missing string (they read \"?\")");

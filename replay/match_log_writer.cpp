@@ -10,6 +10,8 @@
 #include <limits>
 #include <mutex>
 #include <optional>
+#include <stdexcept>
+#include <string>
 #include <thread>
 #include <unordered_map>
 #include <variant>
@@ -91,6 +93,14 @@ std::string costs_json(const std::vector<RoleCosts>& costs) {
 
 std::int64_t team_code(TeamColor c) {
   return static_cast<std::int64_t>(c);
+}
+
+// A frame number too large for its row's key is absurd like an oversized item (length_error:
+// left out and counted, the recording goes on).
+std::int64_t row_key(std::int64_t frame, TeamColor team) {
+  const auto id = detail::team_frame_id(frame, team);
+  if (!id) throw std::length_error("frame " + std::to_string(frame) + " is too large for a key");
+  return *id;
 }
 
 }  // namespace
@@ -425,7 +435,7 @@ void MatchLogWriter::Impl::write_trace(TeamColor team, const TickTrace& t) {
   detail::encode_trace(
       t, match_seed, [this](const std::string& s) { return intern(s); }, tick_cols, blob);
   auto& s = insert_tick;
-  s.bind(1, detail::team_frame_id(t.frame_number, team));
+  s.bind(1, row_key(t.frame_number, team));
   s.bind(2, t.frame_number);
   s.bind(3, team_code(team));
   s.bind(4, tick_cols.time_s);
@@ -499,7 +509,7 @@ void MatchLogWriter::Impl::write_event(const MatchEvent& e) {
 void MatchLogWriter::Impl::write_latency(const LatencySample& l) {
   begin();
   auto& s = insert_latency;
-  s.bind(1, detail::team_frame_id(l.frame, l.team));
+  s.bind(1, row_key(l.frame, l.team));
   s.bind(2, l.frame);
   s.bind(3, team_code(l.team));
   s.bind(4, l.arrival_to_command_ns);

@@ -6,9 +6,11 @@
 #include <charconv>
 #include <cmath>
 #include <istream>
+#include <limits>
 #include <ostream>
 #include <sstream>
 
+#include "core/saturating.h"
 #include "replay/inspection_text.h"
 #include "replay/reexecution.h"
 
@@ -107,7 +109,9 @@ bool StepSession::execute(const std::string& line, std::ostream& out) {
     const auto it = std::lower_bound(frames_.begin(), frames_.end(), frame_);
     const auto at = static_cast<std::int64_t>(it - frames_.begin());
     const auto last = static_cast<std::int64_t>(frames_.size()) - 1;
-    const std::int64_t to = cmd == "n" ? std::min(at + k, last) : std::max(at - k, std::int64_t{0});
+    // k is typed by the user, up to INT64_MAX: the sum saturates (at - k cannot overflow).
+    const std::int64_t to =
+        cmd == "n" ? std::min(saturating_add(at, k), last) : std::max(at - k, std::int64_t{0});
     if (to == at) out << (cmd == "n" ? "(the last frame)\n" : "(the first frame)\n");
     move_to(frames_[static_cast<std::size_t>(to)], out);
     return true;
@@ -138,7 +142,9 @@ bool StepSession::execute(const std::string& line, std::ostream& out) {
   if (cmd == "f") return show(out), true;
   if (cmd == "tree") {
     const auto robot = parse_int(a);
-    if (!robot) return fail("tree needs a robot id");
+    // An id beyond int would be cut to another robot's.
+    if (!robot || *robot < 0 || *robot > std::numeric_limits<int>::max())
+      return fail("tree needs a robot id");
     if (teams_.empty()) return fail("the log holds no traces");
     TeamColor team = teams_.front();
     if (!b.empty()) {

@@ -8,7 +8,14 @@ function(vsss_add_test name)
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gmock GTest::gtest_main)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  vsss_sanitize_discovered_tests(${name})
 endfunction()
+
+# The sanitizer build (VSSS_SANITIZE) checks after the last test that no program reported
+# anything (cmake/sanitizers.cmake).
+if(VSSS_SANITIZE)
+  vsss_add_sanitizer_finding_check()
+endif()
 
 # Every test folder, in the order of the modules they test.
 set(vsss_test_dirs

@@ -2,6 +2,8 @@
 // tick over the 10 ms budget with a known breakdown.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "tests/analysis/staged_log.h"
 
 namespace vsss::analysis::test {
@@ -115,6 +117,39 @@ TEST(AnalysisTiming, TheWorstTicksWorstFirstAndEveryTotal) {
   ASSERT_EQ(a.timing.ticks[0].total_us.size(), 101u);
   EXPECT_DOUBLE_EQ(a.timing.ticks[0].total_us[41], 4200.0);
   EXPECT_DOUBLE_EQ(a.timing.budget_us, 10000.0);
+}
+
+// Times read from a log may be absurd (a forged or damaged file): their sums saturate at the
+// int64 limits instead of overflowing (UBSan found world_ns + coach_ns overflowing).
+void stage_absurd_ticks(replay::MatchLogWriter& w) {
+  constexpr std::int64_t kMax = std::numeric_limits<std::int64_t>::max();
+  for (std::int64_t n = 0; n < 2; ++n) {
+    w.add_frame(staged_frame(n));
+    TickTrace t = staged_trace(n);
+    t.total_ns = n == 0 ? kMax : std::numeric_limits<std::int64_t>::min();
+    t.world_ns = t.coach_ns = kMax;
+    for (RobotTrace& r : t.robots) {
+      r.tree_ns = r.control_ns = kMax;
+      r.rrt_calls = {call_of(kMax), call_of(kMax)};
+    }
+    w.add_trace(TeamColor::Yellow, t);
+  }
+}
+
+TEST(AnalysisTiming, AbsurdTimesSaturateInsteadOfOverflowing) {
+  StagedMatch m;
+  const MatchAnalysis a = m.analyse_with(stage_absurd_ticks);
+  constexpr double kMaxUs = static_cast<double>(std::numeric_limits<std::int64_t>::max()) / 1000;
+  ASSERT_EQ(a.timing.over_budget.size(), 1u);
+  const TickBreakdown& b = a.timing.over_budget[0];
+  EXPECT_DOUBLE_EQ(b.total_us, kMaxUs);
+  EXPECT_DOUBLE_EQ(b.other_us, 0.0);  // the parts' sum stops at the total's own limit
+  ASSERT_FALSE(b.robots.empty());
+  EXPECT_DOUBLE_EQ(b.robots[0].rrt_us, kMaxUs);
+  EXPECT_DOUBLE_EQ(part(a.timing, "control").us.max, kMaxUs);
+  EXPECT_DOUBLE_EQ(part(a.timing, "rrt_tick").us.max, kMaxUs);
+  ASSERT_EQ(a.timing.worst.size(), 2u);
+  EXPECT_DOUBLE_EQ(a.timing.worst[1].other_us, -kMaxUs);  // INT64_MIN - INT64_MAX saturates
 }
 
 }  // namespace

@@ -3,3 +3,4 @@
 add_test(NAME build.header_check_catches_private_leak
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/header_check_test.sh ${CMAKE_COMMAND}
                  ${CMAKE_SOURCE_DIR}/cmake/header_check.cmake)
+vsss_sanitize_tests(build.header_check_catches_private_leak)

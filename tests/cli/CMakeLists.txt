@@ -4,7 +4,9 @@ foreach(name tree_validate simulate physics_compare replay tree_leaves outputs o
              config_keys batch slurm)
   add_test(NAME cli.${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${name}_test.sh $<TARGET_FILE:vsss>
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  vsss_sanitize_tests(cli.${name})
 endforeach()
 # The format 1.0 fixture's test keeps the name the CI history knows it by.
 add_test(NAME cli.format_1_0_log COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format_1_0_test.sh $<TARGET_FILE:vsss>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+vsss_sanitize_tests(cli.format_1_0_log)

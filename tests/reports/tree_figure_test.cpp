@@ -1,5 +1,6 @@
 // Tree figures: the stats DOT stripes each node by its shares, a node never ticked is grey, a
-// frame's tree shows line breaks and not "\n", and Graphviz renders both to PNG.
+// frame's tree shows line breaks and not "\n", and Graphviz renders both to PNG, as often as asked
+// in one process.
 #include <fmt/core.h>
 #include <gtest/gtest.h>
 
@@ -77,6 +78,23 @@ TEST(TreeFigure, GraphvizRendersARobotsTreeAtAFrame) {
   EXPECT_THROW(write_tree_at_frame(log, TeamColor::Yellow, 9, 200, graphviz, png),
                std::runtime_error);
   EXPECT_THROW(graphviz.render_png("digraph {", png), std::runtime_error);
+}
+
+// Renderers made one after another in one process, as by two reports: each used to hold a
+// Graphviz context of its own, and the second read memory the first had freed inside Graphviz's
+// pango plugin (a heap-use-after-free the sanitizer build reports).
+TEST(TreeFigure, RenderersOneAfterAnotherInOneProcessBothDraw) {
+  const std::string dot = tree_stats_dot(two_node_tree(), {}, "title");
+  for (int i = 0; i < 3; ++i) {
+    const std::string png = (testing::test_dir() / fmt::format("again{}.png", i)).string();
+    {
+      GraphvizRenderer graphviz;
+      graphviz.render_png(dot, png);
+    }
+    const cv::Mat img = cv::imread(png);
+    ASSERT_FALSE(img.empty()) << png;
+    EXPECT_GT(img.cols, 50);
+  }
 }
 
 }  // namespace

@@ -6,3 +6,4 @@ add_test(NAME live.cli_record_and_verify
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/live_cli_test.sh $<TARGET_FILE:vsss>
                  $<TARGET_FILE:live_feeder>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+vsss_sanitize_tests(live.cli_record_and_verify)

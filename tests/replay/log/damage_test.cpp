@@ -159,6 +159,51 @@ TEST_F(MatchLogDamage, GarbagePageInTheMiddle) {
   EXPECT_GT(frames + traces, 3 * kFrames - 200);
 }
 
+// A row whose frame number is so large that its key (frame * 2 + team) would overflow is damage
+// like any row whose key does not match its frame (the check overflowed: found by UBSan).
+TEST_F(MatchLogDamage, AFrameNumberBeyondTheKeysRangeIsDamage) {
+  const std::string path = damaged_copy();
+  const std::int64_t frame = 100;
+  const auto id = [&](TeamColor team) {
+    return std::to_string(frame * 2 + static_cast<int>(team));
+  };
+  sql(path, "UPDATE ticks SET frame = 9223372036854775807 WHERE id = " + id(TeamColor::Blue));
+  sql(path, "UPDATE ticks SET frame = -9223372036854775808 WHERE id = " + id(TeamColor::Yellow));
+  const auto reader = MatchLogReader::open(path);
+  EXPECT_FALSE(reader.trace(TeamColor::Blue, frame));
+  EXPECT_FALSE(reader.trace(TeamColor::Yellow, frame));
+  EXPECT_TRUE(reader.trace(TeamColor::Blue, frame + 1));
+  int noted = 0;
+  for (const auto& d : reader.damage())
+    noted += d.find("the row's key does not match its frame and team") != std::string::npos;
+  EXPECT_EQ(noted, 2) << ::testing::PrintToString(reader.damage());
+}
+
+// The same for the latency table's rows (a live recording's).
+TEST(MatchLogKeys, ALatencyRowBeyondTheKeysRangeIsDamage) {
+  TempDir dir;
+  const std::string path = dir.file("latency.vsslog");
+  {
+    SyntheticMatch match;
+    MatchLogWriter writer(path, match.metadata());
+    for (int i = 0; i < 3; ++i) {
+      const Frame f = match.next_frame();
+      writer.add_frame(f);
+      for (auto team : {TeamColor::Blue, TeamColor::Yellow})
+        writer.add_trace(team, match.trace(team));
+      writer.add_latency(TeamColor::Blue, f.number, 1000, 0);
+    }
+    writer.close();
+  }
+  sql(path, "UPDATE latency SET frame = 9223372036854775807 WHERE id = 2");
+  const auto reader = MatchLogReader::open(path);
+  EXPECT_EQ(reader.latency(TeamColor::Blue).size(), 2u);
+  int noted = 0;
+  for (const auto& d : reader.damage())
+    noted += d.find("latency: frame 1 blue has bad values") == 0;
+  EXPECT_EQ(noted, 1) << ::testing::PrintToString(reader.damage());
+}
+
 // Garbage anywhere (page header included), of any length: no crash, no exception after open.
 // VSSS_LOG_FUZZ_ROUNDS=1000 runs a longer campaign.
 TEST_F(MatchLogDamage, GarbageAnywhere) {

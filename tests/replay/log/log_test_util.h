@@ -2,6 +2,7 @@
 // to a file, and bit-exact comparisons of frames and traces.
 #pragma once
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 #include "tests/support/temp_dir.h"
 
 #include <bit>
@@ -149,6 +150,17 @@ inline WrittenMatch write_synthetic_match(const std::string& path, int frames,
 
 inline std::uintmax_t file_size(const std::string& path) {
   return std::filesystem::file_size(path);
+}
+
+// Runs SQL statements on a log, as a user with sqlite3 (or a forger) would.
+inline void sql(const std::string& path, const std::string& statement) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  char* error = nullptr;
+  EXPECT_EQ(sqlite3_exec(db, statement.c_str(), nullptr, nullptr, &error), SQLITE_OK)
+      << (error ? error : "") << ": " << statement;
+  sqlite3_free(error);
+  sqlite3_close(db);
 }
 
 }  // namespace vsss::replay::test

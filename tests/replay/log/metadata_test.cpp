@@ -113,16 +113,6 @@ TEST(MatchLogVersion, NewerMinorIsRead) {
   EXPECT_EQ(reader.last_frame(), 9);
 }
 
-void sql(const std::string& path, const std::string& statement) {
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-  char* error = nullptr;
-  EXPECT_EQ(sqlite3_exec(db, statement.c_str(), nullptr, nullptr, &error), SQLITE_OK)
-      << (error ? error : "") << ": " << statement;
-  sqlite3_free(error);
-  sqlite3_close(db);
-}
-
 TEST(MatchLogSides, TheTeamsRowRecordsTheChangeOfEnds) {
   TempDir dir;
   const std::string path = dir.file("sides.vsslog");

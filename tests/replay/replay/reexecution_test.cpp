@@ -362,6 +362,25 @@ TEST_F(ReexecutionTest, AWarmStartRegeneratesTheTreesOfTheWholeReexecution) {
   EXPECT_FALSE(regenerate_at(path(), TeamColor::Yellow, frames_ + 5, clock_));
 }
 
+// A recorded configuration is checked like a user's: a min_role_time_s far out of its range, with
+// which the warm start's look-back (min_role_time_s x 120 frames before the start) once overflowed
+// (found by UBSan), is refused naming the key, before any frame arithmetic.
+TEST_F(ReexecutionTest, ARecordedConfigurationOutOfRangeIsRefusedBeforeAWarmStart) {
+  for (const char* value : {"-1e18", "1e300"}) {
+    SCOPED_TRACE(value);
+    const std::string file = copy("min_role_time.vsslog");
+    sql(file,
+        std::string("UPDATE config_files SET text = json_set(text, '$.coach.min_role_time_s', ") +
+            value + ") WHERE team = 1 AND name = 'strategy.json'");
+    try {
+      regenerate_at(file, TeamColor::Yellow, 300, clock_);
+      ADD_FAILURE() << "the configuration was accepted";
+    } catch (const std::runtime_error& e) {
+      EXPECT_THAT(e.what(), ::testing::HasSubstr("min_role_time_s")) << e.what();
+    }
+  }
+}
+
 // A start two seconds before the frame, even when the referee's last command began earlier, if
 // its decisions check out against the record (here they do: the commands' timing matters only
 // to the restart of a set piece).

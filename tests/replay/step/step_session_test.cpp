@@ -94,6 +94,13 @@ TEST_F(StepSessionTest, MovesByFramesAndJumpsToTheKnownMoments) {
   EXPECT_EQ(frames_after({"g 56", "e"}), (std::vector<std::int64_t>{56, 56}));  // none after
 }
 
+// Counts as large as an int64 holds go to the ends (UBSan found at + k overflowing).
+TEST_F(StepSessionTest, TheLargestCountsGoToTheEnds) {
+  EXPECT_EQ(frames_after({"g 50", "n 9223372036854775807", "p 9223372036854775807",
+                          "n 9223372036854775806", "g -9223372036854775808"}),
+            (std::vector<std::int64_t>{50, kFrames - 1, 0, kFrames - 1, kFrames - 1}));
+}
+
 TEST_F(StepSessionTest, ShowsTheSwitchTheEventAndTheBudget) {
   std::string text;
   frames_after({"s"}, &text);
@@ -116,6 +123,8 @@ TEST_F(StepSessionTest, DrawsARobotsTreeWithItsStatuses) {
   EXPECT_NE(text.find("-> not ticked"), std::string::npos) << text;
   frames_after({"tree 7"}, &text);
   EXPECT_NE(text.find("has no robot 7"), std::string::npos) << text;
+  frames_after({"tree 4294967296"}, &text);  // not robot 0 (2^32 cut to an int)
+  EXPECT_NE(text.find("tree needs a robot id"), std::string::npos) << text;
 }
 
 TEST_F(StepSessionTest, BadCommandsAreAnsweredAndCounted) {
