@@ -23,6 +23,9 @@ option(VSSS_SANITIZE "Build with ASan + UBSan for the test suite (make test's bu
 if(VSSS_SANITIZE)
   set(vsss_sanitizers -fsanitize=address,undefined,float-cast-overflow)
   add_compile_options(${vsss_sanitizers} -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g1)
+  # GCC 12 warns of uninitialised std::function members inside libstdc++'s <regex> when it
+  # instruments for ASan at -O1, a false positive (GCC bug 105616); the normal build keeps it.
+  add_compile_options(-Wno-maybe-uninitialized)
   add_link_options(${vsss_sanitizers})
 endif()
 include(cmake/sanitizers.cmake)

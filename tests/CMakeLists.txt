@@ -27,7 +27,7 @@ set(vsss_test_dirs
     analysis reports
     live/codec live/loop live/feeder
     batch
-    cli build)
+    cli build sanitizers)
 foreach(dir ${vsss_test_dirs})
   add_subdirectory(${dir})
 endforeach()
