@@ -25,6 +25,15 @@ const char* to_string(Possession p) {
 namespace {
 
 constexpr double kEps = 1e-9;
+
+// The cell (0 to cells - 1) of the heat map's row or column that holds coordinate v, the edge
+// cells taking everything beyond them. Clamped before the conversion to int: a coordinate read
+// from a log may be huge or infinite, and converting that is undefined (found by UBSan).
+int heat_cell(double v, double min, double cell, int cells) {
+  const double i = (v - min) / cell;
+  if (!(i >= 0.0)) return 0;  // NaN too
+  return i >= cells - 1 ? cells - 1 : static_cast<int>(i);
+}
 constexpr int kVelocityFrames = 3;  // the finite-difference span when a frame has no velocity
 
 }  // namespace
@@ -76,9 +85,8 @@ void PlayAnalysisBuilder::add(const Frame& f) {
         sides_.defender_of_positive_x(f.number) == sides_.defender_of_positive_x_in(Half::First);
     ++third_frames_[first_ends ? 0 : 1][x < -third ? 0 : x > third ? 2 : 1];
     const double cell = heat_cell_m_;
-    const int col = std::clamp(static_cast<int>((x - heat_x_min_) / cell), 0, heat_columns_ - 1);
-    const int row =
-        std::clamp(static_cast<int>((f.ball.position_m.y - heat_y_min_) / cell), 0, heat_rows_ - 1);
+    const int col = heat_cell(x, heat_x_min_, cell, heat_columns_);
+    const int row = heat_cell(f.ball.position_m.y, heat_y_min_, cell, heat_rows_);
     ++heat_frames_[static_cast<std::size_t>(row * heat_columns_ + col)];
   }
 }

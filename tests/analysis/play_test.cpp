@@ -2,6 +2,8 @@
 // robot paths. Blue defends x < 0, yellow x > 0; thirds are cut at x = -/+0.25 m.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "tests/analysis/staged_log.h"
 
 namespace vsss::analysis::test {
@@ -83,6 +85,30 @@ TEST(AnalysisPlay, TimeInEachThirdAndTheHeatMap) {
   EXPECT_NEAR(total, 35.0 / 60.0, 1e-12);
   EXPECT_NEAR(most, 20.0 / 60.0, 1e-12);
   EXPECT_TRUE(a.play.shots.empty());  // the ball only jumped between spots, never shot
+}
+
+// A ball position read from a log may be absurd: it counts in the heat map's edge cell instead of
+// being converted to int out of range (UBSan found 2e+301 converted in the cell index).
+TEST(AnalysisPlay, AnAbsurdBallPositionCountsInTheHeatMapsEdgeCell) {
+  StagedMatch m;
+  const MatchAnalysis a = m.analyse_with([](replay::MatchLogWriter& w) {
+    const double huge = 1e300, inf = std::numeric_limits<double>::infinity();
+    const Vec2 spots[] = {{huge, 0.0}, {-inf, 0.0}, {0.0, inf}, {-huge, -huge}};
+    for (std::int64_t n = 0; n < 4; ++n) {
+      Frame f = staged_frame(n);
+      put_ball(f, spots[n]);
+      w.add_frame(f);
+    }
+  });
+  const BallHeatmap& h = a.play.ball_heatmap;
+  const auto seconds = [&](int row, int column) {
+    return h.seconds[static_cast<std::size_t>(row * h.columns + column)];
+  };
+  const int mid_row = static_cast<int>(0.65 / 0.05), mid_column = static_cast<int>(0.85 / 0.05);
+  EXPECT_NEAR(seconds(mid_row, h.columns - 1), 1.0 / 60.0, 1e-12);  // x = 1e300
+  EXPECT_NEAR(seconds(mid_row, 0), 1.0 / 60.0, 1e-12);              // x = -inf
+  EXPECT_NEAR(seconds(h.rows - 1, mid_column), 1.0 / 60.0, 1e-12);  // y = inf
+  EXPECT_NEAR(seconds(0, 0), 1.0 / 60.0, 1e-12);                    // both -1e300
 }
 
 // Yellow 0: 1 cm a frame for frames 0-29 (0.29 m), a 0.5 m jump at 30 (skipped), 1 cm a frame
