@@ -24,6 +24,7 @@ struct Fixture {
     r.first_seed = 1;
     r.last_seed = 10;
     r.sets = {"coach.switch_margin_s=0.2,0.4"};
+    r.opponents = {"chaser"};
     r.swap_sides = true;
     plan = make_plan(r).plan;
     for (const PlannedMatch& m : plan.matches) {
