@@ -57,6 +57,26 @@ CLI::Validator seed_value() {
       "a whole number from 0 to 2^64-1");
 }
 
+CLI::Validator whole_number_in(std::int64_t lo, std::int64_t hi) {
+  const std::string range =
+      "a whole number from " + std::to_string(lo) + " to " + std::to_string(hi);
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        const std::size_t first = !text.empty() && text[0] == '-' && lo < 0 ? 1 : 0;
+        const bool digits =
+            text.size() > first && text.find_first_not_of("0123456789", first) == std::string::npos;
+        if (digits) {
+          try {
+            const long long v = std::stoll(text);
+            if (v >= lo && v <= hi) return "";
+          } catch (const std::exception&) {  // out of long long's range: refused below
+          }
+        }
+        return "'" + text + "' is not " + range;
+      },
+      range);
+}
+
 CLI::Option* add_force_flag(CLI::App& cmd, bool& force, const std::string& replaced) {
   return cmd.add_flag("--force", force,
                       "Replace " + replaced +

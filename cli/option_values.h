@@ -3,6 +3,7 @@
 // every command that writes an output takes (platform/output_path.h has its rule).
 #pragma once
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <string>
 
 #include "core/referee/team_color.h"
@@ -25,6 +26,11 @@ inline constexpr double kMaxTimeOptionS = 1e7;
 // A check for a seed: a whole number from 0 to 2^64 - 1, digits only ("-1" would otherwise wrap
 // round to 2^64 - 1).
 CLI::Validator seed_value();
+
+// A check for a whole-number option within [lo, hi]: digits only (an optional leading '-' when
+// lo is negative), so that a value beyond the option's type is refused in the project's words
+// ("'99999999999' is not a whole number from 0 to 2147483647"), not CLI11's "Could not convert".
+CLI::Validator whole_number_in(std::int64_t lo, std::int64_t hi);
 
 // --force: `replaced` (for --help, "an existing --out file") may be replaced; never anything
 // but a regular file.

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -256,9 +257,12 @@ CLI::App& add_replay_command(CLI::App& app, Runner& run) {
   auto ins = std::make_shared<InspectOptions>();
   c = cmd->add_subcommand("inspect", "One frame: referee, roles, trees, RRT calls, timing");
   c->add_option("log", ins->log, "Match log (.vsslog)")->required();
-  c->add_option("--frame", ins->frame, "Frame number")->required();
+  c->add_option("--frame", ins->frame, "Frame number")
+      ->required()
+      ->check(whole_number_in(0, std::numeric_limits<std::int64_t>::max()));
   c->add_option("--team", ins->team, "yellow | blue (default: every team with a trace)");
-  c->add_option("--robot", ins->robot, "Only this robot id");
+  c->add_option("--robot", ins->robot, "Only this robot id")
+      ->check(whole_number_in(0, std::numeric_limits<int>::max()));
   c->add_flag("--json", ins->json, "Print one JSON object (docs/replay.md)");
   c->callback([ins, &run] { run = [ins] { return run_inspect(*ins); }; });
 

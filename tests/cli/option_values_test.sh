@@ -32,6 +32,14 @@ err=$("$VSSS" simulate --seed -1 --out "$tmp/s.vsslog" 2>&1 >/dev/null); status=
 [ $status -eq 2 ] && grep -q -- "--seed: '-1' is not a whole number" <<<"$err" || fail "--seed -1: $status $err"
 [ -e "$tmp/s.vsslog" ] && fail "a refused seed wrote a log"
 "$VSSS" simulate --seed 18446744073709551615 --duration 0.1 --out "$tmp/s.vsslog" > /dev/null || fail "the largest seed was refused"
+# Whole-number options beyond their type are refused in the project's words, not CLI11's.
+err=$("$VSSS" replay inspect "$tmp/ok.vsslog" --frame 1 --robot 99999999999 2>&1 >/dev/null); status=$?
+[ $status -eq 2 ] && grep -q -- "--robot: '99999999999' is not a whole number from 0 to 2147483647" <<<"$err" ||
+  fail "inspect --robot 99999999999: $status $err"
+err=$("$VSSS" replay inspect "$tmp/ok.vsslog" --frame -1 2>&1 >/dev/null); status=$?
+[ $status -eq 2 ] && grep -q -- "--frame: '-1' is not a whole number from 0 to 9223372036854775807" <<<"$err" ||
+  fail "inspect --frame -1: $status $err"
+"$VSSS" replay inspect "$tmp/ok.vsslog" --frame 1 --robot 0 > /dev/null || fail "inspect --robot 0 failed"
 "$VSSS" simulate --bogus > /dev/null 2>&1
 [ $? -eq 2 ] || fail "an unknown option did not exit 2"
 "$VSSS" --help > /dev/null || fail "--help did not exit 0"
