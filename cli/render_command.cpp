@@ -1,6 +1,7 @@
 // `vsss replay render` and `vsss replay video`: frames of a match log as images (docs/reports.md).
 #include <fmt/core.h>
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -91,11 +92,14 @@ void add_render_commands(CLI::App& replay, Runner& run) {
   CLI::App* c = replay.add_subcommand(
       "render", "One frame as a PNG: the field with RRT trees and paths, or a robot's tree");
   c->add_option("log", ren->log, "Match log (.vsslog)")->required();
-  c->add_option("--frame", ren->frame, "Frame number")->required();
+  c->add_option("--frame", ren->frame, "Frame number")
+      ->required()
+      ->check(whole_number_in(0, std::numeric_limits<std::int64_t>::max()));
   c->add_option("--out", ren->out, "PNG file to write")->required();
   add_force_flag(*c, ren->force, "an existing --out file");
   c->add_option("--tree", ren->tree_robot,
-                "Draw this robot's behaviour tree with each node's status instead (Graphviz)");
+                "Draw this robot's behaviour tree with each node's status instead (Graphviz)")
+      ->check(whole_number_in(0, std::numeric_limits<int>::max()));
   c->add_option("--team", ren->team,
                 "yellow | blue: the team of --tree (default: the first "
                 "strategy team)");

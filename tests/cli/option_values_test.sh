@@ -40,6 +40,10 @@ err=$("$VSSS" replay inspect "$tmp/ok.vsslog" --frame -1 2>&1 >/dev/null); statu
 [ $status -eq 2 ] && grep -q -- "--frame: '-1' is not a whole number from 0 to 9223372036854775807" <<<"$err" ||
   fail "inspect --frame -1: $status $err"
 "$VSSS" replay inspect "$tmp/ok.vsslog" --frame 1 --robot 0 > /dev/null || fail "inspect --robot 0 failed"
+err=$("$VSSS" replay render "$tmp/ok.vsslog" --frame 1 --tree 4294967296 --out "$tmp/t.png" 2>&1 >/dev/null); status=$?
+[ $status -eq 2 ] && grep -q -- "--tree: '4294967296' is not a whole number from 0 to 2147483647" <<<"$err" ||
+  fail "render --tree 4294967296: $status $err"
+[ -e "$tmp/t.png" ] && fail "a refused render wrote its image"
 "$VSSS" simulate --bogus > /dev/null 2>&1
 [ $? -eq 2 ] || fail "an unknown option did not exit 2"
 "$VSSS" --help > /dev/null || fail "--help did not exit 0"
