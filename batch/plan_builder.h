@@ -19,11 +19,11 @@ inline constexpr std::int64_t kMaxPlannedMatches = 1000000;
 
 struct PlanRequest {
   std::uint64_t first_seed = 1, last_seed = 10;
-  std::string subject = "vsss";                  // --yellow
+  std::string subject = "vsss";                     // --yellow
   std::vector<std::string> opponents{"univector"};  // --blue, one or more
-  std::string subject_config = "config";         // --yellow-config
-  std::string opponent_config = "config";        // --blue-config
-  std::vector<std::string> sets;                 // --set key=v1,v2,..., each swept
+  std::string subject_config = "config";            // --yellow-config
+  std::string opponent_config = "config";           // --blue-config
+  std::vector<std::string> sets;                    // --set key=v1,v2,..., each swept
   bool swap_sides = false;
   std::vector<std::string> match_options;  // simulate options for every match
 };
