@@ -47,24 +47,6 @@ Vec2 pursuit_point(const std::vector<Vec2>& path, Vec2 robot, double lookahead) 
   return path.back();
 }
 
-// Drives toward `aim`, forwards or backwards, slowing near `final_target`.
-WheelCommand drive_to(const Pose& pose, Vec2 aim, Vec2 final_target, double cruise_mps,
-                      bool allow_reverse, const DriveSettings& s) {
-  const Vec2 to_aim = aim - pose.position_m;
-  double error = angle_difference_rad(to_aim.angle_rad(), pose.heading_rad);
-  double direction = 1.0;
-  if (allow_reverse && std::abs(error) > std::numbers::pi / 2) {
-    direction = -1.0;
-    error = wrap_angle_rad(error + std::numbers::pi);
-  }
-  const double remaining = distance(pose.position_m, final_target);
-  double speed = cruise_mps * std::min(1.0, remaining / s.slow_radius_m + 0.15);
-  // Turn first when the heading is far off; full speed when aligned.
-  speed *= std::max(0.0, std::cos(error));
-  const double w = std::clamp(s.heading_gain * error, -s.max_turn_radps, s.max_turn_radps);
-  return wheels_from_twist(direction * speed, w, s);
-}
-
 // Drives along `direction_rad`, forwards or backwards, turning by `curvature_radpm` (the path's
 // own bend, fed forward) and correcting the heading error. A robot already moving one way
 // (`moving_sign`: +1 forwards, -1 backwards, 0 barely moving) keeps that way until the direction
@@ -79,10 +61,19 @@ WheelCommand steer(const Pose& pose, double direction_rad, double speed_mps, dou
     sign = -1.0;
     error = wrap_angle_rad(error + std::numbers::pi);
   }
+  // Turn first when the heading is far off; full speed when aligned.
   const double v = sign * speed_mps * std::max(0.0, std::cos(error));
   const double w = std::clamp(curvature_radpm * std::abs(v) + s.heading_gain * error,
                               -s.max_turn_radps, s.max_turn_radps);
   return wheels_from_twist(v, w, s);
+}
+
+// Drives toward `aim`, forwards or backwards, slowing near `final_target`.
+WheelCommand drive_to(const Pose& pose, Vec2 aim, Vec2 final_target, double cruise_mps,
+                      bool allow_reverse, const DriveSettings& s) {
+  const double remaining = distance(pose.position_m, final_target);
+  const double speed = cruise_mps * std::min(1.0, remaining / s.slow_radius_m + 0.15);
+  return steer(pose, (aim - pose.position_m).angle_rad(), speed, 0.0, allow_reverse, 0.0, s);
 }
 
 // Near the keep-out box (outside it), the part of `direction` into the box is taken away: the
