@@ -1,11 +1,20 @@
 include(GoogleTest)
 
+# The test drivers are compiled without optimisation, in both builds: the code under test is the
+# libraries', built as shipped (-O3, or -O1 under the sanitizers), and a test's own code runs for
+# microseconds, while optimising it took 40 % of the suite's build (docs/testing.md). -O0 also
+# lets the sanitizers see the test code as written.
+add_compile_options(-O0)
+
 # vsss_add_test(NAME SOURCES a.cpp b.cpp LIBS lib...): one GoogleTest executable whose tests
 # CTest lists one by one. Tests run with the source tree as working directory, so they can
 # read config/ and tests/data/ by relative path.
 function(vsss_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
+  # One translation unit for a few test files: GoogleTest's headers and the project's are parsed
+  # once for them, not once each.
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gmock GTest::gtest_main)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
   vsss_sanitize_discovered_tests(${name})

@@ -14,7 +14,6 @@
 namespace vsss::analysis::test {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 constexpr double kHalfRobot = 0.0375;
 
 // A log of `frames` frames: staged_frame(n) changed by `frame`, yellow's staged_trace(n) changed
@@ -86,7 +85,8 @@ TEST(AnalysisQuality, RockingRobotReversesItsCommandsSitsStillNearTheBallAndIsSt
   Stage s;
   s.frame = [](Frame& f) {
     put_ball(f, {0.38, 0.0});
-    const double wobble = 0.003 * std::sin(2.0 * kPi * static_cast<double>(f.number) / 8.0);
+    const double wobble =
+        0.003 * std::sin(2.0 * std::numbers::pi * static_cast<double>(f.number) / 8.0);
     place(f.yellow[0], {0.30 + wobble, 0.0});
   };
   s.trace = [](TickTrace& t) {
@@ -125,11 +125,11 @@ TEST(AnalysisQuality, DrivingBackAndForthReversesTheTravelButTurningRoundDoesNot
     if (f.number < 120)
       place(f.yellow[2], {-0.3 + v * n, -0.2}, 0.0);
     else if (f.number < 150)
-      place(f.yellow[2], {-0.3 + v * 120, -0.2}, kPi * (n - 120) / 30.0);
+      place(f.yellow[2], {-0.3 + v * 120, -0.2}, std::numbers::pi * (n - 120) / 30.0);
     else if (f.number < 270)
-      place(f.yellow[2], {-0.3 + v * (270 - n), -0.2}, kPi);
+      place(f.yellow[2], {-0.3 + v * (270 - n), -0.2}, std::numbers::pi);
     else
-      place(f.yellow[2], {-0.3, -0.2}, kPi);
+      place(f.yellow[2], {-0.3, -0.2}, std::numbers::pi);
   };
   s.trace = [](TickTrace& t) {
     const bool out = (t.frame_number / 30) % 2 == 0;
@@ -161,7 +161,7 @@ TEST(AnalysisQuality, NoiseOfTwoMillimetresMakesNoReversals) {
   const auto gaussian = [&rng] {
     const double u1 = 1.0 - static_cast<double>(rng() >> 11) * 0x1.0p-53;
     const double u2 = static_cast<double>(rng() >> 11) * 0x1.0p-53;
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
   };
   // 60 s: robots at rest, robot 0 of yellow driving round a circle at 0.2 m/s, all seen with
   // 2 mm (one sigma) on each coordinate and 0.01 rad on the heading; the ball still 10 cm from
@@ -170,7 +170,7 @@ TEST(AnalysisQuality, NoiseOfTwoMillimetresMakesNoReversals) {
   for (std::int64_t n = 0; n < 3600; ++n) {
     Frame f = staged_frame(n);
     const double a = 0.2 / 0.15 * static_cast<double>(n) * kPeriodS;
-    place(f.yellow[0], Vec2{-0.4, 0.2} + Vec2::from_polar(0.15, a), a + kPi / 2);
+    place(f.yellow[0], Vec2{-0.4, 0.2} + Vec2::from_polar(0.15, a), a + std::numbers::pi / 2);
     put_ball(f, {0.1, 0.5});
     f.ball.position_m += Vec2{gaussian(), gaussian()} * 0.002;
     for (TeamColor c : {TeamColor::Yellow, TeamColor::Blue})
@@ -208,7 +208,7 @@ TEST(AnalysisQuality, OnlyARobotStillNearTheBallIsStationaryNearIt) {
     const Vec2 ball{0.0, 0.0};
     put_ball(f, ball);
     const double a = 0.3 / 0.12 * static_cast<double>(f.number) * kPeriodS;
-    place(f.yellow[0], ball + Vec2::from_polar(0.12, a), a + kPi / 2);
+    place(f.yellow[0], ball + Vec2::from_polar(0.12, a), a + std::numbers::pi / 2);
     place(f.yellow[1], ball + Vec2{0.14, 0.0});
     place(f.yellow[2], ball + Vec2{-0.20, 0.0});
   };
@@ -226,7 +226,7 @@ TEST(AnalysisQuality, OnlyARobotStillNearTheBallIsStationaryNearIt) {
 TEST(AnalysisQuality, GoalkeeperWaitingOnItsLineIsNotStuck) {
   Stage s;
   s.frame = [](Frame& f) {
-    place(f.yellow[2], {0.70, 0.0}, kPi / 2);
+    place(f.yellow[2], {0.70, 0.0}, std::numbers::pi / 2);
     place(f.yellow[1], {0.3, 0.3});
     place(f.yellow[0], {-0.3, 0.0}, wrap_angle_rad(4.0 * static_cast<double>(f.number) * kPeriodS));
   };
@@ -255,7 +255,7 @@ TEST(AnalysisQuality, RobotPushingAWallIsStuckAndAgainstTheWall) {
   s.frame = [](Frame& f) {
     // Robot 0 faces the wall at y = -0.65, 1 mm off it, shaking by half a millimetre.
     const double shake = 0.0005 * std::sin(static_cast<double>(f.number));
-    place(f.yellow[0], {0.3 + shake, -(0.65 - kHalfRobot - 0.001)}, -kPi / 2);
+    place(f.yellow[0], {0.3 + shake, -(0.65 - kHalfRobot - 0.001)}, -std::numbers::pi / 2);
     // Robot 1 drives along the wall at y = +0.65, 5 mm off it, at 0.2 m/s.
     place(f.yellow[1],
           {-0.5 + 0.2 * kPeriodS * static_cast<double>(f.number), 0.65 - kHalfRobot - 0.005});
@@ -286,11 +286,12 @@ TEST(AnalysisQuality, WallContactFollowsTheWallsTheGoalMouthAndTheCorners) {
   Stage s;
   s.frames = 60;
   s.frame = [&](Frame& f) {
-    place(f.yellow[0], {0.0, 0.65 - kHalfRobot - 0.005});         // side wall, 5 mm: against
-    place(f.yellow[1], {-0.3, 0.65 - kHalfRobot - 0.02});         // 2 cm: not
-    place(f.yellow[2], {0.3, 0.65 - diagonal - 0.005}, kPi / 4);  // turned, corner 5 mm off
-    place(f.blue[0], {-(0.75 - kHalfRobot - 0.005), 0.0});        // in front of the goal: not
-    place(f.blue[1], {-(0.75 - kHalfRobot - 0.005), -0.35});      // beside the goal: against
+    place(f.yellow[0], {0.0, 0.65 - kHalfRobot - 0.005});  // side wall, 5 mm: against
+    place(f.yellow[1], {-0.3, 0.65 - kHalfRobot - 0.02});  // 2 cm: not
+    place(f.yellow[2], {0.3, 0.65 - diagonal - 0.005},
+          std::numbers::pi / 4);                              // turned, corner 5 mm off
+    place(f.blue[0], {-(0.75 - kHalfRobot - 0.005), 0.0});    // in front of the goal: not
+    place(f.blue[1], {-(0.75 - kHalfRobot - 0.005), -0.35});  // beside the goal: against
     // Near the corner (x, y > 0): 1.4 mm off the corner triangle, 1.75 cm off the end wall.
     place(f.blue[2], {0.695, 0.558});
   };
@@ -328,7 +329,7 @@ TEST(AnalysisQuality, TwoRobotsPushingEachOtherForTwoSecondsAreAJam) {
     const double n = static_cast<double>(f.number), v = 0.21 * kPeriodS;
     const double x = f.number < 60 ? -0.25 + v * n : f.number < 180 ? -0.04 : -0.04 - v * (n - 180);
     place(f.yellow[0], {std::max(x, -0.25), 0.0});
-    place(f.blue[0], {0.04, 0.0}, kPi);
+    place(f.blue[0], {0.04, 0.0}, std::numbers::pi);
   };
   s.trace = [](TickTrace& t) { t.robots[0].command = {12, 12}; };
   const QualityAnalysis q = quality_of(s);
@@ -363,13 +364,13 @@ TEST(AnalysisQuality, ABriefContactIsNotAJam) {
   s.frame = [](Frame& f) {
     const double n = static_cast<double>(f.number), v = 0.3 * kPeriodS;
     place(f.yellow[0], {-0.3 + v * std::min(n, 120.0), 0.03});
-    place(f.blue[0], {0.3 - v * std::min(n, 120.0), -0.03}, kPi);
+    place(f.blue[0], {0.3 - v * std::min(n, 120.0), -0.03}, std::numbers::pi);
     const double w = 0.21 * kPeriodS;
     const double x = f.number < 60   ? -0.25 + w * n
                      : f.number < 96 ? -0.04
                                      : std::max(-0.25, -0.04 - w * (n - 96));
     place(f.yellow[1], {x, 0.35});
-    place(f.blue[1], {0.04, 0.35}, kPi);
+    place(f.blue[1], {0.04, 0.35}, std::numbers::pi);
   };
   const QualityAnalysis q = quality_of(s);
   EXPECT_TRUE(q.jams.empty());

@@ -1,8 +1,20 @@
-// Camera observations and frames staged by hand, shared by the tests that build them.
+// Camera observations, frames and referee commands staged by hand, shared by the tests that
+// build them.
 #pragma once
+#include "core/referee/referee_command.h"
 #include "core/world/frame.h"
 
 namespace vsss::test {
+
+// The period of a 60 Hz camera.
+inline constexpr double kFramePeriodS = 1.0 / 60.0;
+
+// The referee's GAME_ON, for no team.
+inline RefereeCommand game_on() {
+  RefereeCommand r;
+  r.foul = Foul::GameOn;
+  return r;
+}
 
 // Robot `id` seen at `p` with `heading` (radians), no velocity given.
 inline RobotObservation seen_robot(int id, Vec2 p, double heading) {
@@ -17,7 +29,7 @@ inline RobotObservation seen_robot(int id, Vec2 p, double heading) {
 inline Frame frame_at(int n) {
   Frame f;
   f.number = n;
-  f.time_s = n * (1.0 / 60.0);
+  f.time_s = n * kFramePeriodS;
   return f;
 }
 

@@ -9,12 +9,10 @@
 #include <numbers>
 
 #include "core/geometry/angle.h"
+#include "tests/support/observations.h"
 
 namespace vsss {
 namespace {
-
-constexpr double kPi = std::numbers::pi;
-constexpr double kDt = 1.0 / 60.0;
 
 const DriveSettings kDrive;  // the FIRASim robot: r = 0.02 m, half track 0.04 m, 40 rad/s
 
@@ -28,8 +26,9 @@ double turn_radps(const WheelCommand& c, const DriveSettings& s = kDrive) {
 // Unicycle kinematics over one camera frame.
 Pose step(Pose p, const WheelCommand& c) {
   const double v = forward_mps(c), w = turn_radps(c);
-  p.position_m += Vec2::from_polar(v * kDt, p.heading_rad + w * kDt / 2);
-  p.heading_rad = wrap_angle_rad(p.heading_rad + w * kDt);
+  p.position_m +=
+      Vec2::from_polar(v * test::kFramePeriodS, p.heading_rad + w * test::kFramePeriodS / 2);
+  p.heading_rad = wrap_angle_rad(p.heading_rad + w * test::kFramePeriodS);
   return p;
 }
 
@@ -110,18 +109,18 @@ TEST(Follow, StopIsZero) {
 
 TEST(Follow, ArrivedWithAFinalHeadingTurnsInPlaceTheShortWay) {
   MotionRequest m = MotionRequest::go_to({0.2, 0.1});
-  m.final_heading_rad = kPi / 2;
+  m.final_heading_rad = std::numbers::pi / 2;
   // At the target, heading 0.5 rad short of it: turn counter-clockwise, in place.
-  const WheelCommand c = follow({{0.2, 0.1}, kPi / 2 - 0.5}, m, kDrive);
+  const WheelCommand c = follow({{0.2, 0.1}, std::numbers::pi / 2 - 0.5}, m, kDrive);
   EXPECT_DOUBLE_EQ(c.left_radps, -c.right_radps);
   EXPECT_GT(turn_radps(c), 0.0);
   // Either end may face the heading: 0.3 rad past the opposite direction, turn back clockwise.
-  const WheelCommand d = follow({{0.2, 0.1}, -kPi / 2 + 0.3}, m, kDrive);
+  const WheelCommand d = follow({{0.2, 0.1}, -std::numbers::pi / 2 + 0.3}, m, kDrive);
   EXPECT_LT(turn_radps(d), 0.0);
   EXPECT_NEAR(forward_mps(d), 0.0, 1e-12);
   // Within the tolerance: still.
-  EXPECT_EQ(follow({{0.2, 0.1}, kPi / 2 + 0.05}, m, kDrive), WheelCommand{});
-  EXPECT_EQ(follow({{0.2, 0.1}, -kPi / 2 - 0.05}, m, kDrive), WheelCommand{});
+  EXPECT_EQ(follow({{0.2, 0.1}, std::numbers::pi / 2 + 0.05}, m, kDrive), WheelCommand{});
+  EXPECT_EQ(follow({{0.2, 0.1}, -std::numbers::pi / 2 - 0.05}, m, kDrive), WheelCommand{});
 }
 
 TEST(Follow, ArrivesAndAligns) {
@@ -130,9 +129,9 @@ TEST(Follow, ArrivesAndAligns) {
     Vec2 target;
     double heading;
   };
-  const Case cases[] = {{{{-0.4, -0.3}, 0.0}, {0.2, 0.1}, kPi / 2},
+  const Case cases[] = {{{{-0.4, -0.3}, 0.0}, {0.2, 0.1}, std::numbers::pi / 2},
                         {{{0.3, 0.3}, 2.5}, {-0.2, 0.0}, 0.0},
-                        {{{0.0, 0.0}, kPi}, {0.3, -0.2}, -0.7}};
+                        {{{0.0, 0.0}, std::numbers::pi}, {0.3, -0.2}, -0.7}};
   for (const Case& k : cases) {
     MotionRequest m = MotionRequest::go_to(k.target);
     m.final_heading_rad = k.heading;
@@ -140,7 +139,7 @@ TEST(Follow, ArrivesAndAligns) {
     for (int i = 0; i < 240; ++i) p = step(p, follow(p, m, kDrive));
     EXPECT_LT(distance(p.position_m, k.target), 0.03) << k.target.x << ", " << k.target.y;
     double err = std::abs(angle_difference_rad(k.heading, p.heading_rad));
-    err = std::min(err, kPi - err);  // either end
+    err = std::min(err, std::numbers::pi - err);  // either end
     EXPECT_LT(err, kDrive.align_tolerance_rad + 0.02) << k.target.x << ", " << k.target.y;
     EXPECT_EQ(follow(p, m, kDrive), WheelCommand{}) << "settled";
   }
@@ -194,7 +193,7 @@ Passage run_approach(Pose p, MotionRequest m) {
     m.velocity_mps = velocity;
     const Pose before = p;
     p = step(p, follow(p, m, kDrive));
-    velocity = (p.position_m - before.position_m) * (1.0 / kDt);
+    velocity = (p.position_m - before.position_m) * (1.0 / test::kFramePeriodS);
     for (const UnivectorObstacle& o : m.obstacles)
       out.nearest_obstacle_m =
           std::min(out.nearest_obstacle_m, distance(p.position_m, o.position_m));
@@ -213,12 +212,12 @@ TEST(Approach, ArrivesAtTheTargetMovingAlongTheApproachFromEverySide) {
   // target moving along +x (either end first: the robot is symmetric).
   for (const Vec2 start : {Vec2{-0.4, 0.0}, Vec2{-0.3, 0.25}, Vec2{0.0, -0.3}, Vec2{0.3, 0.2},
                            Vec2{0.35, -0.05}, Vec2{0.25, 0.0}}) {
-    for (const double heading : {0.0, kPi / 2, 2.5, -2.0}) {
+    for (const double heading : {0.0, std::numbers::pi / 2, 2.5, -2.0}) {
       const Passage r = run_approach({start, heading}, MotionRequest::approach({0, 0}, 0.0, 0.6));
       EXPECT_LT(r.miss_m, 0.02) << start.x << "," << start.y << " heading " << heading;
       const double along = std::abs(angle_difference_rad(r.travel_rad, 0.0));
       // Within the field's turn limits (the bend fed forward is at most a 4 cm circle).
-      EXPECT_LT(std::min(along, kPi - along), 0.4)
+      EXPECT_LT(std::min(along, std::numbers::pi - along), 0.4)
           << start.x << "," << start.y << " heading " << heading << ": travel " << r.travel_rad;
     }
   }

@@ -12,18 +12,19 @@
 namespace vsss {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 const UnivectorParams kParams{};  // Lim et al.'s own values
 
 TEST(HyperbolicSpiral, InwardsFromFarAwayTangentOnItsCircleOutwardsAtTheCentre) {
   const UnivectorParams p = kParams;
   // On the circle of radius de: tangent, counter-clockwise or clockwise.
-  EXPECT_NEAR(hyperbolic_spiral_rad({p.de_m, 0.0}, true, p), kPi / 2, 1e-12);
-  EXPECT_NEAR(hyperbolic_spiral_rad({p.de_m, 0.0}, false, p), -kPi / 2, 1e-12);
-  EXPECT_NEAR(hyperbolic_spiral_rad({0.0, p.de_m}, true, p), kPi, 1e-12);
+  EXPECT_NEAR(hyperbolic_spiral_rad({p.de_m, 0.0}, true, p), std::numbers::pi / 2, 1e-12);
+  EXPECT_NEAR(hyperbolic_spiral_rad({p.de_m, 0.0}, false, p), -std::numbers::pi / 2, 1e-12);
+  EXPECT_NEAR(hyperbolic_spiral_rad({0.0, p.de_m}, true, p), std::numbers::pi, 1e-12);
   // Far away: almost straight at the centre, and more so the further.
-  const double near = angle_difference_rad(hyperbolic_spiral_rad({0.5, 0.0}, true, p), kPi);
-  const double far = angle_difference_rad(hyperbolic_spiral_rad({5.0, 0.0}, true, p), kPi);
+  const double near =
+      angle_difference_rad(hyperbolic_spiral_rad({0.5, 0.0}, true, p), std::numbers::pi);
+  const double far =
+      angle_difference_rad(hyperbolic_spiral_rad({5.0, 0.0}, true, p), std::numbers::pi);
   EXPECT_LT(std::abs(far), std::abs(near));
   EXPECT_LT(std::abs(far), 0.05);
   // Inside, near the centre: outwards.
@@ -32,7 +33,7 @@ TEST(HyperbolicSpiral, InwardsFromFarAwayTangentOnItsCircleOutwardsAtTheCentre) 
 
 TEST(MoveToGoal, AtTheTargetAndBehindItPointsAlongTheApproach) {
   const Vec2 target{0.2, -0.1};
-  for (const double approach : {0.0, 0.7, -2.0, kPi}) {
+  for (const double approach : {0.0, 0.7, -2.0, std::numbers::pi}) {
     EXPECT_NEAR(angle_difference_rad(move_to_goal_rad(target, target, approach, kParams), approach),
                 0.0, 1e-9)
         << approach;

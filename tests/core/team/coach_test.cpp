@@ -13,8 +13,6 @@
 namespace vsss::testing {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 struct SwitchAt {
   double time_s;
   RoleSwitch s;
@@ -23,8 +21,12 @@ struct SwitchAt {
 // Keeper 0 in goal; 1 and 2 mirror images of each other about y = 0.
 Scenario symmetric_team(ScenarioOptions o = {}) {
   Scenario s(std::move(o));
-  s.ally(0, {-0.70, 0.0}, kPi / 2).ally(1, {-0.25, 0.25}, 0.0).ally(2, {-0.25, -0.25}, 0.0);
-  s.opponent(0, {0.70, 0.0}, kPi).opponent(1, {0.50, 0.50}, kPi).opponent(2, {0.50, -0.50}, kPi);
+  s.ally(0, {-0.70, 0.0}, std::numbers::pi / 2)
+      .ally(1, {-0.25, 0.25}, 0.0)
+      .ally(2, {-0.25, -0.25}, 0.0);
+  s.opponent(0, {0.70, 0.0}, std::numbers::pi)
+      .opponent(1, {0.50, 0.50}, std::numbers::pi)
+      .opponent(2, {0.50, -0.50}, std::numbers::pi);
   return s;
 }
 
@@ -39,7 +41,7 @@ std::vector<SwitchAt> sweep(double amplitude, double period_s, double jitter_m) 
   std::vector<SwitchAt> out;
   for (int i = 0; i < 600; ++i) {
     const double t = s.time_s();
-    const double w = 2 * kPi / period_s;
+    const double w = 2 * std::numbers::pi / period_s;
     // A deterministic jitter, like vision noise.
     const double noise = jitter_m * std::sin(i * 12.9898) * std::cos(i * 78.233);
     s.ball({0.0, amplitude * std::sin(w * t) + noise}, {0.0, amplitude * w * std::cos(w * t)});

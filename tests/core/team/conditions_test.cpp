@@ -12,7 +12,6 @@ namespace vsss::testing {
 namespace {
 
 using bt::Status;
-constexpr double kPi = std::numbers::pi;
 
 struct Case {
   const char* what;
@@ -49,7 +48,7 @@ Setup robot_at(Vec2 p) {
   return [=](Scenario& s) { s.ally(1, p).ball({0.0, 0.0}); };
 }
 Setup opponent_at(Vec2 ball, Vec2 opponent) {
-  return [=](Scenario& s) { s.ball(ball).opponent(0, opponent, kPi); };
+  return [=](Scenario& s) { s.ball(ball).opponent(0, opponent, std::numbers::pi); };
 }
 
 TEST(Conditions, BallFar) {
@@ -128,15 +127,16 @@ Setup behind(Vec2 ball, Vec2 aim, double back, double side, double turn) {
 TEST(Conditions, AlignedWithBallAndGoal) {
   const Vec2 ball{0.2, 0.1};
   const Vec2 aim = (Vec2{0.75, 0} - ball).normalized();
-  check("AlignedWithBallAndGoal",
-        {{"behind, facing the goal", behind(ball, aim, 0.08, 0.0, 0.0), Status::Success},
-         {"behind, back end first", behind(ball, aim, 0.08, 0.0, kPi), Status::Success},
-         {"slightly off", behind(ball, aim, 0.15, 0.03, 0.3), Status::Success},
-         {"turned away", behind(ball, aim, 0.08, 0.0, 0.6), Status::Failure},
-         {"beside the line", behind(ball, aim, 0.08, 0.06, 0.0), Status::Failure},
-         {"too far back", behind(ball, aim, 0.25, 0.0, 0.0), Status::Failure},
-         {"in front of the ball", behind(ball, aim, -0.08, 0.0, 0.0), Status::Failure},
-         {"aimed at the own goal instead", behind(ball, -aim, 0.08, 0.0, 0.0), Status::Failure}});
+  check(
+      "AlignedWithBallAndGoal",
+      {{"behind, facing the goal", behind(ball, aim, 0.08, 0.0, 0.0), Status::Success},
+       {"behind, back end first", behind(ball, aim, 0.08, 0.0, std::numbers::pi), Status::Success},
+       {"slightly off", behind(ball, aim, 0.15, 0.03, 0.3), Status::Success},
+       {"turned away", behind(ball, aim, 0.08, 0.0, 0.6), Status::Failure},
+       {"beside the line", behind(ball, aim, 0.08, 0.06, 0.0), Status::Failure},
+       {"too far back", behind(ball, aim, 0.25, 0.0, 0.0), Status::Failure},
+       {"in front of the ball", behind(ball, aim, -0.08, 0.0, 0.0), Status::Failure},
+       {"aimed at the own goal instead", behind(ball, -aim, 0.08, 0.0, 0.0), Status::Failure}});
 }
 
 TEST(Conditions, AlignedWithBallAndFarFromAllyGoal) {
@@ -144,7 +144,7 @@ TEST(Conditions, AlignedWithBallAndFarFromAllyGoal) {
   const Vec2 aim = (ball - Vec2{-0.75, 0}).normalized();
   check("AlignedWithBallAndFarFromAllyGoal",
         {{"behind, facing away", behind(ball, aim, 0.08, 0.0, 0.0), Status::Success},
-         {"back end first", behind(ball, aim, 0.08, 0.0, kPi), Status::Success},
+         {"back end first", behind(ball, aim, 0.08, 0.0, std::numbers::pi), Status::Success},
          {"turned away", behind(ball, aim, 0.08, 0.0, 0.7), Status::Failure},
          {"beside the line", behind(ball, aim, 0.08, 0.07, 0.0), Status::Failure},
          {"between the ball and the goal it protects", behind(ball, aim, -0.08, 0.0, 0.0),

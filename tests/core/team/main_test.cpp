@@ -17,7 +17,6 @@ namespace vsss::testing {
 namespace {
 
 using bt::Status;
-constexpr double kPi = std::numbers::pi;
 constexpr double kRobotHalf = 0.0375;
 constexpr double kNoContact = kRobotHalf + 0.0215;  // robot centre to ball centre at contact
 
@@ -32,9 +31,11 @@ Vec2 clear_aim(Vec2 ball) {
 Scenario main_scenario(Vec2 main, double main_heading, Vec2 assistant = {-0.45, -0.45},
                        ScenarioOptions o = {}) {
   Scenario s(std::move(o));
-  s.ally(0, {-0.70, 0.0}, kPi / 2).ally(1, main, main_heading).ally(2, assistant);
+  s.ally(0, {-0.70, 0.0}, std::numbers::pi / 2).ally(1, main, main_heading).ally(2, assistant);
   // Opponent 0 beside its goal, off the shot line (a keeper on it moves the aim: see Aim tests).
-  s.opponent(0, {0.70, 0.30}, kPi).opponent(1, {0.50, 0.50}, kPi).opponent(2, {0.50, -0.55}, kPi);
+  s.opponent(0, {0.70, 0.30}, std::numbers::pi)
+      .opponent(1, {0.50, 0.50}, std::numbers::pi)
+      .opponent(2, {0.50, -0.55}, std::numbers::pi);
   return s;
 }
 
@@ -93,7 +94,7 @@ TEST(Main, WaitingMainNeverEntersTheAreaAndHoldsItsPost) {
   ScenarioOptions o;
   o.drive_allies = true;
   // Starts beside the area, on the far side of the ball.
-  Scenario s = main_scenario({-0.55, 0.50}, -kPi / 2, {0.20, -0.30}, o);
+  Scenario s = main_scenario({-0.55, 0.50}, -std::numbers::pi / 2, {0.20, -0.30}, o);
   s.hide_ally(2);  // no assistant to take over meanwhile
   s.ball({-0.66, -0.15});
   for (int i = 0; i < 180; ++i) {
@@ -140,7 +141,7 @@ TEST(Main, RrtToBallGoesAroundABallItIsInFrontOf) {
   o.overrides = {"nodes.RRTToBallAimingEnemyGoal.field_radius_m=0",
                  "nodes.PredictiveRRTToBall.field_radius_m=0"};  // the RRT all the way
   // In front of the ball (between it and the enemy goal), facing it.
-  Scenario s = main_scenario({0.35, 0.0}, kPi, {-0.45, -0.45}, o);
+  Scenario s = main_scenario({0.35, 0.0}, std::numbers::pi, {-0.45, -0.45}, o);
   s.hide_ally(2);  // no assistant to take over the ball meanwhile
   const Vec2 ball{0.15, 0.0};
   s.ball(ball);
@@ -202,7 +203,7 @@ FirstTouch first_touch(Vec2 start, Vec2 ball, std::vector<std::string> overrides
   ScenarioOptions o;
   o.drive_allies = true;
   o.overrides = std::move(overrides);
-  Scenario s = main_scenario(start, kPi / 2, {-0.45, -0.45}, o);
+  Scenario s = main_scenario(start, std::numbers::pi / 2, {-0.45, -0.45}, o);
   s.hide_ally(2);  // no assistant to take over the ball meanwhile
   s.ball(ball);
   s.tick();
@@ -217,7 +218,7 @@ FirstTouch first_touch(Vec2 start, Vec2 ball, std::vector<std::string> overrides
               s.motion(1).velocity_mps.dot(aim) > 0.1};
   }
   ADD_FAILURE() << "from " << start.x << ", " << start.y << ": never reached the ball";
-  return {kPi, false};
+  return {std::numbers::pi, false};
 }
 
 // Within field_radius_m of the ball the last stretch is steered by the univector field: no RRT
@@ -228,7 +229,7 @@ TEST(Main, NearTheBallTheFieldBringsTheMainBehindItMovingAlongTheAim) {
   const Vec2 ball{0.15, -0.05};
   for (const Vec2 start : {Vec2{0.35, 0.02}, Vec2{-0.10, -0.20}, Vec2{-0.05, 0.15}}) {
     const FirstTouch t = first_touch(start, ball);
-    EXPECT_LT(t.off_rad, kPi / 4) << "from " << start.x << ", " << start.y;
+    EXPECT_LT(t.off_rad, std::numbers::pi / 4) << "from " << start.x << ", " << start.y;
     EXPECT_TRUE(t.moving_goalward) << "from " << start.x << ", " << start.y;
   }
 }
@@ -239,9 +240,9 @@ TEST(Main, NearTheBallTheFieldBringsTheMainBehindItMovingAlongTheAim) {
 // against univector the robot that keeps off the ball loses it (docs/control.md).
 TEST(Main, BallAvoidAngleKeepsARobotBesideTheBallOffItUntilLinedUp) {
   const Vec2 ball{0.15, -0.05}, beside{0.05, 0.20};
-  EXPECT_GT(first_touch(beside, ball).off_rad, kPi / 4);
+  EXPECT_GT(first_touch(beside, ball).off_rad, std::numbers::pi / 4);
   const FirstTouch t = first_touch(beside, ball, {"behaviour.ball_avoid_angle_rad=0.52"});
-  EXPECT_LT(t.off_rad, kPi / 4);
+  EXPECT_LT(t.off_rad, std::numbers::pi / 4);
   EXPECT_TRUE(t.moving_goalward);
 }
 
@@ -266,7 +267,7 @@ TEST(Main, AtItsOwnGoalAreaTheMainKeepsOutOfIt) {
 TEST(Main, ShootToGoalWhenAligned) {
   const Vec2 ball{0.20, 0.10};
   const Vec2 aim = enemy_aim(ball);
-  for (const double flip : {0.0, kPi}) {  // either end of the robot may lead
+  for (const double flip : {0.0, std::numbers::pi}) {  // either end of the robot may lead
     Scenario s = main_scenario(ball - aim * 0.07, aim.angle_rad() + flip);
     s.ball(ball);
     s.tick();
@@ -292,7 +293,7 @@ TEST(Main, FreeBallRestartRacesForTheBall) {
     ScenarioOptions o;
     o.drive_allies = true;  // robots that do not move would be stuck after a second
     Scenario s = main_scenario(mark - Vec2{0.20, 0.0}, 0.0, {-0.20, -0.35}, o);
-    s.opponent(0, mark + Vec2{0.20, 0.0}, kPi);
+    s.opponent(0, mark + Vec2{0.20, 0.0}, std::numbers::pi);
     s.ball(mark);
     s.referee(Foul::FreeBall, ours, Quadrant::Q1).run(30);
     for (const RobotTrace& r : s.last().robots) {
@@ -362,7 +363,7 @@ TEST(Main, SpinPrincipalPushesToTheCentreInAnAttackingCornerElseForward) {
       {{-0.30, 0.625}, {0.0, -0.065}, {1.0, 0.0}},
   };
   for (const Case& c : cases) {
-    Scenario s = main_scenario(c.ball + c.offset, kPi / 2, {0.0, 0.0});
+    Scenario s = main_scenario(c.ball + c.offset, std::numbers::pi / 2, {0.0, 0.0});
     s.ball(c.ball);
     s.tick();
     ASSERT_EQ(s.role(1), Role::Main);
@@ -425,7 +426,7 @@ TEST(Main, ClearanceNearTheBallButMisalignedKeepsPositioning) {
   const Vec2 ball{-0.42, 0.12};
   const Vec2 aim = clear_aim(ball);
   Scenario s = main_scenario(ball - aim * 0.10 + aim.perpendicular() * 0.02,
-                             aim.angle_rad() + kPi / 2, {-0.45, -0.45}, o);
+                             aim.angle_rad() + std::numbers::pi / 2, {-0.45, -0.45}, o);
   s.ball(ball);
   s.tick();
   const RobotTrace& r = s.robot(1);

@@ -12,7 +12,6 @@ namespace vsss::testing {
 namespace {
 
 using bt::Status;
-constexpr double kPi = std::numbers::pi;
 
 using Script = std::function<void(Scenario&)>;  // sets up, then ticks
 
@@ -27,8 +26,12 @@ Outcome play(const Side& side, const Script& script) {
   o.color = side.color;
   o.defends_positive_x = side.defends_positive_x;
   Scenario s(o);
-  s.ally(0, {-0.70, 0.0}, kPi / 2).ally(1, {-0.20, 0.25}, 0.0).ally(2, {0.20, -0.30}, 0.0);
-  s.opponent(0, {0.70, 0.0}, kPi).opponent(1, {0.45, 0.45}, kPi).opponent(2, {0.45, -0.45}, kPi);
+  s.ally(0, {-0.70, 0.0}, std::numbers::pi / 2)
+      .ally(1, {-0.20, 0.25}, 0.0)
+      .ally(2, {0.20, -0.30}, 0.0);
+  s.opponent(0, {0.70, 0.0}, std::numbers::pi)
+      .opponent(1, {0.45, 0.45}, std::numbers::pi)
+      .opponent(2, {0.45, -0.45}, std::numbers::pi);
   script(s);
   Outcome out;
   out.robots = s.last().robots;

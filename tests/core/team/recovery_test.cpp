@@ -14,7 +14,6 @@ namespace vsss::testing {
 namespace {
 
 using bt::Status;
-constexpr double kPi = std::numbers::pi;
 
 // Keeper 0, main 1, assistant 2 at the given poses; opponents far from all of them.
 Scenario team_scenario(Pose keeper, Pose main, Pose assistant, ScenarioOptions o = {}) {
@@ -22,7 +21,9 @@ Scenario team_scenario(Pose keeper, Pose main, Pose assistant, ScenarioOptions o
   s.ally(0, keeper.position_m, keeper.heading_rad)
       .ally(1, main.position_m, main.heading_rad)
       .ally(2, assistant.position_m, assistant.heading_rad);
-  s.opponent(0, {0.70, 0.30}, kPi).opponent(1, {0.50, 0.55}, kPi).opponent(2, {0.55, -0.55}, kPi);
+  s.opponent(0, {0.70, 0.30}, std::numbers::pi)
+      .opponent(1, {0.50, 0.55}, std::numbers::pi)
+      .opponent(2, {0.55, -0.55}, std::numbers::pi);
   return s;
 }
 
@@ -42,7 +43,7 @@ std::vector<BlockedCase> blocked_cases() {
       {"main",
        1,
        Role::Main,
-       {{-0.70, 0.0}, kPi / 2},
+       {{-0.70, 0.0}, std::numbers::pi / 2},
        {{-0.20, 0.10}, 0.0},
        {{-0.40, -0.45}, 0.0},
        {0.30, 0.10}},
@@ -50,7 +51,7 @@ std::vector<BlockedCase> blocked_cases() {
       {"goalkeeper",
        0,
        Role::Goalkeeper,
-       {{-0.30, -0.40}, kPi},
+       {{-0.30, -0.40}, std::numbers::pi},
        {{0.10, 0.20}, 0.0},
        {{0.00, -0.10}, 0.0},
        {0.35, 0.25}},
@@ -58,7 +59,7 @@ std::vector<BlockedCase> blocked_cases() {
       {"assistant",
        2,
        Role::Assistant,
-       {{-0.70, 0.0}, kPi / 2},
+       {{-0.70, 0.0}, std::numbers::pi / 2},
        {{0.15, 0.30}, 0.0},
        {{-0.60, 0.55}, 0.0},
        {0.25, 0.30}},
@@ -130,7 +131,7 @@ TEST(Recovery, ABallPinnedAgainstASideWallIsSpunOffIt) {
     const Vec2 me{-0.15, y * 0.6};
     ScenarioOptions o;
     o.drive_allies = true;
-    Scenario s = team_scenario({{-0.70, 0.0}, kPi / 2}, {me, (ball - me).angle_rad()},
+    Scenario s = team_scenario({{-0.70, 0.0}, std::numbers::pi / 2}, {me, (ball - me).angle_rad()},
                                {{-0.40, -y * 0.6}, 0.0}, o);
     s.ball(ball);
     s.tick();
@@ -148,7 +149,8 @@ TEST(Recovery, ABallPinnedAgainstASideWallIsSpunOffIt) {
     EXPECT_LT(distance(s.ally_pose(1).position_m, ball), 0.08 + 0.01);
   }
   // The same ball off the wall is attacked as usual.
-  Scenario s = team_scenario({{-0.70, 0.0}, kPi / 2}, {{-0.15, 0.30}, 0.0}, {{-0.40, -0.30}, 0.0});
+  Scenario s = team_scenario({{-0.70, 0.0}, std::numbers::pi / 2}, {{-0.15, 0.30}, 0.0},
+                             {{-0.40, -0.30}, 0.0});
   s.ball({0.10, 0.45});
   s.tick();
   EXPECT_TRUE(ticked_with(s.team(), s.robot(1), "BallAgainstSideWall", Status::Failure));

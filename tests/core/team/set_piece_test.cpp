@@ -13,13 +13,14 @@
 namespace vsss::testing {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 constexpr double kRobotHalf = 0.0375;
 
 Scenario playing_team(ScenarioOptions o = {}) {
   Scenario s(std::move(o));
-  s.ally(0, {-0.70, 0.0}, kPi / 2).ally(1, {-0.10, 0.20}).ally(2, {-0.40, -0.30});
-  s.opponent(0, {0.70, 0.0}, kPi).opponent(1, {0.30, 0.20}, kPi).opponent(2, {0.20, -0.30}, kPi);
+  s.ally(0, {-0.70, 0.0}, std::numbers::pi / 2).ally(1, {-0.10, 0.20}).ally(2, {-0.40, -0.30});
+  s.opponent(0, {0.70, 0.0}, std::numbers::pi)
+      .opponent(1, {0.30, 0.20}, std::numbers::pi)
+      .opponent(2, {0.20, -0.30}, std::numbers::pi);
   s.ball({0.10, 0.05}, {0.1, 0.0});
   return s;
 }

@@ -12,8 +12,6 @@
 namespace vsss::testing {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 TEST(TeamSides, TheSideOfEachHalf) {
   const TeamSides swapping{false, true}, fixed{false, false};
   EXPECT_FALSE(swapping.defends_positive_x(Half::First));
@@ -39,7 +37,7 @@ Frame field_frame(std::int64_t number) {
   f.team(TeamColor::Yellow) = {test::seen_robot(0, {-0.20, 0.30}, 0.0),
                                test::seen_robot(1, {-0.65, -0.05}, 1.0),
                                test::seen_robot(2, {-0.35, -0.40}, 2.0)};
-  f.team(TeamColor::Blue) = {test::seen_robot(0, {0.60, 0.0}, kPi)};
+  f.team(TeamColor::Blue) = {test::seen_robot(0, {0.60, 0.0}, std::numbers::pi)};
   return f;
 }
 
@@ -76,7 +74,7 @@ TEST(SideSwap, TheWorldStateIsMirroredInTheSecondHalfsOnly) {
   EXPECT_LT(w.ball.velocity_mps.x, 0.0);
   ASSERT_EQ(w.allies.size(), 3u);
   EXPECT_NEAR(w.allies[1].pose.position_m.x, 0.65, 1e-3);
-  EXPECT_NEAR(w.allies[1].pose.heading_rad, wrap_angle_rad(1.0 + kPi), 1e-3);
+  EXPECT_NEAR(w.allies[1].pose.heading_rad, wrap_angle_rad(1.0 + std::numbers::pi), 1e-3);
 
   team->tick(field_frame(2), command(Foul::Kickoff, Half::OvertimeFirst, TeamColor::Blue));
   EXPECT_FALSE(team->world_model().defends_positive_x());
@@ -129,9 +127,9 @@ Vec2 keeper_target(bool swap, Half half) {
   // when the team defends +x.
   const double k = s.side().mirrored ? -1.0 : 1.0;
   const Vec2 ball{0.30, 0.25}, crossing{-0.75, -0.12};
-  s.ally(0, Vec2{-0.70, 0.0} * k, kPi / 2).ally(1, Vec2{-0.20, 0.25} * k);
+  s.ally(0, Vec2{-0.70, 0.0} * k, std::numbers::pi / 2).ally(1, Vec2{-0.20, 0.25} * k);
   s.ally(2, Vec2{0.45, -0.30} * k);
-  s.opponent(0, Vec2{0.70, 0.0} * k, kPi);
+  s.opponent(0, Vec2{0.70, 0.0} * k, std::numbers::pi);
   s.ball(ball * k, (crossing - ball).normalized() * 1.2 * k);
   s.run(3);
   for (const RobotTrace& r : s.last().robots)

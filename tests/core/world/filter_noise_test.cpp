@@ -13,14 +13,6 @@
 namespace vsss {
 namespace {
 
-constexpr double kDt = 1.0 / 60.0;
-
-RefereeCommand game_on() {
-  RefereeCommand r;
-  r.foul = Foul::GameOn;
-  return r;
-}
-
 // Standard normal draws, the same with every standard library (Box-Muller on mt19937_64).
 class Gaussian {
  public:
@@ -49,14 +41,14 @@ VelocityError rolling_ball(double sigma_m, std::uint64_t seed) {
   double sum2 = 0.0, worst = 0.0;
   int counted = 0;
   for (int n = 0; n < 60; ++n) {
-    const double t = n * kDt;
+    const double t = n * test::kFramePeriodS;
     const Vec2 truth = start + direction * (1.0 * t - a * t * t / 2);
     Frame f;
     f.number = n;
     f.time_s = t;
     const double ex = noise() * sigma_m, ey = noise() * sigma_m;
     f.ball = {true, truth + Vec2{ex, ey}, false, {}};
-    const WorldState& s = w.update(f, game_on());
+    const WorldState& s = w.update(f, test::game_on());
     if (n < 20) continue;
     const double e = distance(s.ball.velocity_mps, direction * (1.0 - a * t));
     sum2 += e * e;
@@ -87,7 +79,7 @@ TEST(FilterNoise, ARobotsVelocityAndTurnRateThroughNoise) {
   Gaussian noise(9);
   double worst_speed = 0.0, worst_turn = 0.0;
   for (int n = 0; n < 90; ++n) {
-    const double t = n * kDt;
+    const double t = n * test::kFramePeriodS;
     // An arc: 0.5 m/s forward while turning at 2 rad/s.
     const double heading = 2.0 * t;
     const Vec2 p = Vec2{0.25 * std::sin(heading), 0.25 * (1.0 - std::cos(heading))};
@@ -96,7 +88,7 @@ TEST(FilterNoise, ARobotsVelocityAndTurnRateThroughNoise) {
     f.time_s = t;
     f.blue = {
         test::seen_robot(0, p + Vec2{noise() * 0.002, noise() * 0.002}, heading + noise() * 0.02)};
-    const RobotState& r = w.update(f, game_on()).allies[0];
+    const RobotState& r = w.update(f, test::game_on()).allies[0];
     if (n < 30) continue;
     worst_speed = std::max(worst_speed, distance(r.velocity_mps, Vec2::from_polar(0.5, heading)));
     worst_turn = std::max(worst_turn, std::abs(r.angular_velocity_radps - 2.0));
@@ -112,16 +104,18 @@ TEST(FilterNoise, FiraSimVelocitiesAreMeasurementsAndAKickShowsAtOnce) {
   WorldModel w({}, TeamColor::Yellow, false);
   Gaussian noise(4);
   for (int n = 0; n < 40; ++n) {
-    const double t = n * kDt;
+    const double t = n * test::kFramePeriodS;
     const bool kicked = n >= 30;
     const Vec2 v = kicked ? Vec2{1.5, 0.0} : Vec2{};
-    const Vec2 p = kicked ? Vec2{(n - 29) * kDt * 1.5 - 0.75 * kDt, 0.0} : Vec2{};
+    const Vec2 p =
+        kicked ? Vec2{(n - 29) * test::kFramePeriodS * 1.5 - 0.75 * test::kFramePeriodS, 0.0}
+               : Vec2{};
     Frame f;
     f.number = n;
     f.time_s = t;
     f.ball = {true, p + Vec2{noise() * 0.001, noise() * 0.001}, true,
               v + Vec2{noise() * 0.02, noise() * 0.02}};
-    w.update(f, game_on());
+    w.update(f, test::game_on());
     const BallState& b = w.state().ball;
     if (n == 30) {
       EXPECT_GT(b.velocity_mps.x, 1.3);  // at once
@@ -138,12 +132,12 @@ TEST(FilterNoise, FiraSimVelocitiesAreMeasurementsAndAKickShowsAtOnce) {
   for (int n = 0; n < 10; ++n) {
     Frame f;
     f.number = n;
-    f.time_s = n * kDt;
-    RobotObservation o = test::seen_robot(0, {0.1, 0.1}, 6.0 * n * kDt);
+    f.time_s = n * test::kFramePeriodS;
+    RobotObservation o = test::seen_robot(0, {0.1, 0.1}, 6.0 * n * test::kFramePeriodS);
     o.has_velocity = true;
     o.angular_velocity_radps = 6.0;
     f.yellow = {o};
-    r.update(f, game_on());
+    r.update(f, test::game_on());
   }
   EXPECT_NEAR(r.state().allies[0].angular_velocity_radps, 6.0, 0.05);
 }

@@ -14,14 +14,7 @@
 namespace vsss {
 namespace {
 
-constexpr double kDt = 1.0 / 60.0;
 constexpr double kRadius = 0.02;  // wheel radius, as in config/strategy.json
-
-RefereeCommand game_on() {
-  RefereeCommand r;
-  r.foul = Foul::GameOn;
-  return r;
-}
 
 // The truth of a robot driving straight along +x (both wheels alike), written independently of
 // the world model: each wheel's ground speed approaches its commanded one at 1.26 m/s^2, or
@@ -31,8 +24,9 @@ struct StraightRobot {
   void step(double wheel_radps) {
     const double target = wheel_radps * kRadius;
     const double rate = std::abs(target) < std::abs(v) || target * v < 0 ? 6.0 : 1.26;
-    const double next = v + std::clamp(target - v, -rate * kDt, rate * kDt);
-    x += (v + next) / 2 * kDt;
+    const double next =
+        v + std::clamp(target - v, -rate * test::kFramePeriodS, rate * test::kFramePeriodS);
+    x += (v + next) / 2 * test::kFramePeriodS;
     v = next;
   }
 };
@@ -70,10 +64,10 @@ Error own_robot_error(int latency, int delay, int compensated_latency, int compe
   for (int n = 0; n < frames; ++n) {
     Frame f;
     f.number = n;
-    f.time_s = n * kDt;
+    f.time_s = n * test::kFramePeriodS;
     const StraightRobot& seen = truth[static_cast<std::size_t>(std::max(0, n - latency))];
     f.yellow = {test::seen_robot(0, {seen.x, 0.1}, 0.0)};
-    const WorldState& state = w.update(f, game_on());
+    const WorldState& state = w.update(f, test::game_on());
     const SentCommand sent{0, {wheel_command(n), wheel_command(n)}};
     w.commands_sent(n, {&sent, 1});
     if (n < 20 || n > 130) continue;
@@ -107,7 +101,7 @@ TEST(LatencyCompensation, AnOwnRobotDrivingStraightIsWhereTheCommandWillFindIt) 
     EXPECT_LT(compensated.speed_mps, 0.2);
     // Without compensation the state lags by latency + delay frames: centimetres at 0.8 m/s.
     const Error ignored = own_robot_error(latency, delay, 0, 0);
-    EXPECT_GT(ignored.steady_position_m, 0.8 * (latency + delay) * kDt * 0.95);
+    EXPECT_GT(ignored.steady_position_m, 0.8 * (latency + delay) * test::kFramePeriodS * 0.95);
     EXPECT_GT(ignored.position_m, 2.5 * compensated.position_m);
   }
 }
@@ -122,13 +116,14 @@ TEST(LatencyCompensation, TheBallAndTheOpponentsArePredictedByTheirModels) {
   for (int n = 0; n < 60; ++n) {
     Frame f;
     f.number = n;
-    f.time_s = n * kDt;
-    const double seen_t = std::max(0, n - 3) * kDt;
+    f.time_s = n * test::kFramePeriodS;
+    const double seen_t = std::max(0, n - 3) * test::kFramePeriodS;
     f.ball = {true, {ball_x(seen_t), 0.2}, false, {}};
     f.blue = {test::seen_robot(1, {0.3 - 0.5 * seen_t, -0.2}, 3.14)};
-    const WorldState& state = w.update(f, game_on());
+    const WorldState& state = w.update(f, test::game_on());
     if (n < 30) continue;
-    const double then = (n + 1) * kDt;  // the frame shows n - 3; the command acts at n + 1
+    const double then =
+        (n + 1) * test::kFramePeriodS;  // the frame shows n - 3; the command acts at n + 1
     EXPECT_NEAR(state.ball.position_m.x, ball_x(then), 0.002) << n;
     EXPECT_NEAR(state.opponents[0].pose.position_m.x, 0.3 - 0.5 * then, 0.002) << n;
   }
@@ -140,10 +135,10 @@ TEST(LatencyCompensation, NoLatencyNoDelayLeavesTheFilteredState) {
   for (int n = 0; n < 30; ++n) {
     Frame f;
     f.number = n;
-    f.time_s = n * kDt;
+    f.time_s = n * test::kFramePeriodS;
     f.yellow = {test::seen_robot(0, {0.01 * n, 0.0}, 0.0)};
-    a.update(f, game_on());
-    b.update(f, game_on());
+    a.update(f, test::game_on());
+    b.update(f, test::game_on());
     const SentCommand sent{0, {30.0, -30.0}};
     a.commands_sent(n, {&sent, 1});
     EXPECT_EQ(a.state().allies[0].pose, b.state().allies[0].pose);

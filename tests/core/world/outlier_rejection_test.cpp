@@ -17,8 +17,6 @@
 namespace vsss {
 namespace {
 
-constexpr double kDt = 1.0 / 60.0;
-
 RefereeCommand command(Foul foul) {
   RefereeCommand r;
   r.foul = foul;
@@ -209,11 +207,11 @@ TEST(OutlierRejection, AKickedBallIsFollowedOneFrameLate) {
   const Vec2 rest{0.0, 0.0}, v{1.5, 0.0};
   for (int n = 0; n < 30; ++n) w.update(ball_frame(n, rest), command(Foul::GameOn));
   for (int k = 1; k <= 6; ++k) {
-    w.update(ball_frame(29 + k, rest + v * (k * kDt)), command(Foul::GameOn));
+    w.update(ball_frame(29 + k, rest + v * (k * test::kFramePeriodS)), command(Foul::GameOn));
     if (k == 1) {
       EXPECT_EQ(w.state().ball.position_m, rest);
     } else {
-      EXPECT_LT(distance(w.state().ball.position_m, v * (k * kDt)), 0.002) << k;
+      EXPECT_LT(distance(w.state().ball.position_m, v * (k * test::kFramePeriodS)), 0.002) << k;
     }
   }
   EXPECT_NEAR(w.state().ball.velocity_mps.x, 1.5, 0.1);

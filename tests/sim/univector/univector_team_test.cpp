@@ -16,8 +16,6 @@
 namespace vsss::sim {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 RefereeCommand command(Foul foul, Half half = Half::First) {
   RefereeCommand c;
   c.foul = foul;
@@ -106,7 +104,7 @@ TEST(UnivectorTeam, TheGoalkeeperFollowsTheBallOnItsLine) {
   Scene s;
   s.world.place_robot(TeamColor::Yellow, 0, Pose{{0.4, 0.3}, 0.0});
   s.world.place_robot(TeamColor::Yellow, 1, Pose{{0.0, -0.4}, 0.0});
-  s.world.place_robot(TeamColor::Yellow, 2, Pose{{-0.71, 0.0}, kPi / 2});
+  s.world.place_robot(TeamColor::Yellow, 2, Pose{{-0.71, 0.0}, std::numbers::pi / 2});
   s.world.place_ball({0.3, 0.5});  // still, high up the field: the keeper goes to the post
   for (int i = 0; i < 120; ++i) s.tick(command(Foul::GameOn));
   const Vec2 keeper = s.world.robot(TeamColor::Yellow, 2).pose.position_m;
@@ -141,7 +139,7 @@ TEST_P(UnivectorAttacker, DrivesTheStillBallIntoTheGoal) {
   Scene s(TeamSides{}, noise);
   s.world.place_robot(TeamColor::Yellow, 0, start.attacker);
   s.world.place_robot(TeamColor::Yellow, 1, Pose{{-0.65, -0.5}, 0.0});  // further from the ball
-  s.world.place_robot(TeamColor::Yellow, 2, Pose{{-0.71, 0.0}, kPi / 2});
+  s.world.place_robot(TeamColor::Yellow, 2, Pose{{-0.71, 0.0}, std::numbers::pi / 2});
   s.world.place_ball(start.ball);
   constexpr int kMaxFrames = 900;  // 15 s
   int frames = 0;
@@ -165,7 +163,7 @@ INSTANTIATE_TEST_SUITE_P(
         ::testing::Values(Start{"behind", {{-0.3, 0.0}, 0.0}, {0.1, 0.0}},
                           Start{"facing_away", {{-0.3, -0.1}, 3.1}, {0.1, 0.0}},
                           Start{"far_behind_across", {{-0.5, -0.4}, 1.0}, {0.0, 0.2}},
-                          Start{"beside", {{0.25, 0.45}, -kPi / 2}, {0.25, 0.1}},
+                          Start{"beside", {{0.25, 0.45}, -std::numbers::pi / 2}, {0.25, 0.1}},
                           Start{"in_front", {{0.55, 0.0}, 3.1}, {0.2, 0.0}},
                           Start{"in_front_off_line", {{0.6, -0.25}, 2.0}, {0.15, -0.1}},
                           Start{"ball_by_the_wall", {{-0.2, 0.3}, 0.0}, {0.2, 0.6}}),
