@@ -7,6 +7,7 @@
 #include <cmath>
 #include <istream>
 #include <limits>
+#include <optional>
 #include <ostream>
 #include <sstream>
 
@@ -17,6 +18,15 @@
 namespace vsss::replay {
 
 namespace {
+
+// How many values a step command takes after it; none for a word that is no command.
+std::optional<int> values_taken(const std::string& cmd) {
+  if (cmd == "tree") return 2;
+  if (cmd == "n" || cmd == "p" || cmd == "g" || cmd == "t") return 1;
+  for (const char* c : {"q", "quit", "exit", "h", "help", "?", "s", "e", "b", "f"})
+    if (cmd == c) return 0;
+  return std::nullopt;
+}
 
 constexpr const char* kHelp =
     "commands:\n"
@@ -92,6 +102,16 @@ bool StepSession::execute(const std::string& line, std::ostream& out) {
     return true;
   };
   if (cmd.empty()) return true;
+  // A word too many is a typo to point out, not to drop: "g 120 5" is not frame 120.
+  if (const auto taken = values_taken(cmd)) {
+    const std::string* surplus = *taken == 0 ? &a : *taken == 1 ? &b : &extra;
+    if (!surplus->empty())
+      return fail(fmt::format("{} takes {}; '{}' is one word too many", cmd,
+                              *taken == 0   ? "no value"
+                              : *taken == 1 ? "one value"
+                                            : "at most two values",
+                              *surplus));
+  }
   if (cmd == "q" || cmd == "quit" || cmd == "exit") return false;
   if (cmd == "h" || cmd == "help" || cmd == "?") {
     out << kHelp;

@@ -137,5 +137,19 @@ TEST_F(StepSessionTest, BadCommandsAreAnsweredAndCounted) {
   EXPECT_NE(out.str().find("next role switch"), std::string::npos);  // the help
 }
 
+TEST_F(StepSessionTest, AWordTooManyIsAnErrorNotDropped) {
+  StepSession s(*log_);
+  std::istringstream in("g 2 5\nn 1 2\ns now\ntree 0 yellow x\nq please\nn\n");
+  std::ostringstream out;
+  EXPECT_EQ(s.run(in, out), 5);
+  // No command with a surplus word ran: the frame is the one n moved to from the start.
+  EXPECT_EQ(s.frame(), 1);
+  EXPECT_NE(out.str().find("g takes one value; '5' is one word too many"), std::string::npos)
+      << out.str();
+  EXPECT_NE(out.str().find("s takes no value; 'now'"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("tree takes at most two values; 'x'"), std::string::npos)
+      << out.str();
+}
+
 }  // namespace
 }  // namespace vsss::replay
