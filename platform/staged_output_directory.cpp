@@ -40,9 +40,15 @@ StagedOutputDirectory::StagedOutputDirectory(OutputTarget target) : target_(std:
     throw fail("cannot create a staging directory in it");
   }
   staging_ = tmpl;
+  on_signal_ = std::make_unique<TerminationCleanup>([this] {
+    if (!abandon()) return;  // published already: the output is whole
+    const std::string note = "vsss: interrupted; nothing was written into " + target_.path + "\n";
+    [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, note.data(), note.size());
+  });
 }
 
 StagedOutputDirectory::~StagedOutputDirectory() {
+  on_signal_.reset();  // first: the signal's thread must not clean up beside this
   if (!done_) clean_up();
 }
 
@@ -59,6 +65,11 @@ std::vector<std::string> StagedOutputDirectory::staged_names() const {
 }
 
 std::vector<std::string> StagedOutputDirectory::publish() {
+  // Moved in whole or not at all: a signal meanwhile is acted on once this returns.
+  return on_signal_->hold([this] { return publish_now(); });
+}
+
+std::vector<std::string> StagedOutputDirectory::publish_now() {
   if (done_) throw std::logic_error(target_.path + ": output already published");
   done_ = true;
   const std::vector<std::string> names = staged_names();
@@ -82,15 +93,26 @@ std::vector<std::string> StagedOutputDirectory::publish() {
   return names;
 }
 
-void StagedOutputDirectory::clean_up() noexcept {
+bool StagedOutputDirectory::clean_up() noexcept {
   // Listed first: removing entries while reading the directory may skip some.
   std::vector<std::string> paths;
   std::error_code ec;
   for (fs::directory_iterator it(staging_, ec), end; !ec && it != end; it.increment(ec))
     paths.push_back(it->path().string());
   for (const std::string& p : paths) discard_output_file(p);
-  ::rmdir(staging_.c_str());
+  const bool gone = ::rmdir(staging_.c_str()) == 0 || errno == ENOENT;
   if (created_dir_) ::rmdir(target_.path.c_str());  // only when empty again
+  return gone;
+}
+
+bool StagedOutputDirectory::abandon() noexcept {
+  if (done_) return false;
+  done_ = true;
+  // The writer may create a file between the listing and the rmdir: list again. Once the
+  // directory is gone its next file cannot be created.
+  for (int attempt = 0; attempt < 1000 && !clean_up(); ++attempt) {
+  }
+  return true;
 }
 
 }  // namespace vsss

@@ -2,19 +2,23 @@
 // DIR/partial-XXXXXX, and moved into DIR only once all are written, each checked first as
 // platform/output_path.h says: an existing DIR is used only when empty, or with --force, and
 // then only the files written replace theirs; nothing else in DIR is touched. A run that fails
-// leaves DIR as it was; one that is killed leaves the staging directory, named so that it is
-// found.
+// leaves DIR as it was, and so does one interrupted by a signal that abandon()s it; one that is
+// killed (SIGKILL) leaves the staging directory, named so that it is found.
 #pragma once
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "platform/output_path.h"
+#include "platform/termination_cleanup.h"
 
 namespace vsss {
 
 class StagedOutputDirectory {
  public:
-  // check_output_directory; creates DIR when absent, then the staging directory in it.
+  // check_output_directory; creates DIR when absent, then the staging directory in it. From
+  // then on until published, SIGINT, SIGTERM or SIGHUP abandon() it and exit the program (128 +
+  // the signal): construct it before the program starts any thread.
   explicit StagedOutputDirectory(OutputTarget target);
   // Not published: removes the staging directory's files and itself, and DIR when this created
   // it and it is empty again.
@@ -33,12 +37,19 @@ class StagedOutputDirectory {
 
  private:
   std::vector<std::string> staged_names() const;
-  void clean_up() noexcept;
+  std::vector<std::string> publish_now();
+  // True when the staging directory is gone.
+  bool clean_up() noexcept;
+  // What the destructor does, from the signal's thread while files may still be written into
+  // the staging directory: retried until it is gone. Never at the same time as publish(). False
+  // when published already.
+  bool abandon() noexcept;
 
   OutputTarget target_;
   std::string staging_;
   bool created_dir_ = false;
   bool done_ = false;
+  std::unique_ptr<TerminationCleanup> on_signal_;
 };
 
 }  // namespace vsss

@@ -4,7 +4,9 @@
 // report may not be written.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -152,6 +154,58 @@ TEST(StagedOutputDirectory, SomethingElseThanADirectoryIsRefused) {
   write_file(file, "x");
   EXPECT_THROW(StagedOutputDirectory({"--out", file, true, {}}), std::runtime_error);
   EXPECT_EQ(read_file(file), "x");
+}
+
+// Ctrl-C while a report is being written: the staged files go, the program exits 130, and an
+// existing directory is left with only what it held (no partial-XXXXXX in it). The signal comes
+// while files are still being written, from the program itself, so the moment is certain. The
+// death tests fork without re-running the test (GoogleTest's "fast" style), so the child writes
+// into this test's directory.
+TEST(StagedOutputDirectory, InterruptedRunLeavesTheDirectoryAsItWas) {
+  test::TempDir dir;
+  const std::string p = dir / "report";
+  fs::create_directory(p);
+  write_file(p + "/notes.txt", "mine");
+  EXPECT_EXIT(
+      {
+        StagedOutputDirectory out({"--out", p, true, {}});
+        write_file(out.path() + "/index.html", "half");
+        ::kill(::getpid(), SIGINT);
+        // Still writing when the signal is taken: the cleanup must win against this.
+        for (int i = 0;; ++i) write_file(out.path() + "/f" + std::to_string(i % 50), "more");
+      },
+      ::testing::ExitedWithCode(128 + SIGINT), "interrupted; nothing was written into");
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(p)) left.push_back(e.path().filename().string());
+  EXPECT_EQ(left, std::vector<std::string>{"notes.txt"});
+  EXPECT_EQ(read_file(p + "/notes.txt"), "mine");
+
+  // A directory the run created is removed with it.
+  const std::string fresh = dir / "fresh";
+  EXPECT_EXIT(
+      {
+        StagedOutputDirectory out({"--out", fresh, false, {}});
+        ::kill(::getpid(), SIGTERM);
+        for (;;) write_file(out.path() + "/x", "more");
+      },
+      ::testing::ExitedWithCode(128 + SIGTERM), "");
+  EXPECT_FALSE(fs::exists(fresh));
+}
+
+// Published before the signal: the report stays whole, and the program still exits for it.
+TEST(StagedOutputDirectory, ASignalAfterPublishingKeepsTheOutput) {
+  test::TempDir dir;
+  const std::string p = dir / "report";
+  EXPECT_EXIT(
+      {
+        StagedOutputDirectory out({"--out", p, false, {}});
+        write_file(out.path() + "/index.html", "whole");
+        out.publish();
+        ::kill(::getpid(), SIGTERM);
+        for (;;) ::pause();  // until the signal's thread exits
+      },
+      ::testing::ExitedWithCode(128 + SIGTERM), "");
+  EXPECT_EQ(read_file(p + "/index.html"), "whole");
 }
 
 }  // namespace
