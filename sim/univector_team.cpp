@@ -200,17 +200,7 @@ WheelCommand UnivectorTeam::follow_field(int id, Vec2 target_m, double approach_
       if (other != id) add(t);
     for (const auto& [other, t] : theirs_) add(t);
     if (!to_ball) obstacles.push_back({ball, own(ball_.velocity_mps)});
-    // The walls, as the point of each nearest the robot, but not one the target is at (a ball
-    // at the wall is pushed along it): a robot that reaches a wall at an angle jams there, its
-    // corner against it.
-    const double hx = field_.half_length_m(), hy = field_.half_width_m();
-    const Vec2 p = pose.position_m;
-    if (hy - target_m.y > s_.wall_obstacle_m) obstacles.push_back({{p.x, hy}, {}});
-    if (hy + target_m.y > s_.wall_obstacle_m) obstacles.push_back({{p.x, -hy}, {}});
-    if (std::abs(p.y) > field_.goal_width_m / 2.0) {
-      if (hx - target_m.x > s_.wall_obstacle_m) obstacles.push_back({{hx, p.y}, {}});
-      if (hx + target_m.x > s_.wall_obstacle_m) obstacles.push_back({{-hx, p.y}, {}});
-    }
+    append_wall_obstacles(pose.position_m, target_m, field_, s_.wall_obstacle_m, obstacles);
   }
   // The field where the robot will be when the command takes effect (the camera's and the
   // radio's delays), so that it turns into a curve in time.

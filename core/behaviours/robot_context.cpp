@@ -53,7 +53,7 @@ void RobotContext::approach(Vec2 target_m, double approach_rad, double speed_mps
   const bool avoid_own_goal_area = o.avoid_own_goal_area;
   const RobotState& me = self();
   const FieldGeometry& f = field();
-  const double hx = f.half_length_m(), hy = f.half_width_m();
+  const double hx = f.half_length_m();
   // Rules: a second defender in the own goal area with the ball in it is a penalty. The target
   // is kept out of the area grown by the keep-out margin (to the nearest point outside it), and
   // the area's nearest point is an obstacle to the field.
@@ -88,15 +88,7 @@ void RobotContext::approach(Vec2 target_m, double approach_rad, double speed_mps
                             {area_x, area_y},
                             f.robot_size_m / 2.0 + settings->own_goal_area_exit_margin_m};
   }
-  // The walls, as the point of each nearest the robot: a robot that meets a wall at an angle
-  // jams there, its corner against it.
-  const double keep = settings->wall_obstacle_m;
-  if (hy - target_m.y > keep) m.obstacles.push_back({{p.x, hy}, {}});
-  if (hy + target_m.y > keep) m.obstacles.push_back({{p.x, -hy}, {}});
-  if (std::abs(p.y) > f.goal_width_m / 2.0) {
-    if (hx - target_m.x > keep) m.obstacles.push_back({{hx, p.y}, {}});
-    if (hx + target_m.x > keep) m.obstacles.push_back({{-hx, p.y}, {}});
-  }
+  append_wall_obstacles(p, target_m, f, settings->wall_obstacle_m, m.obstacles);
   motion = std::move(m);
 }
 

@@ -79,4 +79,16 @@ double univector_rad(Vec2 position_m, Vec2 velocity_mps, Vec2 target_m, double a
   return wrap_angle_rad(to_goal + g * angle_difference_rad(away, to_goal));
 }
 
+void append_wall_obstacles(Vec2 position_m, Vec2 target_m, const FieldGeometry& field,
+                           double keep_m, std::vector<UnivectorObstacle>& out) {
+  const double hx = field.half_length_m(), hy = field.half_width_m();
+  const Vec2 p = position_m;
+  if (hy - target_m.y > keep_m) out.push_back({{p.x, hy}, {}});
+  if (hy + target_m.y > keep_m) out.push_back({{p.x, -hy}, {}});
+  if (std::abs(p.y) > field.goal_width_m / 2.0) {
+    if (hx - target_m.x > keep_m) out.push_back({{hx, p.y}, {}});
+    if (hx + target_m.x > keep_m) out.push_back({{-hx, p.y}, {}});
+  }
+}
+
 }  // namespace vsss

@@ -26,7 +26,9 @@
 // the Gaussian weight exp(-(d - dmin)^2 / (2 delta^2)).
 #pragma once
 #include <span>
+#include <vector>
 
+#include "core/geometry/field_geometry.h"
 #include "core/geometry/vec2.h"
 
 namespace vsss {
@@ -72,5 +74,12 @@ double avoidance_weight(double distance_m, const UnivectorParams& p);
 // the distance to its radius.
 double univector_rad(Vec2 position_m, Vec2 velocity_mps, Vec2 target_m, double approach_rad,
                      std::span<const UnivectorObstacle> obstacles, const UnivectorParams& p);
+
+// The walls as obstacles for a robot at `position_m` steering to `target_m` (the field knows no
+// walls, and a robot that meets one at an angle jams there, its corner against it): the point of
+// each wall nearest the robot, the end walls only beside the goal mouth, and no wall that the
+// target is within `keep_m` of (a ball at a wall is played along it). Appended to `out`.
+void append_wall_obstacles(Vec2 position_m, Vec2 target_m, const FieldGeometry& field,
+                           double keep_m, std::vector<UnivectorObstacle>& out);
 
 }  // namespace vsss
