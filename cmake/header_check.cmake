@@ -41,8 +41,8 @@ endfunction()
 
 function(vsss_check_headers target)
   # The sanitizer build compiles no header on its own: these objects never run, and the normal
-  # build checks the same headers.
-  if(VSSS_SANITIZE)
+  # build checks the same headers; nor does the fuzz build.
+  if(VSSS_SANITIZE OR VSSS_FUZZ)
     return()
   endif()
   _vsss_public_closure(${target} public)

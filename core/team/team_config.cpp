@@ -206,8 +206,9 @@ SetPiecePlacement read_placement(const json& root, const std::string& origin,
       {"free_ball_defending", &p.free_ball_defending}};
   for (const auto& [key, spots] : lists) read_spots(section, key, origin, *spots, errors);
   for (const auto& [k, v] : section.items())
+    // k is captured by an init-capture: clang 14 cannot capture a structured binding.
     if (std::none_of(std::begin(lists), std::end(lists),
-                     [&](const auto& l) { return k == l.first; }))
+                     [&k = k](const auto& l) { return k == l.first; }))
       errors.push_back(origin + ": unknown key \"placement." + k + "\"");
   // Every spot must land on the field (a goal mouth counts), for every case it is used in.
   for (const Foul foul : {Foul::Kickoff, Foul::PenaltyKick, Foul::GoalKick, Foul::FreeBall})
@@ -332,8 +333,10 @@ void check_node_defaults(const bt::ParamDefaults& defaults, const bt::Vocabulary
     std::vector<std::string> names;
     for (const bt::ParamSpec& p : schema->params) names.push_back(p.name);
     for (const auto& [key, value] : params) {
-      const auto spec = std::find_if(schema->params.begin(), schema->params.end(),
-                                     [&](const bt::ParamSpec& p) { return p.name == key; });
+      // key is captured by an init-capture: clang 14 cannot capture a structured binding.
+      const auto spec =
+          std::find_if(schema->params.begin(), schema->params.end(),
+                       [&key = key](const bt::ParamSpec& p) { return p.name == key; });
       if (spec == schema->params.end()) {
         errors.push_back(origin + ": nodes." + leaf + "." + key + ": unknown parameter of " + leaf +
                          bt::did_you_mean(key, names));
