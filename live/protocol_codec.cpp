@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <vector>
 
 #include "packet.pb.h"
 #include "vssref_command.pb.h"
@@ -81,6 +82,14 @@ std::optional<Decoded<T>> parse(std::string_view bytes, M& m, int highest_known)
   if (auto n = mistyped_field(m, highest_known))
     return refuse<T>(Refusal::WrongMessage,
                      fmt::format("not a {}: field {} has another wire type", m.GetTypeName(), *n));
+  // Unknown fields alone also parse as the all-default message: refused as the empty datagram
+  // is (found by fuzz/referee_packet_fuzzer, docs/fuzzing.md). Senders never write a proto3
+  // field at its default, so a real message sets at least one known field.
+  std::vector<const pb::FieldDescriptor*> known;
+  m.GetReflection()->ListFields(m, &known);
+  if (known.empty())
+    return refuse<T>(Refusal::WrongMessage,
+                     fmt::format("not a {}: no field it knows is set", m.GetTypeName()));
   if (auto n = overwide_field(bytes, *m.GetDescriptor()))
     return refuse<T>(Refusal::AbsurdValue,
                      fmt::format("{}: {} is wider than its field", m.GetTypeName(), *n));

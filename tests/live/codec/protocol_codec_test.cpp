@@ -202,6 +202,25 @@ TEST(live_codec, EmptyAndRandomBytesAreNotProtobuf) {
   EXPECT_EQ(refused, 2000);
 }
 
+TEST(live_codec, UnknownFieldsAloneAreRefusedLikeAnEmptyDatagram) {
+  // Found by fuzz/referee_packet_fuzzer: bytes of an unknown field only parsed as the all-default
+  // command (FREE_KICK for blue), which the codec's own encoder writes as the empty datagram the
+  // decoder refuses.
+  WireBytes unknown;
+  unknown.varint(9, 99).fixed64(12, 1.0);
+  const auto d = decode_referee_command(unknown.str());
+  EXPECT_FALSE(d.value);
+  EXPECT_EQ(d.refusal, Refusal::WrongMessage) << d.detail;
+  EXPECT_FALSE(decode_placement(unknown.str()).value);
+  EXPECT_FALSE(decode_command_packet(unknown.str()).value);
+  EXPECT_FALSE(decode_environment(unknown.str(), kField).value);
+  // Beside a known field, an unknown one is a newer sender's addition: accepted.
+  unknown.varint(1, 6);
+  const auto game_on = decode_referee_command(unknown.str());
+  ASSERT_TRUE(game_on.value) << game_on.detail;
+  EXPECT_EQ(game_on.value->foul, Foul::GameOn);
+}
+
 TEST(live_codec, EveryTruncationInsideTheFrameIsRefused) {
   const std::string bytes = environment().str();
   // Every prefix that ends before the frame's last byte.
