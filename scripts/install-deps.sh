@@ -15,6 +15,8 @@ packages=(
   libopencv-dev libgraphviz-dev graphviz
   libprotobuf-dev protobuf-compiler
   parallel slurm-wlm munge
+  # make fuzz only (docs/fuzzing.md): clang and its libFuzzer and sanitizer runtimes.
+  clang libclang-rt-14-dev
 )
 
 missing=()
