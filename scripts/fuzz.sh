@@ -38,6 +38,6 @@ for t in "${targets[@]}"; do
     echo "fuzz: $t found something: see $work/$t.log and $work/artifacts/$t/"
     found=1
   fi
-  grep -E '^#[0-9]+ +DONE|stat::number_of_executed_units' "$work/$t.log" || true
+  grep -E '^#[0-9]+[[:space:]]+DONE|stat::number_of_executed_units' "$work/$t.log" || true
 done
 exit $found
