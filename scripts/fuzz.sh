@@ -32,6 +32,11 @@ for t in "${targets[@]}"; do
         -artifact_prefix="$work/artifacts/$t/")
   [ "$seconds" -gt 0 ] && args+=(-max_total_time="$seconds")
   [ -f "$source_dir/fuzz/$t.dict" ] && args+=(-dict="$source_dir/fuzz/$t.dict")
+  # A target's own flags (fuzz/NAME.options: one a line, # comments), e.g. the input size that
+  # covers its format, so that time is not spent on ever longer inputs.
+  if [ -f "$source_dir/fuzz/$t.options" ]; then
+    while read -r flag; do args+=("$flag"); done < <(grep -v '^[[:space:]]*\(#\|$\)' "$source_dir/fuzz/$t.options")
+  fi
   echo "fuzz: $t (log: $work/$t.log)"
   if ! nice -n 10 "$build/fuzz/$t" "${args[@]}" "$work/corpus/$t" "$source_dir/fuzz/corpus/$t" \
       "$source_dir/fuzz/regressions/$t" >"$work/$t.log" 2>&1; then
