@@ -32,6 +32,8 @@ int run_app(CLI::App& app, Runner& run, int argc, char** argv);
 CLI::App& add_batch_command(CLI::App& app, Runner& run);
 // cli/batch_merge_command.cpp: `batch merge` (in vsss-report).
 void add_batch_merge_command(CLI::App& batch, Runner& run);
+// cli/export_command.cpp: `vsss export LOG --mcap OUT.mcap`.
+void add_export_command(CLI::App& app, Runner& run);
 // cli/live_command.cpp: `vsss live`.
 void add_live_command(CLI::App& app, Runner& run);
 

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   CLI::App& replay = vsss::cli::add_replay_command(app, run);
   CLI::App& batch = vsss::cli::add_batch_command(app, run);
   vsss::cli::add_drawing_commands(app, replay, batch, run, argc, argv);
+  vsss::cli::add_export_command(app, run);
   vsss::cli::add_live_command(app, run);
   return vsss::cli::run_app(app, run, argc, argv);
 }

@@ -91,6 +91,8 @@ FrameInspection FrameInspector::inspect(std::int64_t frame, const InspectionRequ
   fi.frame = frame;
   fi.time_s = f->time_s;
   fi.ball = f->ball;
+  fi.yellow = f->yellow;
+  fi.blue = f->blue;
   fi.referee = log_.referee_at(frame);
   fi.budget_ns = r.budget_ns;
   for (const MatchEvent& e : log_.events())

@@ -73,6 +73,8 @@ struct FrameInspection {
   double time_s = 0.0;
   RefereeCommand referee;
   BallObservation ball;
+  // Every robot of each team as the camera gave it (the frame's observations, field coordinates).
+  std::vector<RobotObservation> yellow, blue;
   std::vector<MatchEvent> events;  // of this frame
   std::int64_t budget_ns = kTickBudgetNs;
   std::vector<TeamInspection> teams;

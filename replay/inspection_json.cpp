@@ -129,6 +129,17 @@ std::string inspection_json(const FrameInspection& f, double wall_s) {
                                  {"velocity_mps", f.ball.has_velocity ? vec(f.ball.velocity_mps)
                                                                       : ordered_json(nullptr)}}
                   : ordered_json(nullptr);
+  // The robots the camera saw, by team: what a scene drawn from the frame must show.
+  j["observed"] = ordered_json::object();
+  for (TeamColor team : {TeamColor::Yellow, TeamColor::Blue}) {
+    ordered_json robots = ordered_json::array();
+    for (const RobotObservation& o : team == TeamColor::Yellow ? f.yellow : f.blue)
+      if (o.seen)
+        robots.push_back({{"robot", o.id},
+                          {"position_m", vec(o.pose.position_m)},
+                          {"heading_rad", o.pose.heading_rad}});
+    j["observed"][to_string(team)] = std::move(robots);
+  }
   j["events"] = ordered_json::array();
   for (const MatchEvent& e : f.events)
     j["events"].push_back({{"kind", e.kind},

@@ -11,6 +11,7 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev
   libbox2d-dev
   libsqlite3-dev sqlite3
+  libzstd-dev zlib1g-dev
   libpugixml-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   libopencv-dev libgraphviz-dev graphviz
   libprotobuf-dev protobuf-compiler
@@ -22,7 +23,28 @@ for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 
+# Node.js runs the MCAP export's independent reader (tests/mcap). A machine may already have its
+# own node and npm (NodeSource's node bundles npm, and Debian's npm would conflict with it), so
+# Debian's are installed only when the commands are missing, whatever dpkg knows.
+command -v node >/dev/null 2>&1 || missing+=(nodejs)
+command -v npm >/dev/null 2>&1 || missing+=(npm)
+
+# The npm packages of tests/mcap, exactly as package-lock.json pins them, installed once (a copy
+# of the lock file beside them says which): the tests download nothing.
+install_npm_packages() {
+  local dir stamp
+  dir="$(cd "$(dirname "$0")/.." && pwd)/tests/mcap"
+  stamp="$dir/node_modules/.vsss-installed-lock.json"
+  if cmp -s "$dir/package-lock.json" "$stamp"; then
+    return 0
+  fi
+  echo "install-deps: npm ci in tests/mcap"
+  (cd "$dir" && npm ci --ignore-scripts --no-audit --no-fund --loglevel=error)
+  cp "$dir/package-lock.json" "$stamp"
+}
+
 if [ ${#missing[@]} -eq 0 ]; then
+  install_npm_packages
   exit 0
 fi
 
@@ -44,3 +66,4 @@ if [ ! -e "$policy" ]; then
 fi
 $sudo apt-get update -qq
 DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+install_npm_packages

@@ -1,0 +1,319 @@
+#include "export/mcap_export.h"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+#include <stdexcept>
+
+#include "core/clock/clock.h"
+#include "core/trace/trace_diff.h"
+#include "core/world/team_frame.h"
+#include "export/json_schemas.h"
+#include "export/match_messages.h"
+#include "export/scene_messages.h"
+#include "replay/recorded_sides.h"
+#include "replay/reexecution.h"
+
+namespace vsss::mcap {
+
+namespace {
+
+constexpr const char* kJson = "json";
+constexpr const char* kJsonSchemaEncoding = "jsonschema";
+
+std::uint64_t time_ns(double time_s) {
+  if (!(time_s > 0.0)) return 0;  // NaN and negatives (never in a log) at the start
+  return static_cast<std::uint64_t>(std::llround(time_s * 1e9));
+}
+
+char team_letter(TeamColor t) {
+  return t == TeamColor::Yellow ? 'Y' : 'B';
+}
+
+// The channels, registered as they are first needed (a robot's on its first tick), each with its
+// count for the summary.
+class Channels {
+ public:
+  explicit Channels(McapWriter& writer) : writer_(writer) {}
+
+  std::uint16_t get(const std::string& topic, const std::string& schema,
+                    const std::map<std::string, std::string>& metadata = {}) {
+    const auto found = by_topic_.find(topic);
+    if (found != by_topic_.end()) return found->second;
+    auto s = schema_ids_.find(schema);
+    if (s == schema_ids_.end())
+      s = schema_ids_
+              .emplace(schema, writer_.add_schema(schema, kJsonSchemaEncoding, json_schema(schema)))
+              .first;
+    const std::uint16_t id = writer_.add_channel(s->second, topic, kJson, metadata);
+    by_topic_.emplace(topic, id);
+    summaries_.push_back({topic, schema, kJson, 0});
+    return id;
+  }
+  void write(std::uint16_t channel, std::uint64_t log_time_ns, const std::string& data) {
+    writer_.write_message(channel, log_time_ns, log_time_ns, data);
+    ++summaries_[channel - 1].messages;
+  }
+  const std::vector<ChannelSummary>& summaries() const { return summaries_; }
+
+ private:
+  McapWriter& writer_;
+  std::map<std::string, std::uint16_t> schema_ids_;
+  std::map<std::string, std::uint16_t> by_topic_;
+  std::vector<ChannelSummary> summaries_;  // by channel id - 1
+};
+
+// The assistant's positioning samples of one strategy team, drawn in field coordinates for the
+// side the team defends in each half (the samples are in the team's frame, which is the field
+// turned by pi for a team defending +x: core/world/team_frame.h).
+struct Triangulation {
+  TeamColor team = TeamColor::None;
+  std::shared_ptr<const DelaunayPositioning> samples;
+  TeamSides sides;
+  std::vector<std::array<int, 3>> triangles;
+
+  TriangulationMarker marker(Half half, const std::optional<Vec2>& ball_m) const {
+    const TeamFrame side = TeamFrame::defending_positive_x(sides.defends_positive_x(half));
+    TriangulationMarker m;
+    m.team = team;
+    for (const PositioningSample& s : samples->samples())
+      m.vertex_m.push_back(side.to_field(s.ball_m));
+    m.triangles = triangles;
+    if (!ball_m) return m;
+    const auto where = samples->locate(side.to_team(*ball_m));
+    if (!where.inside_hull) return m;
+    std::array<int, 3> corners = where.sample;
+    std::sort(corners.begin(), corners.end());
+    for (std::size_t k = 0; k < triangles.size(); ++k) {
+      std::array<int, 3> t = triangles[k];
+      std::sort(t.begin(), t.end());
+      if (t == corners) m.ball_triangle = static_cast<int>(k);
+    }
+    return m;
+  }
+};
+
+// --rrt-trees: each strategy team re-executed alongside the export, every frame from the log's
+// first, so that its trees are those of the recorded decisions (contract 1).
+struct TreeRegeneration {
+  TeamColor team = TeamColor::None;
+  std::unique_ptr<replay::Reexecution> run;
+};
+
+std::string robot_label(const RobotObservation& o, TeamColor team, const TickTrace* trace,
+                        std::string& role) {
+  role.clear();
+  if (trace)
+    for (const RobotTrace& r : trace->robots)
+      if (r.robot_id == o.id && r.present) role = to_string(r.role);
+  std::string label = fmt::format("{}{}", team_letter(team), o.id);
+  if (!role.empty()) label += " " + role;
+  return label;
+}
+
+}  // namespace
+
+ExportSummary export_mcap(const std::string& log_path, const std::string& out_path,
+                          const ExportOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  const double from_s = options.from_s.value_or(-std::numeric_limits<double>::infinity());
+  const double to_s = options.to_s.value_or(std::numeric_limits<double>::infinity());
+  if (options.from_s && options.to_s && *options.to_s < *options.from_s)
+    throw std::runtime_error(
+        fmt::format("--to {} is before --from {}", *options.to_s, *options.from_s));
+
+  // Only the frames needed are read: the window's (a margin of a second each side, the frames'
+  // times being the camera's period apart only nominally), from the first frame when the trees
+  // are regenerated.
+  replay::ReadWindow window;
+  if (options.from_s && !options.rrt_trees)
+    window.first_frame = static_cast<std::int64_t>(std::floor(from_s * kCameraRateHz)) - 60;
+  if (options.to_s)
+    window.last_frame = static_cast<std::int64_t>(std::ceil(to_s * kCameraRateHz)) + 60;
+  const auto log = replay::MatchLogReader::open(log_path, window);
+  const replay::MatchMetadata& meta = log.metadata();
+  const auto referee = log.referee_commands();
+  const replay::RecordedSides recorded_sides(meta, referee);
+
+  // The strategy teams' configurations: node names, executing leaves, the triangulation.
+  std::map<TeamColor, std::shared_ptr<const TeamConfig>> configs;
+  std::vector<Triangulation> triangulations;
+  for (TeamColor team : replay::strategy_teams(meta)) {
+    try {
+      configs[team] = replay::recorded_config(meta, team);
+    } catch (const std::exception&) {
+      continue;  // a configuration that no longer loads: names stay empty
+    }
+    if (const auto& samples = configs[team]->assistant_positions)
+      triangulations.push_back(
+          {team, samples, replay::recorded_sides(meta, team), samples->triangles()});
+  }
+  std::vector<TeamColor> traced;
+  for (TeamColor team : {TeamColor::Yellow, TeamColor::Blue})
+    if (log.traced(team)) traced.push_back(team);
+
+  const SteppingClock clock;
+  std::vector<TreeRegeneration> regenerations;
+  if (options.rrt_trees)
+    for (TeamColor team : replay::strategy_teams(meta))
+      regenerations.push_back({team, std::make_unique<replay::Reexecution>(
+                                         meta, team, nullptr, /*keep_rrt_trees=*/true, clock)});
+
+  McapWriterOptions writer_options = options.writer;
+  if (writer_options.library == McapWriterOptions{}.library)
+    writer_options.library = "vsss " + meta.software_version;
+  McapWriter writer(out_path, writer_options);
+  Channels channels(writer);
+  // The channels every frame has, in a fixed order: the topic list reads the same for every log.
+  const std::uint16_t field_ch = channels.get("/field", kSceneUpdateSchema);
+  const std::uint16_t robots_ch = channels.get("/robots", kSceneUpdateSchema);
+  const std::uint16_t plans_ch = channels.get("/plans", kSceneUpdateSchema);
+  const std::uint16_t triangulation_ch =
+      triangulations.empty() ? 0 : channels.get("/triangulation", kSceneUpdateSchema);
+  const std::uint16_t trees_ch =
+      options.rrt_trees ? channels.get("/rrt_trees", kSceneUpdateSchema) : 0;
+  const std::uint16_t referee_ch = channels.get("/referee", kRefereeSchema);
+  const std::uint16_t events_ch = channels.get("/events", kLogSchema);
+  std::map<TeamColor, std::uint16_t> roles_ch, timing_ch;
+  for (TeamColor team : traced) {
+    const std::string t = to_string(team);
+    roles_ch[team] = channels.get("/" + t + "/roles", kTeamRolesSchema, {{"team", t}});
+    timing_ch[team] = channels.get("/" + t + "/timing", kTickTimingSchema, {{"team", t}});
+  }
+
+  ExportSummary summary;
+  const std::vector<replay::MatchEvent> events = log.events();
+  std::size_t next_event = 0;
+  std::uint64_t last_ns = 0;
+  std::int64_t regenerated_up_to = -1;
+  std::string role;
+
+  log.for_each_frame([&](const Frame& frame) {
+    const bool inside = frame.time_s >= from_s && frame.time_s <= to_s;
+    // The trees' re-execution ticks every frame up to the window's end.
+    std::map<TeamColor, const TickTrace*> regenerated;
+    for (TreeRegeneration& g : regenerations) {
+      if (frame.time_s > to_s) break;
+      regenerated[g.team] = &g.run->tick(frame, log.referee_at(frame.number));
+      regenerated_up_to = frame.number;
+    }
+    if (!inside) {
+      // Events before the window are not exported.
+      while (next_event < events.size() && events[next_event].frame <= frame.number) ++next_event;
+      return;
+    }
+    const std::uint64_t ns = std::max(time_ns(frame.time_s), last_ns);
+    last_ns = ns;
+    if (summary.frames == 0) summary.first_time_s = frame.time_s;
+    summary.last_time_s = frame.time_s;
+    ++summary.frames;
+    const RefereeCommand command = log.referee_at(frame.number);
+
+    // Events of this frame (and of frames the log lost), then the coach's switches, on the Log.
+    while (next_event < events.size() && events[next_event].frame <= frame.number) {
+      const replay::MatchEvent& e = events[next_event++];
+      std::string text = e.kind;
+      if (e.team != TeamColor::None) text += fmt::format(" {}", to_string(e.team));
+      if (e.robot_id >= 0) text += fmt::format(" robot {}", e.robot_id);
+      if (!e.detail.empty()) text += ": " + e.detail;
+      if (!e.reason.empty()) text += " (" + e.reason + ")";
+      channels.write(events_ch, ns, log_message(LogLevel::Info, "referee", text, ns));
+    }
+
+    std::map<TeamColor, std::optional<TickTrace>> traces;
+    for (TeamColor team : traced) traces[team] = log.trace(team, frame.number);
+
+    std::vector<RobotMarker> robots;
+    for (TeamColor team : {TeamColor::Yellow, TeamColor::Blue}) {
+      const TickTrace* trace = traces.count(team) && traces[team] ? &*traces[team] : nullptr;
+      for (const RobotObservation& o : frame.team(team)) {
+        if (!o.seen) continue;
+        RobotMarker m{team, o.id, o.pose, robot_label(o, team, trace, role), role};
+        robots.push_back(std::move(m));
+      }
+    }
+    std::optional<Vec2> ball;
+    if (frame.ball.seen) ball = frame.ball.position_m;
+
+    channels.write(field_ch, ns, field_scene(meta.field, ns));
+    channels.write(robots_ch, ns, robots_scene(meta.field, robots, ball, ns));
+
+    std::vector<PlanMarker> plans;
+    std::vector<TargetMarker> targets;
+    for (TeamColor team : traced) {
+      if (!traces[team]) continue;
+      for (const RobotTrace& r : traces[team]->robots) {
+        if (!r.present) continue;
+        for (std::size_t k = 0; k < r.rrt_calls.size(); ++k)
+          plans.push_back({team, r.robot_id, r.rrt_calls[k].path_m, k + 1 == r.rrt_calls.size()});
+        targets.push_back({team, r.robot_id, r.target_m});
+      }
+    }
+    channels.write(plans_ch, ns, plans_scene(plans, targets, ns));
+
+    if (triangulation_ch != 0) {
+      std::vector<TriangulationMarker> marks;
+      for (const Triangulation& t : triangulations) marks.push_back(t.marker(command.half, ball));
+      channels.write(triangulation_ch, ns, triangulation_scene(marks, ns));
+    }
+
+    if (trees_ch != 0) {
+      std::vector<TreeMarker> trees;
+      for (const auto& [team, trace] : regenerated) {
+        ++summary.regenerated_ticks;
+        if (traces.count(team) && traces[team] && first_difference(*traces[team], *trace))
+          ++summary.regenerated_mismatches;
+        for (const RobotTrace& r : trace->robots)
+          for (std::size_t k = 0; k < r.rrt_calls.size(); ++k)
+            trees.push_back({team, r.robot_id, static_cast<int>(k), r.rrt_calls[k].tree_vertex_m,
+                             r.rrt_calls[k].tree_edge});
+      }
+      channels.write(trees_ch, ns, rrt_trees_scene(trees, ns));
+    }
+
+    channels.write(referee_ch, ns, referee_message(frame.number, command));
+
+    for (TeamColor team : traced) {
+      if (!traces[team]) continue;
+      const TickTrace& trace = *traces[team];
+      const std::string t = to_string(team);
+      for (const RoleSwitch& s : trace.switches)
+        channels.write(events_ch, ns,
+                       log_message(LogLevel::Info, "coach." + t,
+                                   fmt::format("{} robot {}: {} -> {}: {}", t, s.robot_id,
+                                               to_string(s.from), to_string(s.to), s.reason),
+                                   ns));
+      channels.write(roles_ch[team], ns, team_roles_message(trace));
+      channels.write(timing_ch[team], ns, tick_timing_message(trace, options.budget_ns));
+      const auto config = configs.find(team);
+      for (const RobotTrace& r : trace.robots) {
+        const std::string topic = fmt::format("/{}/robot{}/behaviour", t, r.robot_id);
+        const std::uint16_t ch = channels.get(topic, kRobotBehaviourSchema,
+                                              {{"team", t}, {"robot", std::to_string(r.robot_id)}});
+        const bt::TreeDefinition* tree =
+            config == configs.end() ? nullptr
+                                    : config->second->trees[static_cast<int>(r.role)].get();
+        channels.write(ch, ns, robot_behaviour_message(frame.number, r, tree));
+      }
+    }
+  });
+  if (summary.frames == 0)
+    throw std::runtime_error(
+        options.from_s || options.to_s
+            ? fmt::format("{}: no frame between {} s and {} s", log_path, from_s, to_s)
+            : fmt::format("{}: no frame to export", log_path));
+  (void)regenerated_up_to;
+
+  summary.mcap = writer.finish();
+  summary.channels = channels.summaries();
+  summary.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return summary;
+}
+
+}  // namespace vsss::mcap
