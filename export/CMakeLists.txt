@@ -15,9 +15,12 @@ foreach(file ${vsss_schema_files})
   file(READ ${file} text)
   string(APPEND VSSS_SCHEMA_ENTRIES "      {\"${name}\", R\"vsss_schema(${text})vsss_schema\"},\n")
 endforeach()
+# A schema edited makes CMake configure again, so that the embedded text follows it.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${vsss_schema_files})
 configure_file(json_schemas.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/json_schemas.cpp @ONLY)
 
 add_library(vsss_export STATIC
+  json_text.cpp
   match_messages.cpp
   mcap_export.cpp
   mcap_writer.cpp

@@ -25,6 +25,8 @@ namespace {
 
 constexpr const char* kJson = "json";
 constexpr const char* kJsonSchemaEncoding = "jsonschema";
+// How often the channels that do not change from frame to frame are written again.
+constexpr std::uint64_t kStaticPeriodNs = 1'000'000'000;
 
 std::uint64_t time_ns(double time_s) {
   if (!(time_s > 0.0)) return 0;  // NaN and negatives (never in a log) at the start
@@ -180,11 +182,19 @@ ExportSummary export_mcap(const std::string& log_path, const std::string& out_pa
   const std::uint16_t referee_ch = channels.get("/referee", kRefereeSchema);
   const std::uint16_t events_ch = channels.get("/events", kLogSchema);
   std::map<TeamColor, std::uint16_t> roles_ch, timing_ch;
+  std::map<std::pair<TeamColor, int>, std::uint16_t> behaviour_ch;  // made on a robot's first tick
   for (TeamColor team : traced) {
     const std::string t = to_string(team);
     roles_ch[team] = channels.get("/" + t + "/roles", kTeamRolesSchema, {{"team", t}});
     timing_ch[team] = channels.get("/" + t + "/timing", kTickTimingSchema, {{"team", t}});
   }
+
+  // The messages that change only in their time stamps, built once (scene_messages.h).
+  const TimedText field_text([&](std::uint64_t t) { return field_scene(meta.field, t); });
+  std::map<std::vector<bool>, TimedText> triangulation_texts;
+
+  std::uint64_t last_static_ns = 0;
+  std::vector<bool> last_sides;
 
   ExportSummary summary;
   const std::vector<replay::MatchEvent> events = log.events();
@@ -240,9 +250,40 @@ ExportSummary export_mcap(const std::string& log_path, const std::string& out_pa
     std::optional<Vec2> ball;
     if (frame.ball.seen) ball = frame.ball.position_m;
 
-    channels.write(field_ch, ns, field_scene(meta.field, ns));
     channels.write(robots_ch, ns, robots_scene(meta.field, robots, ball, ns));
 
+    // The field and the triangulation's edges change only at half time (the sides): written at
+    // the first frame, again each second (so that a viewer which starts reading anywhere has one
+    // within a second; on a seek, Foxglove also shows the last message before), and at a change.
+    std::vector<bool> sides;
+    std::vector<std::string> ball_triangles;
+    for (const Triangulation& t : triangulations) {
+      sides.push_back(t.sides.defends_positive_x(command.half));
+      ball_triangles.push_back(ball_triangle_entity(t.marker(command.half, ball), ns));
+    }
+    const bool static_due =
+        summary.frames == 1 || ns >= last_static_ns + kStaticPeriodNs || sides != last_sides;
+    if (static_due) {
+      last_static_ns = ns;
+      last_sides = sides;
+      channels.write(field_ch, ns, field_text.at(ns));
+    }
+    if (static_due && triangulation_ch != 0) {
+      auto edges = triangulation_texts.find(sides);
+      if (edges == triangulation_texts.end()) {
+        std::vector<TriangulationMarker> marks;
+        for (const Triangulation& t : triangulations) marks.push_back(t.marker(command.half, {}));
+        edges =
+            triangulation_texts
+                .emplace(sides,
+                         TimedText([&](std::uint64_t t) { return triangulation_scene(marks, t); }))
+                .first;
+      }
+      channels.write(triangulation_ch, ns, edges->second.at(ns));
+    }
+
+    // Paths, targets, and the triangle of the assistant's triangulation that holds the ball (the
+    // one its place is blended from).
     std::vector<PlanMarker> plans;
     std::vector<TargetMarker> targets;
     for (TeamColor team : traced) {
@@ -254,13 +295,7 @@ ExportSummary export_mcap(const std::string& log_path, const std::string& out_pa
         targets.push_back({team, r.robot_id, r.target_m});
       }
     }
-    channels.write(plans_ch, ns, plans_scene(plans, targets, ns));
-
-    if (triangulation_ch != 0) {
-      std::vector<TriangulationMarker> marks;
-      for (const Triangulation& t : triangulations) marks.push_back(t.marker(command.half, ball));
-      channels.write(triangulation_ch, ns, triangulation_scene(marks, ns));
-    }
+    channels.write(plans_ch, ns, with_entities(plans_scene(plans, targets, ns), ball_triangles));
 
     if (trees_ch != 0) {
       std::vector<TreeMarker> trees;
@@ -292,9 +327,11 @@ ExportSummary export_mcap(const std::string& log_path, const std::string& out_pa
       channels.write(timing_ch[team], ns, tick_timing_message(trace, options.budget_ns));
       const auto config = configs.find(team);
       for (const RobotTrace& r : trace.robots) {
-        const std::string topic = fmt::format("/{}/robot{}/behaviour", t, r.robot_id);
-        const std::uint16_t ch = channels.get(topic, kRobotBehaviourSchema,
-                                              {{"team", t}, {"robot", std::to_string(r.robot_id)}});
+        std::uint16_t& ch = behaviour_ch[{team, r.robot_id}];
+        if (ch == 0)
+          ch = channels.get(fmt::format("/{}/robot{}/behaviour", t, r.robot_id),
+                            kRobotBehaviourSchema,
+                            {{"team", t}, {"robot", std::to_string(r.robot_id)}});
         const bt::TreeDefinition* tree =
             config == configs.end() ? nullptr
                                     : config->second->trees[static_cast<int>(r.role)].get();

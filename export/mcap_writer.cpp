@@ -148,17 +148,14 @@ void McapWriter::write_message(std::uint16_t channel_id, std::uint64_t log_time_
       chunk_.size() + kMessageHeaderBytes + data.size() > options_.chunk_bytes_max)
     flush_chunk();
   Channel& channel = channels_[channel_id - 1];
-  std::string c;
-  c.reserve(kMessageHeaderBytes + data.size());
-  put_u8(c, static_cast<std::uint8_t>(Opcode::Message));
-  put_u64(c, kMessageHeaderBytes - 9 + data.size());
-  put_u16(c, channel_id);
-  put_u32(c, channel.next_sequence++);
-  put_u64(c, log_time_ns);
-  put_u64(c, publish_time_ns);
-  c.append(data);
   chunk_index_[channel_id].emplace_back(log_time_ns, chunk_.size());
-  chunk_ += c;
+  put_u8(chunk_, static_cast<std::uint8_t>(Opcode::Message));
+  put_u64(chunk_, kMessageHeaderBytes - 9 + data.size());
+  put_u16(chunk_, channel_id);
+  put_u32(chunk_, channel.next_sequence++);
+  put_u64(chunk_, log_time_ns);
+  put_u64(chunk_, publish_time_ns);
+  chunk_.append(data);
   if (!chunk_has_messages_) chunk_start_ns_ = log_time_ns;
   chunk_end_ns_ = log_time_ns;
   chunk_has_messages_ = true;

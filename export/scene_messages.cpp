@@ -6,6 +6,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "export/json_text.h"
+
 namespace vsss::mcap {
 
 using nlohmann::json;
@@ -83,6 +85,16 @@ json line(LineType type, const std::vector<Vec2>& points, double thickness_m, co
           {"colors", json::array()},        {"indices", json::array()}};
 }
 
+bool valid_triangle(const TriangulationMarker& m, const std::array<int, 3>& t) {
+  for (int i : t)
+    if (i < 0 || i >= static_cast<int>(m.vertex_m.size())) return false;
+  return true;
+}
+
+std::string text(const json& j) {
+  return j.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
 json scene(std::vector<json> entities, std::uint64_t ns) {
   json deletion = {{"timestamp", time_json(ns)}, {"type", 1}, {"id", ""}};  // ALL
   return {{"deletions", json::array({deletion})}, {"entities", std::move(entities)}};
@@ -133,70 +145,169 @@ std::string field_scene(const FieldGeometry& f, std::uint64_t time_ns) {
   return scene({std::move(e)}, time_ns).dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
+namespace {
+
+// The same shapes written straight into text (json_text.h), for the messages of every frame.
+void write_time(JsonText& j, std::uint64_t ns) {
+  j.begin_object()
+      .field("sec", ns / 1'000'000'000u)
+      .field("nsec", ns % 1'000'000'000u)
+      .end_object();
+}
+void write_color(JsonText& j, const Rgba& c) {
+  j.begin_object().field("r", c.r).field("g", c.g).field("b", c.b).field("a", c.a).end_object();
+}
+void write_vector3(JsonText& j, double x, double y, double z) {
+  j.begin_object().field("x", len(x)).field("y", len(y)).field("z", len(z)).end_object();
+}
+void write_pose(JsonText& j, Vec2 p, double z = 0.0, double yaw_rad = 0.0) {
+  const double half = round_to(yaw_rad, 1e-4) / 2.0;
+  j.begin_object().key("position");
+  write_vector3(j, p.x, p.y, z);
+  j.key("orientation")
+      .begin_object()
+      .field("x", 0.0)
+      .field("y", 0.0)
+      .field("z", round_to(std::sin(half), 1e-5))
+      .field("w", round_to(std::cos(half), 1e-5))
+      .end_object()
+      .end_object();
+}
+// A path's points to the millimetre: the paths are new at every tick, so each digit costs its
+// bytes after compression, and a path drawn 0.1 mm off is the same on any screen.
+void write_point_mm(JsonText& j, Vec2 p, double z) {
+  j.begin_object()
+      .field("x", round_to(p.x, 1e-3))
+      .field("y", round_to(p.y, 1e-3))
+      .field("z", round_to(z, 1e-4))
+      .end_object();
+}
+// An entity's fields up to its metadata list, which is left open.
+void open_entity(JsonText& j, std::string_view id, std::uint64_t ns) {
+  j.begin_object().key("timestamp");
+  write_time(j, ns);
+  j.field("frame_id", kFieldFrameId).field("id", id).key("lifetime");
+  write_time(j, 0);
+  j.field("frame_locked", false).key("metadata").begin_array();
+}
+void empty_list(JsonText& j, std::string_view key) {
+  j.key(key).begin_array().end_array();
+}
+void metadata(JsonText& j, std::string_view key, std::string_view value) {
+  j.begin_object().field("key", key).field("value", value).end_object();
+}
+void open_scene(JsonText& j, std::uint64_t ns) {
+  j.begin_object().key("deletions").begin_array().begin_object().key("timestamp");
+  write_time(j, ns);
+  j.field("type", 1).field("id", "").end_object().end_array().key("entities").begin_array();
+}
+
+}  // namespace
+
 std::string robots_scene(const FieldGeometry& f, const std::vector<RobotMarker>& robots,
                          const std::optional<Vec2>& ball_m, std::uint64_t time_ns) {
-  std::vector<json> entities;
+  JsonText j;
+  open_scene(j, time_ns);
   const double size = f.robot_size_m;
   const double height = 0.05;
   for (const RobotMarker& r : robots) {
-    json e = entity(team_prefix(r.team) + "/" + std::to_string(r.id), time_ns);
-    e["metadata"].push_back({{"key", "team"}, {"value", team_prefix(r.team)}});
-    e["metadata"].push_back({{"key", "robot"}, {"value", std::to_string(r.id)}});
-    if (!r.role.empty()) e["metadata"].push_back({{"key", "role"}, {"value", r.role}});
-    e["cubes"].push_back({{"pose", pose(r.pose.position_m, height / 2.0, r.pose.heading_rad)},
-                          {"size", vector3(size, size, height)},
-                          {"color", color(team_color(r.team))}});
-    e["arrows"].push_back({{"pose", pose(r.pose.position_m, height + 0.005, r.pose.heading_rad)},
-                           {"shaft_length", 0.05},
-                           {"shaft_diameter", 0.008},
-                           {"head_length", 0.025},
-                           {"head_diameter", 0.02},
-                           {"color", color(kWhite)}});
-    e["texts"].push_back({{"pose", pose(r.pose.position_m, height + 0.04)},
-                          {"billboard", true},
-                          {"font_size", 14.0},
-                          {"scale_invariant", true},
-                          {"color", color(kWhite)},
-                          {"text", r.label}});
-    entities.push_back(std::move(e));
+    const std::string robot = std::to_string(r.id);
+    open_entity(j, team_prefix(r.team) + "/" + robot, time_ns);
+    metadata(j, "team", to_string(r.team));
+    metadata(j, "robot", robot);
+    if (!r.role.empty()) metadata(j, "role", r.role);
+    j.end_array().key("arrows").begin_array().begin_object().key("pose");
+    write_pose(j, r.pose.position_m, height + 0.005, r.pose.heading_rad);
+    j.field("shaft_length", 0.05)
+        .field("shaft_diameter", 0.008)
+        .field("head_length", 0.025)
+        .field("head_diameter", 0.02)
+        .key("color");
+    write_color(j, kWhite);
+    j.end_object().end_array().key("cubes").begin_array().begin_object().key("pose");
+    write_pose(j, r.pose.position_m, height / 2.0, r.pose.heading_rad);
+    j.key("size");
+    write_vector3(j, size, size, height);
+    j.key("color");
+    write_color(j, team_color(r.team));
+    j.end_object().end_array();
+    for (const char* k : {"spheres", "cylinders", "lines", "triangles"}) empty_list(j, k);
+    j.key("texts").begin_array().begin_object().key("pose");
+    write_pose(j, r.pose.position_m, height + 0.04);
+    j.field("billboard", true).field("font_size", 14.0).field("scale_invariant", true).key("color");
+    write_color(j, kWhite);
+    j.field("text", r.label).end_object().end_array();
+    empty_list(j, "models");
+    j.end_object();
   }
   if (ball_m) {
-    json e = entity("ball", time_ns);
+    open_entity(j, "ball", time_ns);
+    j.end_array();
+    for (const char* k : {"arrows", "cubes"}) empty_list(j, k);
     const double d = 2.0 * f.ball_radius_m;
-    e["spheres"].push_back({{"pose", pose(*ball_m, f.ball_radius_m)},
-                            {"size", vector3(d, d, d)},
-                            {"color", color(kBall)}});
-    entities.push_back(std::move(e));
+    j.key("spheres").begin_array().begin_object().key("pose");
+    write_pose(j, *ball_m, f.ball_radius_m);
+    j.key("size");
+    write_vector3(j, d, d, d);
+    j.key("color");
+    write_color(j, kBall);
+    j.end_object().end_array();
+    for (const char* k : {"cylinders", "lines", "triangles", "texts", "models"}) empty_list(j, k);
+    j.end_object();
   }
-  return scene(std::move(entities), time_ns).dump(-1, ' ', false, json::error_handler_t::replace);
+  j.end_array().end_object();
+  return j.take();
 }
 
 std::string plans_scene(const std::vector<PlanMarker>& plans,
                         const std::vector<TargetMarker>& targets, std::uint64_t time_ns) {
-  std::map<std::string, json> by_robot;  // one entity per robot, in a stable order
-  auto robot_entity = [&](TeamColor t, int robot) -> json& {
-    const std::string id = team_prefix(t) + "/" + std::to_string(robot);
-    auto it = by_robot.find(id);
-    if (it == by_robot.end()) it = by_robot.emplace(id, entity(id, time_ns)).first;
-    return it->second;
-  };
-  for (const PlanMarker& p : plans) {
-    if (p.path_m.size() < 2) continue;
-    robot_entity(p.team, p.robot)["lines"].push_back(
-        line(LineType::Strip, p.path_m, p.chosen ? 0.008 : 0.003,
-             team_color(p.team, p.chosen ? 1.0 : 0.5), p.chosen ? 0.004 : 0.003));
+  // One entity per robot, in team then robot order.
+  std::map<std::pair<int, int>,
+           std::pair<std::vector<const PlanMarker*>, std::vector<const TargetMarker*>>>
+      by_robot;
+  for (const PlanMarker& p : plans)
+    if (p.path_m.size() >= 2) by_robot[{static_cast<int>(p.team), p.robot}].first.push_back(&p);
+  for (const TargetMarker& t : targets)
+    by_robot[{static_cast<int>(t.team), t.robot}].second.push_back(&t);
+  JsonText j;
+  open_scene(j, time_ns);
+  for (const auto& [key, marks] : by_robot) {
+    const auto team = static_cast<TeamColor>(key.first);
+    open_entity(j, team_prefix(team) + "/" + std::to_string(key.second), time_ns);
+    j.end_array();
+    for (const char* k : {"arrows", "cubes", "spheres"}) empty_list(j, k);
+    j.key("cylinders").begin_array();
+    for (const TargetMarker* t : marks.second) {
+      j.begin_object().key("pose");
+      write_pose(j, t->target_m, 0.003);
+      j.key("size");
+      write_vector3(j, 0.03, 0.03, 0.004);
+      j.field("bottom_scale", 1.0).field("top_scale", 1.0).key("color");
+      write_color(j, team_color(team, 0.8));
+      j.end_object();
+    }
+    j.end_array().key("lines").begin_array();
+    for (const PlanMarker* p : marks.first) {
+      const double z = p->chosen ? 0.004 : 0.003;
+      j.begin_object().field("type", static_cast<int>(LineType::Strip)).key("pose");
+      write_pose(j, {0.0, 0.0});
+      j.field("thickness", p->chosen ? 0.008 : 0.003)
+          .field("scale_invariant", false)
+          .key("points")
+          .begin_array();
+      for (Vec2 q : p->path_m) write_point_mm(j, q, z);
+      j.end_array().key("color");
+      write_color(j, team_color(team, p->chosen ? 1.0 : 0.5));
+      empty_list(j, "colors");
+      empty_list(j, "indices");
+      j.end_object();
+    }
+    j.end_array();
+    for (const char* k : {"triangles", "texts", "models"}) empty_list(j, k);
+    j.end_object();
   }
-  for (const TargetMarker& t : targets) {
-    robot_entity(t.team, t.robot)["cylinders"].push_back(
-        {{"pose", pose(t.target_m, 0.003)},
-         {"size", vector3(0.03, 0.03, 0.004)},
-         {"bottom_scale", 1.0},
-         {"top_scale", 1.0},
-         {"color", color(team_color(t.team, 0.8))}});
-  }
-  std::vector<json> entities;
-  for (auto& [id, e] : by_robot) entities.push_back(std::move(e));
-  return scene(std::move(entities), time_ns).dump(-1, ' ', false, json::error_handler_t::replace);
+  j.end_array().end_object();
+  return j.take();
 }
 
 std::string rrt_trees_scene(const std::vector<TreeMarker>& trees, std::uint64_t time_ns) {
@@ -222,37 +333,82 @@ std::string rrt_trees_scene(const std::vector<TreeMarker>& trees, std::uint64_t 
 std::string triangulation_scene(const std::vector<TriangulationMarker>& marks,
                                 std::uint64_t time_ns) {
   std::vector<json> entities;
+  std::vector<std::string> triangles;
   for (const TriangulationMarker& m : marks) {
     json e = entity(team_prefix(m.team) + "/triangulation", time_ns);
     std::vector<Vec2> segments;
-    const auto n = static_cast<int>(m.vertex_m.size());
-    auto valid = [n](const std::array<int, 3>& t) {
-      for (int i : t)
-        if (i < 0 || i >= n) return false;
-      return true;
-    };
     for (const auto& t : m.triangles) {
-      if (!valid(t)) continue;
+      if (!valid_triangle(m, t)) continue;
       for (int k = 0; k < 3; ++k) {
         segments.push_back(m.vertex_m[static_cast<std::size_t>(t[k])]);
         segments.push_back(m.vertex_m[static_cast<std::size_t>(t[(k + 1) % 3])]);
       }
     }
     e["lines"].push_back(line(LineType::List, segments, 0.002, team_color(m.team, 0.5), 0.001));
-    if (m.ball_triangle >= 0 && m.ball_triangle < static_cast<int>(m.triangles.size()) &&
-        valid(m.triangles[static_cast<std::size_t>(m.ball_triangle)])) {
-      json pts = json::array();
-      for (int i : m.triangles[static_cast<std::size_t>(m.ball_triangle)])
-        pts.push_back(point(m.vertex_m[static_cast<std::size_t>(i)], 0.0005));
-      e["triangles"].push_back({{"pose", pose({0.0, 0.0})},
-                                {"points", std::move(pts)},
-                                {"color", color(team_color(m.team, 0.25))},
-                                {"colors", json::array()},
-                                {"indices", json::array()}});
-    }
     entities.push_back(std::move(e));
+    triangles.push_back(ball_triangle_entity(m, time_ns));
   }
-  return scene(std::move(entities), time_ns).dump(-1, ' ', false, json::error_handler_t::replace);
+  return with_entities(text(scene(std::move(entities), time_ns)), triangles);
+}
+
+std::string ball_triangle_entity(const TriangulationMarker& m, std::uint64_t time_ns) {
+  if (m.ball_triangle < 0 || m.ball_triangle >= static_cast<int>(m.triangles.size())) return "";
+  const auto& t = m.triangles[static_cast<std::size_t>(m.ball_triangle)];
+  if (!valid_triangle(m, t)) return "";
+  json e = entity(team_prefix(m.team) + "/ball_triangle", time_ns);
+  json pts = json::array();
+  for (int i : t) pts.push_back(point(m.vertex_m[static_cast<std::size_t>(i)], 0.0005));
+  e["triangles"].push_back({{"pose", pose({0.0, 0.0})},
+                            {"points", std::move(pts)},
+                            {"color", color(team_color(m.team, 0.25))},
+                            {"colors", json::array()},
+                            {"indices", json::array()}});
+  return text(e);
+}
+
+std::string with_entities(std::string scene, const std::vector<std::string>& entities) {
+  // The scene's text ends with its entity list and the object: "...]}" (keys in nlohmann's
+  // sorted order, "entities" after "deletions").
+  if (scene.size() < 2 || scene.compare(scene.size() - 2, 2, "]}") != 0)
+    throw std::logic_error("with_entities: not a SceneUpdate's text");
+  scene.resize(scene.size() - 2);
+  bool empty = scene.back() == '[';
+  for (const std::string& e : entities) {
+    if (e.empty()) continue;
+    if (!empty) scene += ',';
+    scene += e;
+    empty = false;
+  }
+  scene += "]}";
+  return scene;
+}
+
+namespace {
+
+// A time no match reaches: its text is found and replaced in a TimedText.
+constexpr std::uint64_t kSentinelNs = 4'294'967'295ull * 1'000'000'000ull + 999'999'999ull;
+
+}  // namespace
+
+TimedText::TimedText(const std::function<std::string(std::uint64_t)>& build) {
+  const std::string whole = build(kSentinelNs);
+  const std::string sentinel = text(time_json(kSentinelNs));
+  std::size_t from = 0;
+  for (std::size_t at; (at = whole.find(sentinel, from)) != std::string::npos;
+       from = at + sentinel.size())
+    pieces_.push_back(whole.substr(from, at - from));
+  pieces_.push_back(whole.substr(from));
+}
+
+std::string TimedText::at(std::uint64_t time_ns) const {
+  const std::string time = text(time_json(time_ns));
+  std::string out;
+  out.reserve(pieces_.front().size() * pieces_.size() + time.size() * pieces_.size());
+  for (std::size_t i = 0; i < pieces_.size(); ++i) {
+    if (i > 0) out += time;
+    out += pieces_[i];
+  }
+  return out;
 }
 
 std::string log_message(LogLevel level, const std::string& name, const std::string& message,

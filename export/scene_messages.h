@@ -8,6 +8,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -75,10 +76,27 @@ struct TriangulationMarker {
   std::vector<std::array<int, 3>> triangles;  // indices into vertex_m
   int ball_triangle = -1;                     // the triangle holding the ball, or -1
 };
-// The assistant's Delaunay triangulation: every edge, the samples as dots, the triangle holding
-// the ball filled.
+// The assistant's Delaunay triangulation: every edge (an entity "<team>/triangulation"), and the
+// triangle holding the ball filled (an entity "<team>/ball_triangle", when it is inside).
 std::string triangulation_scene(const std::vector<TriangulationMarker>& marks,
                                 std::uint64_t time_ns);
+// The ball's triangle entity alone; "" when the ball is in none.
+std::string ball_triangle_entity(const TriangulationMarker& mark, std::uint64_t time_ns);
+// A SceneUpdate's text with more entities (each an entity's JSON text; "" ones skipped) added at
+// the end of its list.
+std::string with_entities(std::string scene, const std::vector<std::string>& entities);
+
+// A message that changes from one frame to the next only in its time stamps (the field; the
+// triangulation's edges in one half): built once at a sentinel time and then re-timed by splicing
+// each frame's time in. Building the JSON anew for each frame cost most of the export's time.
+class TimedText {
+ public:
+  explicit TimedText(const std::function<std::string(std::uint64_t time_ns)>& build);
+  std::string at(std::uint64_t time_ns) const;
+
+ private:
+  std::vector<std::string> pieces_;  // the text between the sentinel's occurrences
+};
 
 // foxglove.LogLevel
 enum class LogLevel { Unknown = 0, Debug = 1, Info = 2, Warning = 3, Error = 4, Fatal = 5 };

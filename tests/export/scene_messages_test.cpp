@@ -2,10 +2,12 @@
 // is there, with the type it names, all the way down; and the values are where they belong.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "export/json_schemas.h"
+#include "export/json_text.h"
 #include "export/match_messages.h"
 #include "export/scene_messages.h"
 
@@ -78,7 +80,7 @@ TEST(SceneMessages, RobotsAndBallAreWhereTheFrameHasThem) {
   EXPECT_EQ(y1["timestamp"]["nsec"], 500'000'000);
   EXPECT_DOUBLE_EQ(y1["cubes"][0]["pose"]["position"]["x"].get<double>(), 0.3);
   EXPECT_DOUBLE_EQ(y1["cubes"][0]["pose"]["position"]["y"].get<double>(), -0.2);
-  EXPECT_NEAR(y1["cubes"][0]["pose"]["orientation"]["z"].get<double>(), std::sin(0.5), 1e-6);
+  EXPECT_NEAR(y1["cubes"][0]["pose"]["orientation"]["z"].get<double>(), std::sin(0.5), 1e-5);
   EXPECT_EQ(y1["texts"][0]["text"], "Y1 main");
   const json& ball = m["entities"][2];
   EXPECT_EQ(ball["id"], "ball");
@@ -127,6 +129,38 @@ TEST(MatchMessages, EveryKindConformsToItsSchema) {
   EXPECT_DOUBLE_EQ(timing["total_ms"].get<double>(), 12.5);
   EXPECT_TRUE(timing["over_budget"].get<bool>());
   EXPECT_DOUBLE_EQ(timing["robots"][0]["tree_ms"].get<double>(), 2.0);
+}
+
+}  // namespace
+}  // namespace vsss::mcap
+
+namespace vsss::mcap {
+namespace {
+
+TEST(JsonText, WritesWhatNlohmannReadsBack) {
+  JsonText j;
+  j.begin_object()
+      .field("s", "a \"quoted\" \\ line\n\x01")
+      .field("d", 0.1)
+      .field("n", std::numeric_limits<double>::quiet_NaN())
+      .field("i", -3)
+      .field("u", std::uint64_t{18446744073709551615u})
+      .field("b", true)
+      .key("a")
+      .begin_array()
+      .value(1)
+      .begin_object()
+      .end_object()
+      .end_array()
+      .end_object();
+  const json r = json::parse(j.text());
+  EXPECT_EQ(r["s"], "a \"quoted\" \\ line\n\x01");
+  EXPECT_EQ(r["d"].get<double>(), 0.1);
+  EXPECT_TRUE(r["n"].is_null());
+  EXPECT_EQ(r["i"], -3);
+  EXPECT_EQ(r["u"].get<std::uint64_t>(), 18446744073709551615u);
+  EXPECT_EQ(r["a"].size(), 2u);
+  EXPECT_NE(j.text().find("\"d\":0.1,"), std::string::npos);
 }
 
 }  // namespace
