@@ -197,6 +197,14 @@ ExportSummary export_mcap(const std::string& log_path, const std::string& out_pa
   std::vector<bool> last_sides;
 
   ExportSummary summary;
+  auto write_event = [&](const replay::MatchEvent& e, std::uint64_t ns) {
+    std::string text = e.kind;
+    if (e.team != TeamColor::None) text += fmt::format(" {}", to_string(e.team));
+    if (e.robot_id >= 0) text += fmt::format(" robot {}", e.robot_id);
+    if (!e.detail.empty()) text += ": " + e.detail;
+    if (!e.reason.empty()) text += " (" + e.reason + ")";
+    channels.write(events_ch, ns, log_message(LogLevel::Info, "referee", text, ns));
+  };
   const std::vector<replay::MatchEvent> events = log.events();
   std::size_t next_event = 0;
   std::uint64_t last_ns = 0;
@@ -225,15 +233,8 @@ ExportSummary export_mcap(const std::string& log_path, const std::string& out_pa
     const RefereeCommand command = log.referee_at(frame.number);
 
     // Events of this frame (and of frames the log lost), then the coach's switches, on the Log.
-    while (next_event < events.size() && events[next_event].frame <= frame.number) {
-      const replay::MatchEvent& e = events[next_event++];
-      std::string text = e.kind;
-      if (e.team != TeamColor::None) text += fmt::format(" {}", to_string(e.team));
-      if (e.robot_id >= 0) text += fmt::format(" robot {}", e.robot_id);
-      if (!e.detail.empty()) text += ": " + e.detail;
-      if (!e.reason.empty()) text += " (" + e.reason + ")";
-      channels.write(events_ch, ns, log_message(LogLevel::Info, "referee", text, ns));
-    }
+    while (next_event < events.size() && events[next_event].frame <= frame.number)
+      write_event(events[next_event++], ns);
 
     std::map<TeamColor, std::optional<TickTrace>> traces;
     for (TeamColor team : traced) traces[team] = log.trace(team, frame.number);
@@ -339,6 +340,11 @@ ExportSummary export_mcap(const std::string& log_path, const std::string& out_pa
       }
     }
   });
+  // Events after the last frame (the end of the match is recorded at the frame after it), inside
+  // the window, at the last frame's time: log times never go back.
+  for (; next_event < events.size(); ++next_event)
+    if (summary.frames > 0 && events[next_event].time_s <= to_s)
+      write_event(events[next_event], last_ns);
   if (summary.frames == 0)
     throw std::runtime_error(
         options.from_s || options.to_s

@@ -17,7 +17,10 @@ import { join } from "node:path";
 import { crc32 } from "node:zlib";
 import { McapIndexedReader, McapStreamReader } from "@mcap/core";
 import { decompress } from "fzstd";
-import * as foxglove from "@foxglove/schemas/jsonschema";
+import { createRequire } from "node:module";
+
+// @foxglove/schemas has no ESM entry for its JSON schemas: loaded as CommonJS.
+const foxglove = createRequire(import.meta.url)("@foxglove/schemas/jsonschema");
 
 const vsss = process.env.VSSS;
 assert.ok(vsss, "set VSSS to the vsss binary");
@@ -27,7 +30,7 @@ process.on("exit", () => rmSync(dir, { recursive: true, force: true }));
 const log = join(dir, "match.vsslog");
 const out = join(dir, "match.mcap");
 const run = (...args) => execFileSync(vsss, args, { encoding: "utf8", maxBuffer: 1 << 28 });
-run("simulate", "--seed", "7", "--duration", "20", "--out", log);
+run("simulate", "--seed", "7", "--duration", "20", "--yellow", "vsss", "--blue", "vsss", "--out", log);
 run("export", log, "--mcap", out);
 const bytes = new Uint8Array(readFileSync(out));
 const info = JSON.parse(run("replay", "info", log, "--json"));
@@ -56,11 +59,12 @@ for (let r; (r = stream.nextRecord()); ) records.push(r);
 assert.ok(stream.done(), "the stream reader reached the end of the file");
 
 // The channels docs/export.md documents: topic -> schema. Per robot: /<team>/robot<id>/behaviour.
+// The field and the triangulation's edges do not change from frame to frame: written at the
+// first frame, then each second and when the sides change.
+const everySecond = { "/field": "foxglove.SceneUpdate", "/triangulation": "foxglove.SceneUpdate" };
 const perFrame = {
-  "/field": "foxglove.SceneUpdate",
   "/robots": "foxglove.SceneUpdate",
   "/plans": "foxglove.SceneUpdate",
-  "/triangulation": "foxglove.SceneUpdate",
   "/referee": "vsss.RefereeCommand",
   "/yellow/roles": "vsss.TeamRoles",
   "/yellow/timing": "vsss.TickTiming",
@@ -109,7 +113,7 @@ test("the indexes validate: chunk indexes, message indexes and statistics agree"
 
 test("every channel's schema name and encoding are as documented", () => {
   const topics = new Map([...reader.channelsById.values()].map((c) => [c.topic, c]));
-  for (const [topic, schema] of Object.entries(perFrame)) {
+  for (const [topic, schema] of Object.entries({ ...perFrame, ...everySecond })) {
     const channel = topics.get(topic);
     assert.ok(channel, `channel ${topic}`);
     assert.equal(reader.schemasById.get(channel.schemaId).name, schema, topic);
@@ -135,15 +139,30 @@ test("every channel's schema name and encoding are as documented", () => {
 test("message counts: one message per frame on every per-frame channel", () => {
   const counts = new Map(reader.statistics.channelMessageCounts);
   for (const c of reader.channelsById.values()) {
-    if (c.topic === "/events") continue;
+    if (c.topic === "/events" || c.topic in everySecond) continue;
     assert.equal(counts.get(c.id), BigInt(frames), `${c.topic}: one message per frame`);
+  }
+  // The static channels: one message a second of match, the first at the first frame.
+  for (const topic of Object.keys(everySecond)) {
+    const c = [...reader.channelsById.values()].find((ch) => ch.topic === topic);
+    const times = records.filter((r) => r.type === "Message" && r.channelId === c.id)
+      .map((r) => Number(r.logTime) / 1e9);
+    assert.equal(times[0], 0, `${topic} from the first frame`);
+    for (let i = 1; i < times.length; ++i) {
+      const gap = times[i] - times[i - 1];
+      assert.ok(gap <= 1.0 + 1 / 60 + 1e-9, `${topic}: ${gap} s between two messages`);
+    }
+    assert.ok(Math.abs(times.length - Math.ceil(info.duration_s)) <= 2, `${topic}: ${times.length}`);
   }
   // The events channel: every event of the log and every role switch.
   const events = counts.get([...reader.channelsById.values()].find((c) => c.topic === "/events").id);
   const switches = Object.values(info.holds.role_switches).reduce((a, b) => a + b, 0);
   assert.equal(events, BigInt(info.holds.events + switches));
+  let staticCount = 0n;
+  for (const c of reader.channelsById.values())
+    if (c.topic in everySecond) staticCount += counts.get(c.id);
   assert.equal(reader.statistics.messageCount,
-               BigInt(frames * (reader.channelsById.size - 1)) + events);
+               BigInt(frames * (reader.channelsById.size - 3)) + events + staticCount);
 });
 
 test("log times never go back, and increase on every per-frame channel", () => {
