@@ -15,13 +15,13 @@ void JsonText::separate() {
   }
   if (empty_.empty()) return;
   if (!empty_.back()) out_ += ',';
-  empty_.back() = false;
+  empty_.back() = 0;
 }
 
 JsonText& JsonText::begin_object() {
   separate();
   out_ += '{';
-  empty_.push_back(true);
+  empty_.push_back(1);
   return *this;
 }
 JsonText& JsonText::end_object() {
@@ -32,7 +32,7 @@ JsonText& JsonText::end_object() {
 JsonText& JsonText::begin_array() {
   separate();
   out_ += '[';
-  empty_.push_back(true);
+  empty_.push_back(1);
   return *this;
 }
 JsonText& JsonText::end_array() {
@@ -41,8 +41,10 @@ JsonText& JsonText::end_array() {
   return *this;
 }
 JsonText& JsonText::key(std::string_view k) {
-  value(k);
-  out_ += ':';
+  separate();
+  out_ += '"';
+  out_ += k;
+  out_ += "\":";
   after_key_ = true;
   return *this;
 }
@@ -94,7 +96,8 @@ JsonText& JsonText::value(std::string_view v) {
   std::size_t from = 0;
   for (std::size_t i = 0; i < v.size(); ++i) {
     const char c = v[i];
-    if (!needs_escape(c)) continue;
+    if (!needs_escape(c)) [[likely]]
+      continue;
     out_.append(v.data() + from, i - from);
     from = i + 1;
     switch (c) {

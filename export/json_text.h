@@ -17,7 +17,8 @@ class JsonText {
   JsonText& end_object();
   JsonText& begin_array();
   JsonText& end_array();
-  // Inside an object: the key of the next value.
+  // Inside an object: the key of the next value. Keys are the program's own names: written as
+  // they are, never escaped.
   JsonText& key(std::string_view k);
   JsonText& value(double v);
   JsonText& value(std::int64_t v);
@@ -40,7 +41,7 @@ class JsonText {
  private:
   void separate();
   std::string out_;
-  std::vector<bool> empty_;  // per open container: nothing in it yet
+  std::vector<char> empty_;  // per open container: nothing in it yet (char: no bit packing)
   bool after_key_ = false;
 };
 

@@ -79,12 +79,23 @@ struct Triangulation {
   TeamSides sides;
   std::vector<std::array<int, 3>> triangles;
 
+  // The vertices in field coordinates, for each of the two sides.
+  std::vector<Vec2> vertex_m[2];
+
+  Triangulation(TeamColor t, std::shared_ptr<const DelaunayPositioning> s, TeamSides d)
+      : team(t), samples(std::move(s)), sides(d), triangles(samples->triangles()) {
+    for (const bool positive_x : {false, true})
+      for (const PositioningSample& p : samples->samples())
+        vertex_m[positive_x].push_back(
+            TeamFrame::defending_positive_x(positive_x).to_field(p.ball_m));
+  }
+
   TriangulationMarker marker(Half half, const std::optional<Vec2>& ball_m) const {
-    const TeamFrame side = TeamFrame::defending_positive_x(sides.defends_positive_x(half));
+    const bool positive_x = sides.defends_positive_x(half);
+    const TeamFrame side = TeamFrame::defending_positive_x(positive_x);
     TriangulationMarker m;
     m.team = team;
-    for (const PositioningSample& s : samples->samples())
-      m.vertex_m.push_back(side.to_field(s.ball_m));
+    m.vertex_m = vertex_m[positive_x];
     m.triangles = triangles;
     if (!ball_m) return m;
     const auto where = samples->locate(side.to_team(*ball_m));
@@ -152,8 +163,7 @@ ExportSummary export_mcap(const std::string& log_path, const std::string& out_pa
       continue;  // a configuration that no longer loads: names stay empty
     }
     if (const auto& samples = configs[team]->assistant_positions)
-      triangulations.push_back(
-          {team, samples, replay::recorded_sides(meta, team), samples->triangles()});
+      triangulations.emplace_back(team, samples, replay::recorded_sides(meta, team));
   }
   std::vector<TeamColor> traced;
   for (TeamColor team : {TeamColor::Yellow, TeamColor::Blue})
