@@ -218,7 +218,6 @@ ExportSummary export_mcap(const std::string& log_path, const std::string& out_pa
   const std::vector<replay::MatchEvent> events = log.events();
   std::size_t next_event = 0;
   std::uint64_t last_ns = 0;
-  std::int64_t regenerated_up_to = -1;
   std::string role;
 
   log.for_each_frame([&](const Frame& frame) {
@@ -228,7 +227,6 @@ ExportSummary export_mcap(const std::string& log_path, const std::string& out_pa
     for (TreeRegeneration& g : regenerations) {
       if (frame.time_s > to_s) break;
       regenerated[g.team] = &g.run->tick(frame, log.referee_at(frame.number));
-      regenerated_up_to = frame.number;
     }
     if (!inside) {
       // Events before the window are not exported.
@@ -360,7 +358,6 @@ ExportSummary export_mcap(const std::string& log_path, const std::string& out_pa
         options.from_s || options.to_s
             ? fmt::format("{}: no frame between {} s and {} s", log_path, from_s, to_s)
             : fmt::format("{}: no frame to export", log_path));
-  (void)regenerated_up_to;
 
   summary.mcap = writer.finish();
   summary.channels = channels.summaries();

@@ -113,13 +113,20 @@ void McapWriter::put(std::string_view bytes) {
   offset_ += bytes.size();
 }
 
+void McapWriter::add_to_chunk(const std::string& record) {
+  // A schema or channel made in the middle of a chunk obeys the chunk's bound like a message.
+  if (chunk_has_messages_ && chunk_.size() + record.size() > options_.chunk_bytes_max)
+    flush_chunk();
+  chunk_ += record;
+}
+
 std::uint16_t McapWriter::add_schema(const std::string& name, const std::string& encoding,
                                      std::string_view data) {
   if (schemas_.size() >= std::numeric_limits<std::uint16_t>::max())
     throw std::length_error("MCAP: too many schemas");
   schemas_.push_back({name, encoding, std::string(data)});
   const auto id = static_cast<std::uint16_t>(schemas_.size());
-  chunk_ += schema_record(id, name, encoding, data);
+  add_to_chunk(schema_record(id, name, encoding, data));
   return id;
 }
 
@@ -131,7 +138,7 @@ std::uint16_t McapWriter::add_channel(std::uint16_t schema_id, const std::string
     throw std::length_error("MCAP: too many channels");
   channels_.push_back({schema_id, topic, message_encoding, metadata, 0});
   const auto id = static_cast<std::uint16_t>(channels_.size());
-  chunk_ += channel_record(id, schema_id, topic, message_encoding, metadata);
+  add_to_chunk(channel_record(id, schema_id, topic, message_encoding, metadata));
   return id;
 }
 

@@ -106,6 +106,7 @@ class McapWriter {
 
   void put(std::string_view bytes);  // to the file, counted into the data section's CRC
   void flush_chunk();
+  void add_to_chunk(const std::string& record);  // a schema or channel record
 
   McapWriterOptions options_;
   std::ofstream file_;
