@@ -8,14 +8,7 @@ set -u
 vsss=$1
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
-expect_exit() {
-  local want=$1
-  shift
-  err=$("$@" 2>&1 >/dev/null)
-  local rc=$?
-  [ "$rc" -eq "$want" ] || fail "exit $rc, not $want: $* ($err)"
-}
+. "$(dirname "$0")/test_helpers.sh"
 
 "$vsss" simulate --seed 3 --duration 5 --out "$dir/m.vsslog" >/dev/null || fail "simulate"
 out=$("$vsss" export "$dir/m.vsslog" --mcap "$dir/m.mcap") || fail "export: $out"

@@ -11,15 +11,7 @@ vsss=$1
 dir=$(mktemp -d)
 pid=
 trap '[ -n "$pid" ] && kill -KILL $pid 2>/dev/null; rm -rf "$dir"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
-# Runs the rest of the line, expecting exit code $1; its stderr is in $err.
-expect_exit() {
-  local want=$1
-  shift
-  err=$("$@" 2>&1 >/dev/null)
-  local rc=$?
-  [ "$rc" = "$want" ] || fail "exit $rc, not $want: $* ($err)"
-}
+. "$(dirname "$0")/test_helpers.sh"
 
 log=$dir/a.vsslog
 "$vsss" simulate --seed 1 --duration 2 --out "$log" >/dev/null || fail "simulate"
