@@ -34,6 +34,10 @@ using CgalPoint = Kernel::Point_2;
 
 // Closer ball positions make slivers whose blend swings on millimetres: a typing mistake.
 constexpr double kDuplicateDistance_m = 0.001;
+// A triangle whose doubled area is below this share of its longest edge squared is a sliver:
+// far above the rounding of the cross products (about 1e-16 of it), far below any triangle of
+// samples placed by hand.
+constexpr double kSliverRatio = 1e-12;
 
 using positioning_detail::number_text;
 using positioning_detail::point_text;
@@ -275,6 +279,26 @@ DelaunayPositioning::Location DelaunayPositioning::locate(Vec2 ball_m) const {
     // Exact predicates said "inside"; a rounding-negative area means a zero weight.
     loc.weight[k] = std::max(0.0, a.cross(b) / area2);
     sum += loc.weight[k];
+  }
+  // A sliver: a sample a hair's breadth off the line through two others (2e-24 m off it, found
+  // by fuzz/positioning_file_fuzzer) makes a triangle whose area is below the rounding of the
+  // products it is computed from, so the weights' signs and sum mean nothing (all three zero,
+  // or infinite: a NaN pose). The ball is then on the triangle's longest edge, to within that
+  // rounding: interpolate along that edge instead.
+  double longest2 = 0.0;
+  int from = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double l2 = (p[(k + 1) % 3] - p[k]).squared_norm();
+    if (l2 > longest2) longest2 = l2, from = k;
+  }
+  if (!(sum > 0.0) || !std::isfinite(sum) || !(std::abs(area2) > kSliverRatio * longest2)) {
+    const int to = (from + 1) % 3;
+    const Vec2 edge = p[to] - p[from];
+    const double t = std::clamp((ball_m - p[from]).dot(edge) / longest2, 0.0, 1.0);
+    loc.weight = {0.0, 0.0, 0.0};
+    loc.weight[from] = 1.0 - t;
+    loc.weight[to] = t;
+    sum = 1.0;
   }
   for (double& w : loc.weight) w /= sum;
   for (int& i : loc.sample) i = mirrored(i);

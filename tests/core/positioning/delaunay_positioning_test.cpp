@@ -73,6 +73,24 @@ TEST(DelaunayPositioning, OnAHullEdgeOnlyTheEdgesEndsCount) {
   EXPECT_NEAR(got.heading_rad, std::atan2(0.25, 0.75), 1e-12);
 }
 
+// A sample a hair's breadth (2e-24 m) inside the hull edge from b to c makes a sliver, whose area
+// is below the rounding of its products: the blend there was NaN (found by
+// fuzz/positioning_file_fuzzer). The midpoint of the edge is the blend of the edge's two ends.
+TEST(DelaunayPositioning, ASliverTriangleBlendsAlongItsLongestEdge) {
+  const DelaunayPositioning p(
+      {sample({0.2, -0.4}, {0.01, 0.1}, 0.0, 1), sample({-0.2, 0.4}, {-0.39, 0.26}, 90.0, 2),
+       sample({2e-24, 0.0}, {0.0, 0.09}, 45.0, 3), sample({0.4, 0.66}, {0.1, 0.0}, 0.0, 4)});
+  const Pose got = p.query({0.0, 0.0});
+  ASSERT_TRUE(std::isfinite(got.position_m.x) && std::isfinite(got.position_m.y) &&
+              std::isfinite(got.heading_rad));
+  EXPECT_NEAR(got.position_m.x, (0.01 - 0.39) / 2, 1e-9);
+  EXPECT_NEAR(got.position_m.y, (0.1 + 0.26) / 2, 1e-9);
+  EXPECT_NEAR(got.heading_rad, std::numbers::pi / 4, 1e-9);
+  // Inside the sliver, off the edge by less than the sample: still along the edge, finite.
+  const Pose inside = p.query({1e-24, 0.0});
+  EXPECT_NEAR(inside.position_m.x, (0.01 - 0.39) / 2, 1e-9);
+}
+
 // A unit square split by the Delaunay rule; its centre is on the shared diagonal either way.
 TEST(DelaunayPositioning, FourSamplesSquareCentreBlendsTheDiagonal) {
   const DelaunayPositioning p({sample({0, 0}, {0, 0}, 0, 1), sample({1, 0}, {1, 0}, 0, 2),
