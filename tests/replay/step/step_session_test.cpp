@@ -147,8 +147,7 @@ TEST_F(StepSessionTest, AWordTooManyIsAnErrorNotDropped) {
   EXPECT_NE(out.str().find("g takes one value; '5' is one word too many"), std::string::npos)
       << out.str();
   EXPECT_NE(out.str().find("s takes no value; 'now'"), std::string::npos) << out.str();
-  EXPECT_NE(out.str().find("tree takes at most two values; 'x'"), std::string::npos)
-      << out.str();
+  EXPECT_NE(out.str().find("tree takes at most two values; 'x'"), std::string::npos) << out.str();
 }
 
 }  // namespace
