@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <pugixml.hpp>
 #include <sstream>
@@ -15,35 +16,66 @@ std::string LoadResult::error_text() const {
   return out;
 }
 
+namespace {
+
+std::string lowercase(const std::string& s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+// The case-insensitive edit distance of `a` and `b` when it is at most `limit`, else a number
+// above `limit`: rows stop as soon as every entry of one exceeds the limit, so a long misspelled
+// name (a fuzzer's, or a paste of a whole line) against a short candidate costs about
+// limit x |b| steps, not |a| x |b|. `row` is the caller's buffer, reused across candidates.
+std::size_t bounded_distance(const std::string& a, const std::string& b, std::size_t limit,
+                             std::vector<std::size_t>& row) {
+  const std::size_t gap = a.size() > b.size() ? a.size() - b.size() : b.size() - a.size();
+  if (gap > limit) return limit + 1;
+  row.resize(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    std::size_t row_min = row[0];
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1])});
+      diag = up;
+      row_min = std::min(row_min, row[j]);
+    }
+    if (row_min > limit) return limit + 1;
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
 std::vector<std::string> nearest_names(const std::string& name,
                                        const std::vector<std::string>& candidates,
                                        std::size_t count) {
-  auto lower = [](char c) {
-    return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  };
-  auto distance = [&](const std::string& a, const std::string& b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-      std::size_t diag = row[0];
-      row[0] = i;
-      for (std::size_t j = 1; j <= b.size(); ++j) {
-        const std::size_t up = row[j];
-        row[j] =
-            std::min({row[j] + 1, row[j - 1] + 1, diag + (lower(a[i - 1]) != lower(b[j - 1]))});
-        diag = up;
-      }
-    }
-    return row[b.size()];
-  };
-  std::vector<std::pair<std::size_t, std::string>> scored;
-  for (const std::string& c : candidates) scored.emplace_back(distance(name, c), c);
-  std::stable_sort(scored.begin(), scored.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  // The best `count` distinct names, ties in the candidates' order. Once `count` are held, a
+  // candidate must beat the worst of them strictly to enter, so the worst distance held is the
+  // limit of the next computation.
+  const std::string lower_name = lowercase(name);
+  std::vector<std::pair<std::size_t, std::string>> best;  // ascending distance, stable
+  std::vector<std::size_t> row;
+  for (const std::string& c : candidates) {
+    if (count == 0) break;
+    if (std::any_of(best.begin(), best.end(), [&](const auto& b) { return b.second == c; }))
+      continue;
+    if (best.size() == count && best.back().first == 0) break;  // nothing can beat an exact match
+    const std::size_t limit =
+        best.size() < count ? std::numeric_limits<std::size_t>::max() - 1 : best.back().first - 1;
+    const std::size_t d = bounded_distance(lower_name, lowercase(c), limit, row);
+    if (d > limit) continue;
+    const auto at = std::upper_bound(best.begin(), best.end(), d,
+                                     [](std::size_t v, const auto& b) { return v < b.first; });
+    best.emplace(at, d, c);
+    if (best.size() > count) best.pop_back();
+  }
   std::vector<std::string> out;
-  for (std::size_t i = 0; i < scored.size() && out.size() < count; ++i)
-    if (std::find(out.begin(), out.end(), scored[i].second) == out.end())
-      out.push_back(scored[i].second);
+  for (auto& [d, c] : best) out.push_back(std::move(c));
   return out;
 }
 
@@ -95,6 +127,7 @@ std::size_t invalid_utf8_at(std::string_view s) {
 
 constexpr int kMaxDepth = 200;
 constexpr std::size_t kMaxNodes = 60000;
+constexpr std::size_t kMaxErrors = 50;
 
 class Loader {
  public:
@@ -195,9 +228,16 @@ class Loader {
                                 newlines_.begin());
   }
   int line(const pugi::xml_node& n) const { return line_of(n.offset_debug()); }
+  // From the kMaxErrors+1-th error on, one note says there are more and the rest are dropped (as
+  // compilers stop after a number of errors): a file of thousands of misspelt nodes gets a
+  // readable answer, and a quick one (each unknown name costs a search of the vocabulary).
   void error(int at_line, std::string message) {
+    if (errors_.size() > kMaxErrors) return;
+    if (errors_.size() == kMaxErrors)
+      message = "more errors follow; only the first " + std::to_string(kMaxErrors) + " are listed";
     errors_.push_back({origin_, at_line, std::move(message)});
   }
+  bool too_many_errors() const { return errors_.size() >= kMaxErrors; }
 
   static std::vector<pugi::xml_node> element_children(const pugi::xml_node& n) {
     std::vector<pugi::xml_node> out;
@@ -221,6 +261,10 @@ class Loader {
 
   // Adds the node for `x` (and its subtree) in depth-first order; returns its id or -1.
   int expand(const pugi::xml_node& x, int parent, const std::string& path, int depth) {
+    if (too_many_errors()) {
+      error(line(x), {});
+      return -1;
+    }
     if (depth > kMaxDepth) {
       error(line(x), "the tree is nested deeper than " + std::to_string(kMaxDepth) + " levels");
       return -1;

@@ -99,6 +99,16 @@ TEST(TreeLoaderErrors, UnknownNodeNamesItAndSuggests) {
   EXPECT_NE(m.find("did you mean Scripted"), std::string::npos) << m;
 }
 
+TEST(TreeLoaderErrors, AFileOfManyErrorsListsTheFirstFiftyAndSaysThereAreMore) {
+  std::string body = "<Sequence>\n";
+  for (int i = 0; i < 80; ++i) body += "<Scriptd label=\"a\" script=\"S\"/>\n";
+  const LoadResult r = load(wrap(body + "</Sequence>"));
+  ASSERT_EQ(r.errors.size(), 51u) << r.error_text();
+  EXPECT_NE(r.errors[49].message.find("unknown node 'Scriptd'"), std::string::npos);
+  EXPECT_EQ(r.errors[50].message, "more errors follow; only the first 50 are listed");
+  EXPECT_EQ(r.errors[50].line, r.errors[49].line + 1);
+}
+
 TEST(TreeLoaderErrors, MissingSubTree) {
   const std::string m = single_error(wrap("<Sequence>\n<SubTree ID=\"Nowhere\"/>\n</Sequence>"), 4);
   EXPECT_NE(m.find("missing SubTree 'Nowhere'"), std::string::npos) << m;
@@ -265,6 +275,25 @@ TEST(TreeLoaderErrors, MissingFileIsAnError) {
   const LoadResult r = make_script_factory().load_file("/nonexistent/tree.xml");
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.errors[0].file, "/nonexistent/tree.xml");
+}
+
+TEST(NearestNames, BestFirstCaseInsensitiveTiesInCandidateOrder) {
+  const std::vector<std::string> candidates = {"GoToBall",    "Spin", "GoToGoal",
+                                               "ShootToGoal", "spin", "Spin"};
+  EXPECT_EQ(nearest_names("GoToBal", candidates),
+            (std::vector<std::string>{"GoToBall", "GoToGoal", "ShootToGoal"}));
+  // (distances 1, 2, 6; "Spin" is 7.) "Spin" and "spin" are both at distance 0 case-insensitively;
+  // the repeated "Spin" counts once.
+  EXPECT_EQ(nearest_names("SPIN", candidates, 2), (std::vector<std::string>{"Spin", "spin"}));
+  EXPECT_EQ(nearest_names("x", candidates, 0), std::vector<std::string>{});
+  EXPECT_EQ(nearest_names("x", {}, 3), std::vector<std::string>{});
+}
+
+TEST(NearestNames, ALongNameStillGetsTheNearestCandidates) {
+  // The distance is cut off once it cannot beat the names held; the answer must not change.
+  const std::string typed = "ShootToGoa" + std::string(5000, 'l');
+  const auto near = nearest_names(typed, {"Spin", "ShootToGoal", "GoToGoal"}, 2);
+  EXPECT_EQ(near, (std::vector<std::string>{"ShootToGoal", "GoToGoal"}));
 }
 
 }  // namespace
