@@ -197,8 +197,8 @@ void QualityAnalysisBuilder::add_trace(TeamColor team, const TickTrace& trace) {
   for (const RobotTrace& r : trace.robots) {
     const double l = r.command.left_radps, rr = r.command.right_radps;
     rows_of(commands_, {order, r.robot_id}, std::max(frames_.size(), kReserveFrames))
-        .push_back(
-            {trace.frame_number, r.present, (l + rr) / 2.0, std::max(std::abs(l), std::abs(rr))});
+        .push_back({trace.frame_number, r.present, (l + rr) / 2.0,
+                    std::max(std::abs(l), std::abs(rr)), r.role});
   }
 }
 
@@ -358,6 +358,7 @@ QualityAnalysis QualityAnalysisBuilder::finish() const {
       // The command of each frame: the last trace of that frame that has the robot present.
       std::vector<char> commanded(size, 0), moving(size, 0);
       std::vector<double> forward_radps(size, 0.0);
+      std::vector<Role> role(size, Role::Assistant);
       for (const auto& c : commands_) {
         if (c.key != key) continue;
         std::vector<CommandRow> sorted;
@@ -378,6 +379,7 @@ QualityAnalysis QualityAnalysisBuilder::finish() const {
             at(commanded, i) = 1;
             at(forward_radps, i) = rows[r].forward_radps;
             at(moving, i) = rows[r].fastest_wheel_radps > o.stuck_command_radps;
+            at(role, i) = rows[r].role;
           }
         }
       }
@@ -397,7 +399,7 @@ QualityAnalysis QualityAnalysisBuilder::finish() const {
       std::vector<int> moving_prefix(size + 1, 0);
       for (int i = 0; i < n; ++i)
         at(moving_prefix, i + 1) = at(moving_prefix, i) + (at(moving, i) ? 1 : 0);
-      std::int64_t stuck = 0;
+      std::vector<char> stuck_at(size, 0);
       int marked_to = -1;
       for (int i = 0; i < n; ++i) {
         if (!at(t.valid, i)) continue;
@@ -415,8 +417,37 @@ QualityAnalysis QualityAnalysisBuilder::finish() const {
           put = d.dot(d) <= travel_sq && at(forward, j).dot(heading) >= turn_cos;
         }
         if (!put) continue;
-        for (int j = std::max(a, marked_to + 1); j <= i; ++j) stuck += at(t.valid, j);
+        for (int j = std::max(a, marked_to + 1); j <= i; ++j) at(stuck_at, j) = at(t.valid, j);
         marked_to = i;
+      }
+      // Episodes: runs of stuck frames; a frame without the robot inside a run does not end it.
+      std::int64_t stuck = 0;
+      for (int i = 0; i < n;) {
+        if (!at(stuck_at, i)) {
+          ++i;
+          continue;
+        }
+        StuckEpisode e;
+        e.team = team_of_order(t.order);
+        e.robot_id = t.id;
+        e.role = at(role, i);
+        e.first_frame = at(frames_, i).number;
+        e.start_s = at(frames_, i).time_s;
+        std::int64_t count = 0;
+        Vec2 sum;
+        int last = i;
+        for (int j = i; j < n && (at(stuck_at, j) || !at(t.valid, j)); ++j) {
+          if (!at(stuck_at, j)) continue;
+          ++count;
+          sum = sum + at(t.position_m, j);
+          last = j;
+        }
+        e.last_frame = at(frames_, last).number;
+        e.duration_s = seconds(count);
+        e.place_m = sum / static_cast<double>(count);
+        out.stuck.push_back(e);
+        stuck += count;
+        i = last + 1;
       }
       q.stuck_s = seconds(stuck);
       q.stuck_pct = pct(*q.stuck_s);
@@ -621,6 +652,19 @@ std::vector<Table> tables(const QualityAnalysis& quality) {
                          real_cell(e.place_m.x), real_cell(e.place_m.y)});
   }
   out.push_back(std::move(jams));
+
+  Table stuck{
+      "quality_stuck",
+      "Stuck episodes: a robot commanded to move that stayed put (runs of stuck frames), "
+      "with its role when it began",
+      {"team", "robot", "role", "first_frame", "last_frame", "start_s", "duration_s", "x_m", "y_m"},
+      {}};
+  for (const StuckEpisode& e : quality.stuck)
+    stuck.rows.push_back({text_cell(to_string(e.team)), int_cell(e.robot_id),
+                          text_cell(to_string(e.role)), int_cell(e.first_frame),
+                          int_cell(e.last_frame), real_cell(e.start_s), real_cell(e.duration_s),
+                          real_cell(e.place_m.x), real_cell(e.place_m.y)});
+  out.push_back(std::move(stuck));
   return out;
 }
 

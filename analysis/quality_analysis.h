@@ -9,6 +9,7 @@
 
 #include "analysis/table.h"
 #include "core/geometry/vec2.h"
+#include "core/trace/role.h"
 #include "core/world/frame.h"
 
 namespace vsss::analysis {
@@ -67,15 +68,28 @@ struct JamEpisode {
   Vec2 place_m;                  // the mean of the jammed robots' centres over the episode
 };
 
+// A run of consecutive stuck frames of one robot (see RobotQuality::stuck_s): where and as what a
+// robot was blocked, for finding the situations that block it.
+struct StuckEpisode {
+  TeamColor team = TeamColor::None;
+  int robot_id = 0;
+  std::int64_t first_frame = 0, last_frame = 0;
+  double start_s = 0.0;
+  double duration_s = 0.0;      // its stuck frames x frame period
+  Vec2 place_m;                 // the robot's mean position over the episode
+  Role role = Role::Assistant;  // its role at the episode's first frame
+};
+
 struct QualityAnalysis {
   std::int64_t game_on_frames = 0;
   double game_on_s = 0.0;
   std::vector<RobotQuality> robots;  // yellow first, by robot id
   std::vector<TeamQuality> teams;    // yellow first; teams with a robot seen during play
   std::vector<JamEpisode> jams;      // in frame order
+  std::vector<StuckEpisode> stuck;   // yellow first, by robot id, then in frame order
 };
 
-// quality_teams, quality_robots, quality_jams.
+// quality_teams, quality_robots, quality_jams, quality_stuck.
 std::vector<Table> tables(const QualityAnalysis& quality);
 
 }  // namespace vsss::analysis

@@ -51,6 +51,7 @@ class QualityAnalysisBuilder {
     bool present = false;              // the world model had the robot
     double forward_radps = 0.0;        // (left + right) / 2
     double fastest_wheel_radps = 0.0;  // max(|left|, |right|)
+    Role role = Role::Assistant;
   };
   using RobotKey = std::pair<int, int>;  // (team order, robot id)
   // A few robots: found by a linear search, in the order they appeared.

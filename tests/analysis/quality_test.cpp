@@ -331,7 +331,10 @@ TEST(AnalysisQuality, TwoRobotsPushingEachOtherForTwoSecondsAreAJam) {
     place(f.yellow[0], {std::max(x, -0.25), 0.0});
     place(f.blue[0], {0.04, 0.0}, std::numbers::pi);
   };
-  s.trace = [](TickTrace& t) { t.robots[0].command = {12, 12}; };
+  s.trace = [](TickTrace& t) {
+    t.robots[0].command = {12, 12};
+    t.robots[0].role = Role::Main;
+  };
   const QualityAnalysis q = quality_of(s);
   ASSERT_EQ(q.jams.size(), 1u);
   const JamEpisode& j = q.jams[0];
@@ -355,6 +358,27 @@ TEST(AnalysisQuality, TwoRobotsPushingEachOtherForTwoSecondsAreAJam) {
   const auto csv = table_named(tables(q), "quality_jams");
   ASSERT_EQ(csv.rows.size(), 1u);
   EXPECT_EQ(cell_text(csv.at(0, "robots")), "yellow 0; blue 0");
+
+  // Yellow 0's stuck time is two episodes: at the jam, and from about frame 240 on, where it is
+  // held at x = -0.25 while still commanded forward. Both as the role its trace gave.
+  ASSERT_EQ(q.stuck.size(), 2u);
+  const StuckEpisode& e = q.stuck[0];
+  EXPECT_EQ(e.team, TeamColor::Yellow);
+  EXPECT_EQ(e.robot_id, 0);
+  EXPECT_EQ(e.role, Role::Main);
+  EXPECT_NEAR(e.duration_s, static_cast<double>(e.last_frame - e.first_frame + 1) * kPeriodS, 1e-9);
+  EXPECT_NEAR(static_cast<double>(e.first_frame), 60.0, 8.0);
+  EXPECT_NEAR(static_cast<double>(e.last_frame), 180.0, 8.0);
+  EXPECT_NEAR(e.place_m.x, -0.04, 0.005);
+  EXPECT_NEAR(e.place_m.y, 0.0, 1e-9);
+  const StuckEpisode& later = q.stuck[1];
+  EXPECT_GT(later.first_frame, e.last_frame + 1);  // moving in between
+  EXPECT_NEAR(later.place_m.x, -0.25, 0.01);  // the window reaches back into the last cm
+  EXPECT_NEAR(e.duration_s + later.duration_s, *robot(q, TeamColor::Yellow, 0).stuck_s, 1e-9);
+  const auto stuck_csv = table_named(tables(q), "quality_stuck");
+  ASSERT_EQ(stuck_csv.rows.size(), 2u);
+  EXPECT_EQ(cell_text(stuck_csv.at(0, "team")), "yellow");
+  EXPECT_EQ(cell_text(stuck_csv.at(0, "role")), "main");
 }
 
 // Yellow 0 and blue 0 pass each other 6 cm apart; yellow 1 stops 8 cm from blue 1 for 0.6 s.
