@@ -1,12 +1,14 @@
 #include "core/bt/tree_loader.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <fstream>
 #include <limits>
 #include <map>
 #include <pugixml.hpp>
 #include <sstream>
+#include <string_view>
 
 namespace vsss::bt {
 
@@ -18,17 +20,42 @@ std::string LoadResult::error_text() const {
 
 namespace {
 
-std::string lowercase(const std::string& s) {
+char fold(char c) {
+  return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+}
+
+std::string lowercase(std::string_view s) {
   std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (char& c : out) c = fold(c);
   return out;
 }
 
-// The case-insensitive edit distance of `a` and `b` when it is at most `limit`, else a number
-// above `limit`: rows stop as soon as every entry of one exceeds the limit, so a long misspelled
-// name (a fuzzer's, or a paste of a whole line) against a short candidate costs about
-// limit x |b| steps, not |a| x |b|. `row` is the caller's buffer, reused across candidates.
-std::size_t bounded_distance(const std::string& a, const std::string& b, std::size_t limit,
+// Letter counts of a (lowercased) name, in 64 buckets: the bag distance of two names, the larger
+// of the letters one has beyond the other's, is at most their edit distance (each edit changes
+// one letter of either side) and costs a pass over the letters, so it rules most candidates out
+// before the quadratic computation.
+using LetterCounts = std::array<int, 64>;
+
+LetterCounts letter_counts(std::string_view lower) {
+  LetterCounts n{};
+  for (char c : lower) ++n[static_cast<unsigned char>(c) & 63u];
+  return n;
+}
+
+std::size_t bag_distance(const LetterCounts& a, const LetterCounts& b) {
+  int more = 0, fewer = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const int d = a[i] - b[i];
+    (d > 0 ? more : fewer) += d > 0 ? d : -d;
+  }
+  return static_cast<std::size_t>(std::max(more, fewer));
+}
+
+// The edit distance of `a` and `b` when it is at most `limit`, else a number above `limit`: rows
+// stop as soon as every entry of one exceeds the limit, so a long misspelled name (a fuzzer's, or
+// a paste of a whole line) against a short candidate costs about limit x |b| steps, not
+// |a| x |b|. `row` is the caller's buffer, reused across candidates.
+std::size_t bounded_distance(std::string_view a, std::string_view b, std::size_t limit,
                              std::vector<std::size_t>& row) {
   const std::size_t gap = a.size() > b.size() ? a.size() - b.size() : b.size() - a.size();
   if (gap > limit) return limit + 1;
@@ -55,19 +82,30 @@ std::vector<std::string> nearest_names(const std::string& name,
                                        const std::vector<std::string>& candidates,
                                        std::size_t count) {
   // The best `count` distinct names, ties in the candidates' order. Once `count` are held, a
-  // candidate must beat the worst of them strictly to enter, so the worst distance held is the
-  // limit of the next computation.
+  // candidate must beat the worst of them strictly to enter, so the worst distance held bounds
+  // the next computation.
   const std::string lower_name = lowercase(name);
+  const LetterCounts name_counts = letter_counts(lower_name);
   std::vector<std::pair<std::size_t, std::string>> best;  // ascending distance, stable
   std::vector<std::size_t> row;
+  std::string lower;
   for (const std::string& c : candidates) {
     if (count == 0) break;
+    if (best.size() == count && best.back().first == 0) break;  // nothing can beat an exact match
     if (std::any_of(best.begin(), best.end(), [&](const auto& b) { return b.second == c; }))
       continue;
-    if (best.size() == count && best.back().first == 0) break;  // nothing can beat an exact match
+    // A name that differs in more than half its letters is no suggestion, only noise (a
+    // "did you mean" of garbage); and beyond that, a candidate must beat the worst one held.
+    const std::size_t similar = std::max(name.size(), c.size()) / 2;
     const std::size_t limit =
-        best.size() < count ? std::numeric_limits<std::size_t>::max() - 1 : best.back().first - 1;
-    const std::size_t d = bounded_distance(lower_name, lowercase(c), limit, row);
+        best.size() < count ? similar : std::min(similar, best.back().first - 1);
+    const std::size_t gap =
+        name.size() > c.size() ? name.size() - c.size() : c.size() - name.size();
+    if (gap > limit) continue;
+    lower.assign(c);
+    for (char& ch : lower) ch = fold(ch);
+    if (bag_distance(name_counts, letter_counts(lower)) > limit) continue;
+    const std::size_t d = bounded_distance(lower_name, lower, limit, row);
     if (d > limit) continue;
     const auto at = std::upper_bound(best.begin(), best.end(), d,
                                      [](std::size_t v, const auto& b) { return v < b.first; });

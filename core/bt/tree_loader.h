@@ -33,7 +33,8 @@ LoadResult load_tree_text(const std::string& xml, const std::string& origin,
                           const Vocabulary& vocabulary, const ParamDefaults& defaults = {},
                           bool require_all_params = true);
 
-// The names of `candidates` closest to `name` (edit distance), best first, at most `count`.
+// The names of `candidates` closest to `name` (case-insensitive edit distance), best first, at
+// most `count`; only names that differ from it in at most half the letters of the longer one.
 std::vector<std::string> nearest_names(const std::string& name,
                                        const std::vector<std::string>& candidates,
                                        std::size_t count = 3);

@@ -280,20 +280,28 @@ TEST(TreeLoaderErrors, MissingFileIsAnError) {
 TEST(NearestNames, BestFirstCaseInsensitiveTiesInCandidateOrder) {
   const std::vector<std::string> candidates = {"GoToBall",    "Spin", "GoToGoal",
                                                "ShootToGoal", "spin", "Spin"};
+  // Distances 1 and 2; "ShootToGoal" (6 of 11 letters) and "Spin" (7) are too far to suggest.
   EXPECT_EQ(nearest_names("GoToBal", candidates),
-            (std::vector<std::string>{"GoToBall", "GoToGoal", "ShootToGoal"}));
-  // (distances 1, 2, 6; "Spin" is 7.) "Spin" and "spin" are both at distance 0 case-insensitively;
-  // the repeated "Spin" counts once.
+            (std::vector<std::string>{"GoToBall", "GoToGoal"}));
+  // "Spin" and "spin" are both at distance 0 case-insensitively; the repeated "Spin" counts once.
   EXPECT_EQ(nearest_names("SPIN", candidates, 2), (std::vector<std::string>{"Spin", "spin"}));
+  EXPECT_EQ(nearest_names("SPIN", candidates, 1), (std::vector<std::string>{"Spin"}));
   EXPECT_EQ(nearest_names("x", candidates, 0), std::vector<std::string>{});
   EXPECT_EQ(nearest_names("x", {}, 3), std::vector<std::string>{});
 }
 
-TEST(NearestNames, ALongNameStillGetsTheNearestCandidates) {
-  // The distance is cut off once it cannot beat the names held; the answer must not change.
-  const std::string typed = "ShootToGoa" + std::string(5000, 'l');
-  const auto near = nearest_names(typed, {"Spin", "ShootToGoal", "GoToGoal"}, 2);
-  EXPECT_EQ(near, (std::vector<std::string>{"ShootToGoal", "GoToGoal"}));
+TEST(NearestNames, OnlyNamesDifferingInAtMostHalfTheirLettersAreSuggested) {
+  EXPECT_EQ(nearest_names("Xyzzy", {"Spin", "GoToBall", "BallFar"}), std::vector<std::string>{});
+  EXPECT_EQ(did_you_mean("Xyzzy", {"Spin", "GoToBall", "BallFar"}), "");
+  // Half of "BallFast" (8 letters) is 4: "BallFa" is 2 away, "Ball" 4, "Fast" 4 (kept), "F" 7.
+  EXPECT_EQ(nearest_names("BallFast", {"F", "Fast", "BallFa", "Ball"}),
+            (std::vector<std::string>{"BallFa", "Fast", "Ball"}));
+  EXPECT_EQ(did_you_mean("BallFast", {"BallFa"}), " (did you mean BallFa?)");
+  // A long misspelling still finds its name; one padded far beyond it finds none.
+  EXPECT_EQ(nearest_names("ShootToGoallll", {"Spin", "ShootToGoal", "GoToGoal"}, 2),
+            (std::vector<std::string>{"ShootToGoal", "GoToGoal"}));
+  EXPECT_EQ(nearest_names("ShootToGoa" + std::string(5000, 'l'), {"ShootToGoal"}),
+            std::vector<std::string>{});
 }
 
 }  // namespace
