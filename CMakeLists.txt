@@ -28,6 +28,7 @@ if(VSSS_SANITIZE)
   add_compile_options(-Wno-maybe-uninitialized)
   add_link_options(${vsss_sanitizers})
 endif()
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)  # Find modules of our own
 include(cmake/sanitizers.cmake)
 
 # make fuzz's build (build-fuzz, docs/fuzzing.md): clang's libFuzzer with ASan and UBSan. Only

@@ -41,7 +41,8 @@ test-sanitize: build-sanitize
 
 # Each fuzz target run long, one after the other: new corpus and crash inputs under
 # $(FUZZ_BUILD_DIR)/fuzz-work (scripts/fuzz.sh), never in the committed fuzz/corpus.
-fuzz: deps
+fuzz:
+	@./scripts/install-deps.sh --fuzz
 	@cmake -S . -B $(FUZZ_BUILD_DIR) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) \
 	  -DVSSS_FUZZ=ON >/dev/null
 	@cmake --build $(FUZZ_BUILD_DIR) -j $(JOBS)

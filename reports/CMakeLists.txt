@@ -1,7 +1,7 @@
 # Figures, CSV tables and the per-match report (docs/reports.md). OpenCV's headers appear only in
 # canvas.cpp and Graphviz's only in graphviz_renderer.cpp; the rest of the module draws through
 # their small interfaces.
-find_package(OpenCV REQUIRED core imgproc imgcodecs videoio)
+find_package(VsssOpenCV REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)
 
@@ -25,5 +25,5 @@ add_library(vsss_reports STATIC
   tree_figure.cpp)
 target_link_libraries(vsss_reports
   PUBLIC vsss_analysis vsss_replay
-  PRIVATE fmt::fmt ${OpenCV_LIBS} PkgConfig::GVC)
+  PRIVATE fmt::fmt VsssOpenCV::OpenCV PkgConfig::GVC)
 vsss_check_module_headers(vsss_reports)

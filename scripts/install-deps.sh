@@ -1,7 +1,18 @@
 #!/usr/bin/env bash
 # Installs, with apt-get, every Debian 12 package the project needs that is missing.
 # Does nothing (and needs no network) when all of them are already there.
+#
+#   scripts/install-deps.sh           what `make`, `make test` and `make demo` need
+#   scripts/install-deps.sh --fuzz    that and clang with its libFuzzer runtime (`make fuzz`)
 set -euo pipefail
+
+fuzz=0
+for arg in "$@"; do
+  case "$arg" in
+    --fuzz) fuzz=1 ;;
+    *) echo "install-deps: unknown option '$arg' (known: --fuzz)" >&2; exit 2 ;;
+  esac
+done
 
 packages=(
   build-essential cmake pkg-config git clang-format
@@ -13,12 +24,17 @@ packages=(
   libsqlite3-dev sqlite3
   libzstd-dev zlib1g-dev
   libpugixml-dev libcli11-dev nlohmann-json3-dev libfmt-dev
-  libopencv-dev libgraphviz-dev graphviz
+  # Only the four OpenCV modules the video writer uses (cmake/FindVsssOpenCV.cmake): Debian's
+  # libopencv-dev would add every other module and 114 packages more (88 MB: Qt, VTK, Open MPI).
+  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
+  libgraphviz-dev graphviz
   libprotobuf-dev protobuf-compiler
   parallel slurm-wlm munge
-  # make fuzz only (docs/fuzzing.md): clang and its libFuzzer and sanitizer runtimes.
-  clang libclang-rt-14-dev
 )
+# make fuzz only (docs/fuzzing.md): clang and its libFuzzer and sanitizer runtimes.
+if [ "$fuzz" -eq 1 ]; then
+  packages+=(clang libclang-rt-14-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
