@@ -1,8 +1,9 @@
 # The build shows the layers (docs/architecture.md, "Dependencies"): every module links its
 # implementation details PRIVATE, and its headers, which any dependent may include, must not
-# include them. vsss_check_module_headers(TARGET) compiles each header of the calling folder on
-# its own, with only what TARGET gives its users, and with the headers of TARGET's PRIVATE
-# dependencies replaced by ones that stop the compiler with a message naming the leak. A
+# include them. vsss_check_module_headers(TARGET) compiles the headers of the calling folder with
+# only what TARGET gives its users, and with the headers of TARGET's PRIVATE dependencies
+# replaced by ones that stop the compiler with a message naming the leak; and sees that each
+# header compiles on its own (below, in vsss_check_headers). A
 # dependency whose headers are off the default search path (OMPL, Eigen, OpenCV, Graphviz, the
 # generated protobuf code) cannot be reached from such a header at all, so it needs no poison.
 # tests/build/header_check_test.sh checks that a leak really fails the build.
@@ -66,14 +67,36 @@ function(vsss_check_headers target)
            "#error \"${dep} is a PRIVATE dependency of ${target}: a header of its module must not include ${header}\"\n")
     endforeach()
   endforeach()
+  # Two properties, checked at the cost of as few compilations as possible (each costs about 1.4 s,
+  # nearly all of it parsing the headers a header includes):
+  # - no header includes a PRIVATE dependency: all the folder's headers in one unit, with the
+  #   poison above;
+  # - every header compiles on its own, with only what TARGET gives its users: a header whose .cpp
+  #   includes it first (as style.md asks) is checked by that .cpp; every other one gets a unit
+  #   of its own.
   set(sources "")
+  set(together "")
   foreach(header ${ARGN})
     file(RELATIVE_PATH rel ${CMAKE_SOURCE_DIR} ${header})
+    string(APPEND together "#include \"${rel}\"\n")
+    string(REGEX REPLACE "\\.h$" ".cpp" own_cpp ${header})
+    set(first_include "")
+    if(EXISTS ${own_cpp})
+      file(STRINGS ${own_cpp} first_include REGEX "^#include " LIMIT_COUNT 1)
+    endif()
+    if(first_include STREQUAL "#include \"${rel}\"")
+      continue()
+    endif()
     string(MAKE_C_IDENTIFIER ${rel} id)
     set(src ${CMAKE_CURRENT_BINARY_DIR}/${target}_header_check/${id}.cpp)
     file(CONFIGURE OUTPUT ${src} CONTENT "#include \"${rel}\"  // compiles on its own\n")
     list(APPEND sources ${src})
   endforeach()
+  if(together)
+    set(src ${CMAKE_CURRENT_BINARY_DIR}/${target}_header_check/all_headers_of_${target}.cpp)
+    file(CONFIGURE OUTPUT ${src} CONTENT "// Every header of ${target}, with only what it gives its users.\n${together}")
+    list(APPEND sources ${src})
+  endif()
   if(sources)
     add_library(${target}_header_check OBJECT ${sources})
     target_include_directories(${target}_header_check BEFORE PRIVATE ${poison_dir})

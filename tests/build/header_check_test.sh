@@ -36,4 +36,15 @@ make_project "$work/clean" ''
 "$cmake_bin" -S "$work/clean" -B "$work/clean/build" >/dev/null
 "$cmake_bin" --build "$work/clean/build" >"$work/clean.log" 2>&1 ||
   { echo "FAIL: the clean module did not build:"; cat "$work/clean.log"; exit 1; }
-echo "ok: the leak fails the build, the clean module builds"
+# A header with no .cpp of its own is compiled alone: one that needs what another header of the
+# folder brings in (<string>, which probe.h includes, and probe.h comes first in the unit of all
+# the headers) must fail, in its own unit.
+make_project "$work/alone" '#include <string>'
+printf '#pragma once\ninline std::string probe_name() { return "probe"; }\n' > "$work/alone/wording.h"
+"$cmake_bin" -S "$work/alone" -B "$work/alone/build" >/dev/null
+if "$cmake_bin" --build "$work/alone/build" >"$work/alone.log" 2>&1; then
+  echo "FAIL: a header that does not compile on its own built"; exit 1
+fi
+grep -q "wording_h.cpp" "$work/alone.log" ||
+  { echo "FAIL: the build failed elsewhere:"; cat "$work/alone.log"; exit 1; }
+echo "ok: the leak fails the build, a header that needs another fails it, the clean module builds"
