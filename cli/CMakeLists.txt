@@ -1,12 +1,14 @@
 add_executable(vsss batch_command.cpp bench_command.cpp config_command.cpp drawing_commands.cpp
                     export_command.cpp live_command.cpp main.cpp option_values.cpp physics_command.cpp
                     replay_command.cpp run_app.cpp simulate_command.cpp simulation.cpp
-                    tree_command.cpp)
+                    tree_command.cpp view_command.cpp)
 target_link_libraries(vsss PRIVATE vsss_batch vsss_core vsss_sim_recording vsss_replay vsss_live
                                    vsss_platform vsss_version CLI11::CLI11 fmt::fmt
                                    nlohmann_json::nlohmann_json)
 # vsss export --mcap.
 target_link_libraries(vsss PRIVATE vsss_export)
+# vsss view.
+target_link_libraries(vsss PRIVATE vsss_view)
 # simulate's quality figures: the analysis' builder, fed from the match as it is played.
 target_link_libraries(vsss PRIVATE vsss_analysis)
 

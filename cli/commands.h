@@ -36,5 +36,7 @@ void add_batch_merge_command(CLI::App& batch, Runner& run);
 void add_export_command(CLI::App& app, Runner& run);
 // cli/live_command.cpp: `vsss live`.
 void add_live_command(CLI::App& app, Runner& run);
+// cli/view_command.cpp: `vsss view LOG`.
+void add_view_command(CLI::App& app, Runner& run);
 
 }  // namespace vsss::cli

@@ -22,5 +22,6 @@ int main(int argc, char** argv) {
   vsss::cli::add_drawing_commands(app, replay, batch, run, argc, argv);
   vsss::cli::add_export_command(app, run);
   vsss::cli::add_live_command(app, run);
+  vsss::cli::add_view_command(app, run);
   return vsss::cli::run_app(app, run, argc, argv);
 }

@@ -46,8 +46,10 @@ RobotInspection inspect_robot(const RobotTrace& r, std::shared_ptr<const bt::Tre
   for (std::size_t k = 0; k < ticked.size(); ++k)
     if (!ticked[k]) ri.not_ticked.push_back(static_cast<std::uint16_t>(k));
   if (tree)
-    if (const auto id = bt::executing_leaf(*tree, r.nodes))
+    if (const auto id = bt::executing_leaf(*tree, r.nodes)) {
       ri.executing_leaf = tree->nodes[*id].name;
+      ri.executing_leaf_id = *id;
+    }
   for (std::size_t c = 0; c < r.rrt_calls.size(); ++c) {
     RrtInspection rrt{r.rrt_calls[c], std::nullopt, false};
     if (request.regenerate_trees && strategy) {

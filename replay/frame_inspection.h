@@ -46,6 +46,7 @@ struct RobotInspection {
   std::vector<NodeInspection> nodes;          // trace.nodes with their paths
   std::vector<std::uint16_t> not_ticked;      // ids of the role's tree not ticked this frame
   std::optional<std::string> executing_leaf;  // bt::executing_leaf's name, when the tree is known
+  std::optional<std::uint16_t> executing_leaf_id;  // and its node id
   std::vector<RrtInspection> rrt;
   // The role's tree (node names, for drawing); null when the configuration cannot be rebuilt.
   std::shared_ptr<const bt::TreeDefinition> tree;

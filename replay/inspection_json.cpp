@@ -75,6 +75,10 @@ ordered_json robot_json(const RobotInspection& ri) {
     j["nodes"].push_back(nj);
   }
   j["not_ticked"] = ri.not_ticked;
+  j["executing_leaf"] =
+      ri.executing_leaf ? ordered_json(*ri.executing_leaf) : ordered_json(nullptr);
+  j["executing_leaf_id"] =
+      ri.executing_leaf_id ? ordered_json(*ri.executing_leaf_id) : ordered_json(nullptr);
   j["rrt_calls"] = ordered_json::array();
   for (const RrtInspection& c : ri.rrt) j["rrt_calls"].push_back(rrt_json(c));
   return j;

@@ -15,6 +15,8 @@ packages=(
   libpugixml-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   libopencv-dev libgraphviz-dev graphviz
   libprotobuf-dev protobuf-compiler
+  # vsss view (docs/viewer.md): its HTTP server; and the browser its page is tested in.
+  libcpp-httplib-dev chromium
   parallel slurm-wlm munge
   # make fuzz only (docs/fuzzing.md): clang and its libFuzzer and sanitizer runtimes.
   clang libclang-rt-14-dev

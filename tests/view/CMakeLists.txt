@@ -1,0 +1,2 @@
+vsss_add_test(test_view SOURCES viewer_api_test.cpp
+              LIBS vsss_view vsss_sim_recording PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)

@@ -1,0 +1,18 @@
+#include "view/loaded_log.h"
+
+#include <utility>
+
+namespace vsss::view {
+
+std::shared_ptr<const LoadedLog> LoadedLog::open(const std::string& path, std::int64_t budget_ns) {
+  return std::make_shared<const LoadedLog>(replay::MatchLogReader::open(path), budget_ns);
+}
+
+LoadedLog::LoadedLog(replay::MatchLogReader reader, std::int64_t budget_ns)
+    : reader_(std::move(reader)),
+      inspector_(reader_),
+      budget_ns_(budget_ns),
+      timeline_(build_timeline(reader_, budget_ns)),
+      summary_(replay::summarize_log(reader_, budget_ns)) {}
+
+}  // namespace vsss::view

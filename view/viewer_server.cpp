@@ -1,0 +1,99 @@
+#include "view/viewer_server.h"
+
+#include <fmt/core.h>
+#include <httplib.h>
+
+#include <stdexcept>
+
+#include "view/viewer_api.h"
+
+namespace vsss::view {
+
+struct ViewerServer::Impl {
+  Impl(const LogSource& source, const ServerOptions& o) : api(source), options(o) {}
+  ViewerApi api;
+  ServerOptions options;
+  httplib::Server server;
+  int port = 0;
+};
+
+namespace {
+
+void answer(httplib::Response& res, const ApiResponse& a) {
+  res.status = a.status;
+  res.set_content(a.body, a.content_type.c_str());
+  // A followed log changes under the same URLs; and nothing here is worth a stale answer.
+  res.set_header("Cache-Control", "no-store");
+}
+
+}  // namespace
+
+ViewerServer::ViewerServer(const LogSource& source, const ServerOptions& options)
+    : impl_(std::make_unique<Impl>(source, options)) {
+  httplib::Server& s = impl_->server;
+  const int threads = options.threads;
+  s.new_task_queue = [threads] { return new httplib::ThreadPool(static_cast<size_t>(threads)); };
+  // The API's answers are computed from the request line alone: a body is never read.
+  s.set_payload_max_length(4096);
+  // SO_REUSEADDR only: httplib's default adds SO_REUSEPORT, with which a second viewer could
+  // bind a port in use and the kernel would share the connections between the two.
+  s.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, reinterpret_cast<const void*>(&yes), sizeof yes);
+  });
+  s.set_read_timeout(5, 0);
+  s.set_write_timeout(5, 0);
+  const ViewerApi& api = impl_->api;
+  s.Get(".*", [&api](const httplib::Request& req, httplib::Response& res) {
+    QueryParams params(req.params.begin(), req.params.end());
+    answer(res, api.get(req.path, params));
+  });
+  const auto refuse = [](const httplib::Request& req, httplib::Response& res) {
+    answer(res, error_response(
+                    405, fmt::format("{} is not served: the viewer answers GET only", req.method)));
+  };
+  s.Post(".*", refuse);
+  s.Put(".*", refuse);
+  s.Patch(".*", refuse);
+  s.Delete(".*", refuse);
+  s.Options(".*", refuse);
+  // What httplib refuses on its own (a request line too long, a malformed request) gets a JSON
+  // body like every other error.
+  s.set_error_handler([](const httplib::Request&, httplib::Response& res) {
+    if (!res.body.empty()) return;
+    answer(res, error_response(res.status,
+                               res.status == 414
+                                   ? std::string("the request's URL is too long")
+                                   : fmt::format("the request was refused (HTTP {})", res.status)));
+  });
+  impl_->port = options.port == 0
+                    ? s.bind_to_any_port(options.bind_address)
+                    : (s.bind_to_port(options.bind_address, options.port) ? options.port : -1);
+  if (impl_->port <= 0)
+    throw std::runtime_error(
+        fmt::format("cannot listen on {} port {}", options.bind_address, options.port));
+}
+
+ViewerServer::~ViewerServer() {
+  stop();
+}
+
+int ViewerServer::port() const {
+  return impl_->port;
+}
+
+std::string ViewerServer::url() const {
+  const std::string& a = impl_->options.bind_address;
+  const bool v6 = a.find(':') != std::string::npos;
+  return fmt::format("http://{}{}{}:{}/", v6 ? "[" : "", a, v6 ? "]" : "", impl_->port);
+}
+
+void ViewerServer::run() {
+  impl_->server.listen_after_bind();
+}
+
+void ViewerServer::stop() {
+  impl_->server.stop();
+}
+
+}  // namespace vsss::view
