@@ -1,4 +1,5 @@
-// `vsss view LOG [--port N] [--bind ADDR] [--open]`: the match in a browser (docs/viewer.md).
+// `vsss view LOG [--port N] [--bind ADDR] [--open] [--follow]`: the match in a browser
+// (docs/viewer.md).
 #include <fmt/core.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -25,6 +26,7 @@ struct ViewCommandOptions {
   int port = 0;
   std::string bind = "127.0.0.1";
   bool open = false;
+  bool follow = false;
   double budget_ms = kTickBudgetMs;
 };
 
@@ -49,20 +51,29 @@ void open_in_browser(const std::string& url) {
 int run_view(const ViewCommandOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const auto budget_ns = static_cast<std::int64_t>(o.budget_ms * 1e6);
-  view::FixedLog source(view::LoadedLog::open(o.log, budget_ns));
+  std::unique_ptr<view::FollowedLog> followed;
+  std::unique_ptr<view::LogSource> source;
+  if (o.follow) {
+    followed = std::make_unique<view::FollowedLog>(o.log, budget_ns);
+  } else {
+    source = std::make_unique<view::FixedLog>(view::LoadedLog::open(o.log, budget_ns));
+  }
+  const view::LogSource& log = followed ? *followed : *source;
   view::ServerOptions options;
   options.bind_address = o.bind;
   options.port = o.port;
-  view::ViewerServer server(source, options);
-  const auto log = source.current();
-  fmt::print("view: {} ({} frames, {:.1f} s), loaded in {:.2f} s\n", o.log,
-             log->reader().frame_count(), log->summary().duration_s,
+  view::ViewerServer server(log, options);
+  const auto s = log.snapshot();
+  fmt::print("view: {} ({} frames, {:.1f} s{}), loaded in {:.2f} s\n", o.log, s->frame_count,
+             static_cast<double>(s->frame_count > 0 ? s->last_frame + 1 : 0) / kCameraRateHz,
+             o.follow ? ", following" : "",
              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   fmt::print("{}\n", server.url());
   std::fflush(stdout);
   // Ctrl-C, SIGTERM: the server stops taking requests and the process ends (128 + the signal);
   // the log was only ever read.
-  TerminationCleanup stop_on_signal([&server] {
+  TerminationCleanup stop_on_signal([&server, &followed] {
+    if (followed) followed->stop();  // wakes the long polls, which hold the server's threads
     server.stop();
     fmt::print(stderr, "view: stopped\n");
   });
@@ -86,6 +97,9 @@ void add_view_command(CLI::App& app, Runner& run) {
                 "Address to listen on (default 127.0.0.1, loopback only; 0.0.0.0 serves every "
                 "network this machine is on)");
   c->add_flag("--open", o->open, "Start the desktop's browser on the page (xdg-open)");
+  c->add_flag("--follow", o->follow,
+              "The log is still being written (live play, a simulation's LOG.partial): show "
+              "each frame as it is committed");
   c->add_option("--budget-ms", o->budget_ms,
                 "The team tick's budget the timeline marks ticks over, milliseconds (default 10)")
       ->check(finite_in(0.001, 1000.0, "ms"));

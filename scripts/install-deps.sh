@@ -33,18 +33,21 @@ done
 command -v node >/dev/null 2>&1 || missing+=(nodejs)
 command -v npm >/dev/null 2>&1 || missing+=(npm)
 
-# The npm packages of tests/mcap, exactly as package-lock.json pins them, installed once (a copy
-# of the lock file beside them says which): the tests download nothing.
+# The npm packages of tests/mcap (the MCAP reader) and tests/viewer (puppeteer-core, which drives
+# Debian's chromium), exactly as each package-lock.json pins them, installed once (a copy of the
+# lock file beside them says which): the tests download nothing.
 install_npm_packages() {
-  local dir stamp
-  dir="$(cd "$(dirname "$0")/.." && pwd)/tests/mcap"
-  stamp="$dir/node_modules/.vsss-installed-lock.json"
-  if cmp -s "$dir/package-lock.json" "$stamp"; then
-    return 0
-  fi
-  echo "install-deps: npm ci in tests/mcap"
-  (cd "$dir" && npm ci --ignore-scripts --no-audit --no-fund --loglevel=error)
-  cp "$dir/package-lock.json" "$stamp"
+  local root dir stamp
+  root="$(cd "$(dirname "$0")/.." && pwd)"
+  for dir in "$root/tests/mcap" "$root/tests/viewer"; do
+    stamp="$dir/node_modules/.vsss-installed-lock.json"
+    if cmp -s "$dir/package-lock.json" "$stamp"; then
+      continue
+    fi
+    echo "install-deps: npm ci in ${dir#"$root"/}"
+    (cd "$dir" && npm ci --ignore-scripts --no-audit --no-fund --loglevel=error)
+    cp "$dir/package-lock.json" "$stamp"
+  done
 }
 
 if [ ${#missing[@]} -eq 0 ]; then

@@ -33,7 +33,7 @@ set(vsss_test_dirs
     platform
     sim/physics sim/calibration sim/referee sim/match sim/univector
     replay/log replay/replay replay/step
-    analysis export mcap view reports
+    analysis export mcap view viewer reports
     live/codec live/loop live/feeder
     batch
     cli build sanitizers)

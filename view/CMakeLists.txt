@@ -36,6 +36,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${vsss_page_files
 configure_file(page_assets.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/page_assets.cpp @ONLY)
 
 add_library(vsss_view STATIC
+  followed_log.cpp
   loaded_log.cpp
   match_timeline.cpp
   viewer_api.cpp

@@ -15,4 +15,15 @@ LoadedLog::LoadedLog(replay::MatchLogReader reader, std::int64_t budget_ns)
       timeline_(build_timeline(reader_, budget_ns)),
       summary_(replay::summarize_log(reader_, budget_ns)) {}
 
+std::shared_ptr<const LogSnapshot> LogSnapshot::of(std::shared_ptr<const LoadedLog> log) {
+  auto s = std::make_shared<LogSnapshot>();
+  s->first_frame = log->reader().first_frame();
+  s->last_frame = log->reader().last_frame();
+  s->frame_count = log->reader().frame_count();
+  // The log's own timeline, kept alive by the log.
+  s->timeline = std::shared_ptr<const MatchTimeline>(log, &log->timeline());
+  s->base = std::move(log);
+  return s;
+}
+
 }  // namespace vsss::view

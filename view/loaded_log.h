@@ -35,23 +35,48 @@ class LoadedLog {
   replay::LogSummary summary_;
 };
 
+// What the API answers from at one moment: the loaded log and, when following a log still being
+// written, a second one over the frames recorded after it (the tail), with the timeline of both.
+// Immutable: a newer moment is a new snapshot.
+struct LogSnapshot {
+  std::shared_ptr<const LoadedLog> base;
+  std::shared_ptr<const LoadedLog> tail;  // null, or the frames after base's last frame
+  std::shared_ptr<const MatchTimeline> timeline;
+  std::int64_t first_frame = 0, last_frame = -1, frame_count = 0;
+  bool follows = false;
+
+  // The loaded log that holds `frame`.
+  const LoadedLog& holding(std::int64_t frame) const {
+    return tail && frame > base->reader().last_frame() ? *tail : *base;
+  }
+  // One log, whole.
+  static std::shared_ptr<const LogSnapshot> of(std::shared_ptr<const LoadedLog> log);
+};
+
 // Where the viewer's API takes the log from: one fixed log, or a followed one that grows.
 class LogSource {
  public:
   virtual ~LogSource() = default;
-  // The newest loaded state; never null.
-  virtual std::shared_ptr<const LoadedLog> current() const = 0;
-  // Whether the log may still grow (--follow).
-  virtual bool follows() const { return false; }
+  // The newest snapshot; never null.
+  virtual std::shared_ptr<const LogSnapshot> snapshot() const = 0;
+  // Returns once the log holds a frame after `frame`, or after `timeout_ms`, with the newest
+  // snapshot. A log that does not grow returns at once.
+  virtual std::shared_ptr<const LogSnapshot> wait_for_frame_after(std::int64_t frame,
+                                                                  int timeout_ms) const {
+    (void)frame;
+    (void)timeout_ms;
+    return snapshot();
+  }
 };
 
 class FixedLog final : public LogSource {
  public:
-  explicit FixedLog(std::shared_ptr<const LoadedLog> log) : log_(std::move(log)) {}
-  std::shared_ptr<const LoadedLog> current() const override { return log_; }
+  explicit FixedLog(std::shared_ptr<const LoadedLog> log)
+      : snapshot_(LogSnapshot::of(std::move(log))) {}
+  std::shared_ptr<const LogSnapshot> snapshot() const override { return snapshot_; }
 
  private:
-  std::shared_ptr<const LoadedLog> log_;
+  std::shared_ptr<const LogSnapshot> snapshot_;
 };
 
 }  // namespace vsss::view

@@ -43,6 +43,31 @@ MatchTimeline build_timeline(const replay::MatchLogReader& log, std::int64_t bud
   return t;
 }
 
+MatchTimeline append_timeline(const MatchTimeline& base, const MatchTimeline& tail) {
+  if (base.last_frame < base.first_frame) return tail;
+  MatchTimeline t = base;
+  if (tail.last_frame < tail.first_frame) return t;
+  t.events = tail.events;
+  t.referee = tail.referee;
+  // Frames between the two that neither holds (damage) are a gap like any other.
+  if (tail.first_frame > base.last_frame + 1)
+    t.gaps.emplace_back(base.last_frame + 1, tail.first_frame - 1);
+  for (const auto& g : tail.gaps) t.gaps.push_back(g);
+  const auto frames = static_cast<std::size_t>(tail.last_frame - t.first_frame + 1);
+  for (auto& [color, team] : t.teams) team.tick_us.resize(frames, -1);
+  for (const auto& [color, from] : tail.teams) {
+    TeamTimeline& team = t.teams[color];
+    team.tick_us.resize(frames, -1);
+    team.switches.insert(team.switches.end(), from.switches.begin(), from.switches.end());
+    team.over_budget.insert(team.over_budget.end(), from.over_budget.begin(),
+                            from.over_budget.end());
+    std::copy(from.tick_us.begin(), from.tick_us.end(),
+              team.tick_us.begin() + (tail.first_frame - t.first_frame));
+  }
+  t.last_frame = tail.last_frame;
+  return t;
+}
+
 std::string timeline_json(const MatchTimeline& t) {
   ordered_json j;
   j["first_frame"] = t.first_frame;

@@ -41,6 +41,10 @@ struct MatchTimeline {
 MatchTimeline build_timeline(const replay::MatchLogReader& log,
                              std::int64_t budget_ns = kTickBudgetNs);
 
+// The timeline of a followed log: `base`'s, then `tail`'s frames after base's last frame (the
+// tail's reader reads the events and referee commands whole, so those are the tail's).
+MatchTimeline append_timeline(const MatchTimeline& base, const MatchTimeline& tail);
+
 // As JSON: /api/timeline (everything but tick_us) and /api/timing (tick_us), docs/viewer.md.
 std::string timeline_json(const MatchTimeline& t);
 std::string timing_json(const MatchTimeline& t);

@@ -98,18 +98,12 @@ ApiResponse json_response(std::string body) {
   return {200, "application/json", std::move(body)};
 }
 
-const LoadedLog& require_frames(const LoadedLog& log) {
-  if (log.reader().last_frame() < log.reader().first_frame())
-    throw Refusal{404, "the log holds no complete frame yet"};
-  return log;
-}
-
 // The frame asked for, checked to be one the log holds.
-std::int64_t frame_in_log(const LoadedLog& log, std::int64_t frame) {
-  const auto& r = require_frames(log).reader();
-  if (frame < r.first_frame() || frame > r.last_frame())
+std::int64_t frame_in_log(const LogSnapshot& s, std::int64_t frame) {
+  if (s.last_frame < s.first_frame) throw Refusal{404, "the log holds no complete frame yet"};
+  if (frame < s.first_frame || frame > s.last_frame)
     throw Refusal{404, fmt::format("frame {} is outside the log (frames {} to {})", frame,
-                                   r.first_frame(), r.last_frame())};
+                                   s.first_frame, s.last_frame)};
   return frame;
 }
 
@@ -151,17 +145,24 @@ replay::InspectionRequest frame_request(const LoadedLog& log) {
   return r;
 }
 
-ApiResponse match(const LogSource& source, const LoadedLog& log, const Query&) {
+ordered_json extent_json(const LogSnapshot& s) {
+  return {{"first_frame", s.first_frame},
+          {"last_frame", s.last_frame},
+          {"frames", s.frame_count},
+          // As `replay info` counts it: the match time up to the end of the last frame.
+          {"duration_s",
+           s.frame_count > 0 ? static_cast<double>(s.last_frame + 1) / kCameraRateHz : 0.0}};
+}
+
+ApiResponse match(const LogSnapshot& s, const Query&) {
+  const LoadedLog& log = *s.base;
   const auto& r = log.reader();
   const replay::MatchMetadata& m = r.metadata();
   ordered_json j;
   j["log"] = r.path();
-  j["follow"] = source.follows();
-  j["first_frame"] = r.first_frame();
-  j["last_frame"] = r.last_frame();
-  j["frames"] = r.frame_count();
+  j["follow"] = s.follows;
+  j.update(extent_json(s));
   j["frame_rate_hz"] = kCameraRateHz;
-  j["duration_s"] = log.summary().duration_s;
   j["budget_ms"] = static_cast<double>(log.budget_ns()) / 1e6;
   j["field"] = ordered_json::parse(field_geometry_to_json(m.field));
   j["teams"] = ordered_json::array();
@@ -173,25 +174,27 @@ ApiResponse match(const LogSource& source, const LoadedLog& log, const Query&) {
                           {"traced", r.traced(t.color)},
                           {"defends_positive_x", t.defends_positive_x},
                           {"swaps_sides_at_half", t.swaps_sides_at_half}});
+  // As `replay info --json` gives it; while following, of the log as last loaded whole.
   j["summary"] = ordered_json::parse(replay::log_summary_json(log.summary()));
   return json_response(j.dump());
 }
 
-ApiResponse frame(const LoadedLog& log, const Query& q) {
-  return json_response(
-      frame_body(log, frame_in_log(log, q.required_integer("frame")), frame_request(log)));
+ApiResponse frame(const LogSnapshot& s, const Query& q) {
+  const std::int64_t n = frame_in_log(s, q.required_integer("frame"));
+  return json_response(frame_body(s.holding(n), n, frame_request(s.holding(n))));
 }
 
-ApiResponse frames(const LoadedLog& log, const Query& q) {
-  const std::int64_t first = frame_in_log(log, q.required_integer("first"));
+ApiResponse frames(const LogSnapshot& s, const Query& q) {
+  const std::int64_t first = frame_in_log(s, q.required_integer("first"));
   const std::int64_t count = q.integer("count").value_or(1);
   if (count < 1 || count > kMaxFramesPerRequest)
     throw Refusal{400,
                   fmt::format("count={} is not between 1 and {}", count, kMaxFramesPerRequest)};
-  const std::int64_t last = std::min(first + count - 1, log.reader().last_frame());
+  const std::int64_t last = std::min(first + count - 1, s.last_frame);
   std::string body = "{\"frames\":[";
   bool any = false;
   for (std::int64_t n = first; n <= last; ++n) {
+    const LoadedLog& log = s.holding(n);
     if (!log.reader().frame(n)) continue;  // lost to damage: the timeline lists it as a gap
     if (any) body += ',';
     body += frame_body(log, n, frame_request(log));
@@ -200,8 +203,9 @@ ApiResponse frames(const LoadedLog& log, const Query& q) {
   return json_response(body + "]}");
 }
 
-ApiResponse rrt(const LoadedLog& log, const Query& q) {
-  const std::int64_t n = frame_in_log(log, q.required_integer("frame"));
+ApiResponse rrt(const LogSnapshot& s, const Query& q) {
+  const std::int64_t n = frame_in_log(s, q.required_integer("frame"));
+  const LoadedLog& log = s.holding(n);
   replay::InspectionRequest r = frame_request(log);
   r.regenerate_trees = true;
   if (const auto team = q.team()) {
@@ -280,21 +284,33 @@ ApiResponse ViewerApi::get(const std::string& path, const QueryParams& params) c
       return {200, std::string(asset->content_type), std::string(asset->body)};
     }
     const std::string endpoint = path.substr(5);
-    const auto log = source_.current();
-    if (endpoint == "match") return match(source_, *log, Query(params, {}));
-    if (endpoint == "frame") return frame(*log, Query(params, {"frame"}));
-    if (endpoint == "frames") return frames(*log, Query(params, {"first", "count"}));
-    if (endpoint == "rrt") return rrt(*log, Query(params, {"frame", "team"}));
+    if (endpoint == "wait") {
+      const Query q(params, {"after", "timeout_ms"});
+      const std::int64_t after = q.required_integer("after");
+      const std::int64_t timeout_ms = q.integer("timeout_ms").value_or(kMaxWaitMs);
+      if (timeout_ms < 0 || timeout_ms > kMaxWaitMs)
+        throw Refusal{400,
+                      fmt::format("timeout_ms={} is not between 0 and {}", timeout_ms, kMaxWaitMs)};
+      const auto s = source_.wait_for_frame_after(after, static_cast<int>(timeout_ms));
+      ordered_json j = extent_json(*s);
+      j["follow"] = s->follows;
+      return json_response(j.dump());
+    }
+    const auto s = source_.snapshot();
+    if (endpoint == "match") return match(*s, Query(params, {}));
+    if (endpoint == "frame") return frame(*s, Query(params, {"frame"}));
+    if (endpoint == "frames") return frames(*s, Query(params, {"first", "count"}));
+    if (endpoint == "rrt") return rrt(*s, Query(params, {"frame", "team"}));
     if (endpoint == "timeline") {
       Query(params, {});
-      return json_response(timeline_json(log->timeline()));
+      return json_response(timeline_json(*s->timeline));
     }
     if (endpoint == "timing") {
       Query(params, {});
-      return json_response(timing_json(log->timeline()));
+      return json_response(timing_json(*s->timeline));
     }
-    if (endpoint == "trees") return trees(*log, Query(params, {"team"}));
-    if (endpoint == "positioning") return positioning(*log, Query(params, {"team"}));
+    if (endpoint == "trees") return trees(*s->base, Query(params, {"team"}));
+    if (endpoint == "positioning") return positioning(*s->base, Query(params, {"team"}));
     throw Refusal{404, fmt::format("no such endpoint: {}", Query::printable(path))};
   } catch (const Refusal& r) {
     return error_response(r.status, r.message);

@@ -3,6 +3,7 @@
 // bad request is answered the same way whatever transports it, and the page's assets are served
 // from the binary only, by exact name: nothing is ever read from the file system.
 #pragma once
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -24,6 +25,8 @@ using QueryParams = std::vector<std::pair<std::string, std::string>>;
 inline constexpr std::size_t kMaxQueryBytes = 1024;
 // The most frames /api/frames answers at once.
 inline constexpr int kMaxFramesPerRequest = 240;
+// The longest /api/wait holds a request, milliseconds: a long poll, answered at the latest then.
+inline constexpr std::int64_t kMaxWaitMs = 10'000;
 
 // {"error": message, "status": status}, for every refused request.
 ApiResponse error_response(int status, const std::string& message);

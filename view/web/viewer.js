@@ -385,9 +385,17 @@
       }
       const w = r.command;
       col.h.textContent = `${r.robot} · ${r.role} · ${r.root_status}` + (r.present ? '' : ' (lost)');
+      col.el.dataset.switched = t.switches.some((x) => x.robot === r.robot) ? 'true' : 'false';
       col.h.title = `leaf: ${r.executing_leaf || '-'}\nwheels ${w.left_radps.toFixed(1)} / ${w.right_radps.toFixed(1)} rad/s\ntree ${r.timing_ms.tree.toFixed(3)} ms`;
       const ticked = new Map(r.nodes.map((n) => [n.id, n]));
-      const halted = new Set(r.halted);
+      // The trace's halted ids are of the tree that was running: the role's own, unless the robot
+      // switched role at this frame, when they are its previous role's (core/team/team.cpp).
+      const sw = t.switches.find((x) => x.robot === r.robot);
+      const halted = new Set(sw ? [] : r.halted);
+      if (sw && r.halted.length && trees.roles[sw.from]) {
+        const names = r.halted.map((id) => (trees.roles[sw.from].nodes[id] || { name: `#${id}` }).name);
+        col.h.textContent += ` · halted in its ${sw.from} tree: ${names.join(', ')}`;
+      }
       for (const [id, { el, def }] of col.nodes) {
         const n = ticked.get(id), status = n ? n.status : 'none';
         el.className = `node st-${status}` + (halted.has(id) ? ' halted' : '') + (id === r.executing_leaf_id ? ' executing' : '');
@@ -582,10 +590,47 @@
     state.match = match; state.timeline = timeline; state.timing = timing; state.follow = match.follow;
   }
 
+  // --follow: a long poll answers as soon as a frame after the newest known one is committed;
+  // while live the page shows it at once. The timeline and tick times, which are longer, are
+  // fetched again at most every 2 s.
+  const TIMELINE_REFRESH_MS = 2000;
+  async function follow() {
+    let lastTimeline = performance.now();
+    for (;;) {
+      try {
+        const w = await api(`/api/wait?after=${state.match.last_frame}&timeout_ms=10000`);
+        if (w.last_frame <= state.match.last_frame) continue;
+        Object.assign(state.match, { first_frame: w.first_frame, last_frame: w.last_frame, frames: w.frames, duration_s: w.duration_s });
+        showTitle();
+        if (performance.now() - lastTimeline > TIMELINE_REFRESH_MS) {
+          lastTimeline = performance.now();
+          const [timeline, timing] = await Promise.all([api('/api/timeline'), api('/api/timing')]);
+          state.timeline = timeline; state.timing = timing;
+        }
+        if (state.live) await seek(state.match.last_frame, { keepLive: true });
+        else { renderTimeline(); renderTiming(); renderHeader((state.cache.get(state.frame) || {}).inspection || { time_s: 0, frame: state.frame, referee: { foul: '', team: 'none', half: '' } }); }
+      } catch (e) {
+        showError(e);
+        await new Promise((r) => setTimeout(r, 1000));
+      }
+    }
+  }
+
+  function showTitle() {
+    const m = state.match;
+    $('title').textContent = m.teams.map((t) => `${t.color}: ${t.name}`).join(' vs ') + ` · ${m.duration_s.toFixed(1)} s`;
+  }
+
+  function goLive() {
+    state.live = true;
+    pause();
+    seek(state.match.last_frame, { keepLive: true });
+  }
+
   async function start() {
     await loadMatch();
     const m = state.match;
-    $('title').textContent = m.teams.map((t) => `${t.color}: ${t.name}`).join(' vs ') + ` · ${m.duration_s.toFixed(1)} s`;
+    showTitle();
     for (const t of m.teams.filter((x) => x.runs_strategy && x.traced)) {
       try { state.trees[t.color] = await api(`/api/trees?team=${t.color}`); } catch (e) { continue; }
       const b = document.createElement('button');
@@ -631,7 +676,13 @@
       if (p.team && p.team !== state.team && state.trees[p.team]) setTeam(p.team);
       if (p.frame !== null && p.frame !== state.frame) { pause(); seek(p.frame); }
     });
-    await seek(h.frame !== null ? h.frame : m.first_frame);
+    if (state.follow) {
+      $('go-live').hidden = false;
+      $('go-live').onclick = goLive;
+      state.live = h.frame === null;
+    }
+    await seek(h.frame !== null ? h.frame : state.live ? m.last_frame : m.first_frame, { keepLive: state.live });
+    if (state.follow) follow();
   }
 
   window.vsssViewer = {

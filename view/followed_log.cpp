@@ -1,0 +1,147 @@
+#include "view/followed_log.h"
+
+#include <sys/stat.h>
+
+#include <chrono>
+#include <limits>
+#include <utility>
+
+namespace vsss::view {
+
+namespace {
+
+// What changes when a writer commits: the log's size and time, or its -wal's.
+struct FileSignature {
+  long long size = -1, mtime_ns = -1, wal_size = -1, wal_mtime_ns = -1;
+  bool operator==(const FileSignature&) const = default;
+};
+
+FileSignature signature_of(const std::string& path) {
+  FileSignature s;
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) {
+    s.size = st.st_size;
+    s.mtime_ns = st.st_mtim.tv_sec * 1'000'000'000LL + st.st_mtim.tv_nsec;
+  }
+  if (::stat((path + "-wal").c_str(), &st) == 0) {
+    s.wal_size = st.st_size;
+    s.wal_mtime_ns = st.st_mtim.tv_sec * 1'000'000'000LL + st.st_mtim.tv_nsec;
+  }
+  return s;
+}
+
+// A file system may keep times coarser than the polls: the log is read again at least this
+// often even when nothing seems to have changed.
+constexpr auto kForcedReload = std::chrono::milliseconds(500);
+
+}  // namespace
+
+FollowedLog::FollowedLog(std::string path, std::int64_t budget_ns, FollowOptions options)
+    : path_(std::move(path)), budget_ns_(budget_ns), options_(options) {
+  publish(LoadedLog::open(path_, budget_ns_), nullptr);
+  poller_ = std::thread([this] { poll(); });
+}
+
+FollowedLog::~FollowedLog() {
+  stop();
+}
+
+void FollowedLog::stop() {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    stopped_ = true;
+  }
+  changed_.notify_all();
+  // Once this returns the log is not open: a writer may close it (stop_mutex_: from any thread).
+  const std::lock_guard<std::mutex> lock(stop_mutex_);
+  if (poller_.joinable()) poller_.join();
+  if (reload_.joinable()) reload_.join();
+}
+
+std::shared_ptr<const LogSnapshot> FollowedLog::snapshot() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return snapshot_;
+}
+
+std::shared_ptr<const LogSnapshot> FollowedLog::wait_for_frame_after(std::int64_t frame,
+                                                                     int timeout_ms) const {
+  std::unique_lock<std::mutex> lock(mutex_);
+  changed_.wait_for(lock, std::chrono::milliseconds(timeout_ms),
+                    [&] { return stopped_ || snapshot_->last_frame > frame; });
+  return snapshot_;
+}
+
+void FollowedLog::publish(std::shared_ptr<const LoadedLog> base,
+                          std::shared_ptr<const LoadedLog> tail) {
+  auto s = std::make_shared<LogSnapshot>();
+  s->follows = true;
+  const auto& b = base->reader();
+  s->first_frame =
+      b.frame_count() > 0 ? b.first_frame() : (tail ? tail->reader().first_frame() : 0);
+  s->last_frame = tail ? tail->reader().last_frame() : b.last_frame();
+  s->frame_count = b.frame_count() + (tail ? tail->reader().frame_count() : 0);
+  s->timeline = tail ? std::make_shared<const MatchTimeline>(
+                           append_timeline(base->timeline(), tail->timeline()))
+                     : std::shared_ptr<const MatchTimeline>(base, &base->timeline());
+  s->base = std::move(base);
+  s->tail = std::move(tail);
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    snapshot_ = std::move(s);
+  }
+  changed_.notify_all();
+}
+
+void FollowedLog::load_tail() {
+  const auto base = snapshot()->base;
+  const std::int64_t from = base->reader().frame_count() > 0
+                                ? base->reader().last_frame() + 1
+                                : std::numeric_limits<std::int64_t>::min();
+  auto reader = replay::MatchLogReader::open(path_, replay::ReadWindow{from});
+  std::shared_ptr<const LoadedLog> tail;
+  if (reader.frame_count() > 0)
+    tail = std::make_shared<const LoadedLog>(std::move(reader), budget_ns_);
+  publish(base, tail);
+  if (tail && tail->reader().frame_count() >= options_.reload_after_frames && !reloading_) {
+    if (reload_.joinable()) reload_.join();
+    reloading_ = true;
+    reload_ = std::thread([this] {
+      try {
+        auto whole = LoadedLog::open(path_, budget_ns_);
+        // Frames committed while it loaded are the next tail's.
+        publish(std::move(whole), nullptr);
+        load_tail();
+      } catch (const std::exception&) {
+        // The file went (a simulation renames LOG.partial when done): keep what was loaded.
+      }
+      reloading_ = false;
+    });
+  }
+}
+
+void FollowedLog::poll() {
+  FileSignature last = signature_of(path_);
+  auto last_load = std::chrono::steady_clock::now();
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (!changed_.wait_for(lock, std::chrono::milliseconds(options_.poll_ms),
+                            [&] { return stopped_; })) {
+    lock.unlock();
+    const FileSignature now = signature_of(path_);
+    if (now.size >= 0 &&
+        (!(now == last) || std::chrono::steady_clock::now() - last_load > kForcedReload)) {
+      last = now;
+      last_load = std::chrono::steady_clock::now();
+      // A reload of the base publishes on its own thread; meanwhile the tail is not touched.
+      if (!reloading_) {
+        try {
+          load_tail();
+        } catch (const std::exception&) {
+          // A commit half seen, or the file gone: what was loaded stays, the next poll retries.
+        }
+      }
+    }
+    lock.lock();
+  }
+}
+
+}  // namespace vsss::view

@@ -1,0 +1,59 @@
+// `vsss view --follow`: a log still being written (live play, or a simulation's LOG.partial).
+// The log is loaded whole once; then it is polled, and what was committed since is loaded as a
+// small second log over the frames after the first one's (a window: replay::ReadWindow), so that
+// a new frame costs a read of the new rows only. When that tail grows long, the whole log is
+// loaded again on a thread of its own and takes the first one's place.
+#pragma once
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "view/loaded_log.h"
+
+namespace vsss::view {
+
+struct FollowOptions {
+  int poll_ms = 20;  // how often the file is looked at (its size and time, and its -wal's)
+  // The tail's length, in frames, at which the whole log is loaded again (10 s of play).
+  std::int64_t reload_after_frames = 600;
+};
+
+class FollowedLog final : public LogSource {
+ public:
+  // Loads `path` (throws as LoadedLog::open does) and starts polling it.
+  FollowedLog(std::string path, std::int64_t budget_ns, FollowOptions options = {});
+  ~FollowedLog() override;
+  FollowedLog(const FollowedLog&) = delete;
+  FollowedLog& operator=(const FollowedLog&) = delete;
+
+  std::shared_ptr<const LogSnapshot> snapshot() const override;
+  std::shared_ptr<const LogSnapshot> wait_for_frame_after(std::int64_t frame,
+                                                          int timeout_ms) const override;
+  // Stops polling and wakes every waiting request (before the server stops: they hold its
+  // threads); returns once the log is no longer open.
+  void stop();
+
+ private:
+  void poll();
+  // Loads what was committed after the base's last frame and publishes the new snapshot.
+  void load_tail();
+  void publish(std::shared_ptr<const LoadedLog> base, std::shared_ptr<const LoadedLog> tail);
+
+  const std::string path_;
+  const std::int64_t budget_ns_;
+  const FollowOptions options_;
+  mutable std::mutex mutex_;
+  mutable std::condition_variable changed_;
+  std::shared_ptr<const LogSnapshot> snapshot_;
+  bool stopped_ = false;
+  std::mutex stop_mutex_;
+  std::atomic<bool> reloading_{false};
+  std::thread reload_;  // the whole log loaded again
+  std::thread poller_;
+};
+
+}  // namespace vsss::view
