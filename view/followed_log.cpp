@@ -38,7 +38,7 @@ constexpr auto kForcedReload = std::chrono::milliseconds(500);
 
 FollowedLog::FollowedLog(std::string path, std::int64_t budget_ns, FollowOptions options)
     : path_(std::move(path)), budget_ns_(budget_ns), options_(options) {
-  publish(LoadedLog::open(path_, budget_ns_), nullptr);
+  publish(LoadedLog::open(path_, budget_ns_), nullptr, true);
   poller_ = std::thread([this] { poll(); });
 }
 
@@ -71,8 +71,8 @@ std::shared_ptr<const LogSnapshot> FollowedLog::wait_for_frame_after(std::int64_
   return snapshot_;
 }
 
-void FollowedLog::publish(std::shared_ptr<const LoadedLog> base,
-                          std::shared_ptr<const LoadedLog> tail) {
+bool FollowedLog::publish(const std::shared_ptr<const LoadedLog>& base,
+                          std::shared_ptr<const LoadedLog> tail, bool new_base) {
   auto s = std::make_shared<LogSnapshot>();
   s->follows = true;
   const auto& b = base->reader();
@@ -80,43 +80,52 @@ void FollowedLog::publish(std::shared_ptr<const LoadedLog> base,
       b.frame_count() > 0 ? b.first_frame() : (tail ? tail->reader().first_frame() : 0);
   s->last_frame = tail ? tail->reader().last_frame() : b.last_frame();
   s->frame_count = b.frame_count() + (tail ? tail->reader().frame_count() : 0);
-  s->timeline = tail ? std::make_shared<const MatchTimeline>(
-                           append_timeline(base->timeline(), tail->timeline()))
-                     : std::shared_ptr<const MatchTimeline>(base, &base->timeline());
-  s->base = std::move(base);
+  if (tail)
+    s->merged_timeline =
+        std::make_shared<const MatchTimeline>(append_timeline(base->timeline(), tail->timeline()));
+  s->base = base;
   s->tail = std::move(tail);
   {
     const std::lock_guard<std::mutex> lock(mutex_);
+    // A tail of a base that a reload has replaced meanwhile, or a snapshot older than the one
+    // published: the page never sees the log go back.
+    if (snapshot_ && (new_base ? false : base != snapshot_->base)) return false;
+    if (snapshot_ && s->last_frame < snapshot_->last_frame) return false;
     snapshot_ = std::move(s);
   }
   changed_.notify_all();
+  return true;
+}
+
+std::shared_ptr<const LoadedLog> FollowedLog::tail_after(const LoadedLog& base) const {
+  const std::int64_t from = base.reader().frame_count() > 0
+                                ? base.reader().last_frame() + 1
+                                : std::numeric_limits<std::int64_t>::min();
+  auto reader = replay::MatchLogReader::open(path_, replay::ReadWindow{from});
+  if (reader.frame_count() == 0) return nullptr;
+  return std::make_shared<const LoadedLog>(std::move(reader), budget_ns_);
 }
 
 void FollowedLog::load_tail() {
   const auto base = snapshot()->base;
-  const std::int64_t from = base->reader().frame_count() > 0
-                                ? base->reader().last_frame() + 1
-                                : std::numeric_limits<std::int64_t>::min();
-  auto reader = replay::MatchLogReader::open(path_, replay::ReadWindow{from});
-  std::shared_ptr<const LoadedLog> tail;
-  if (reader.frame_count() > 0)
-    tail = std::make_shared<const LoadedLog>(std::move(reader), budget_ns_);
-  publish(base, tail);
-  if (tail && tail->reader().frame_count() >= options_.reload_after_frames && !reloading_) {
-    if (reload_.joinable()) reload_.join();
-    reloading_ = true;
-    reload_ = std::thread([this] {
-      try {
-        auto whole = LoadedLog::open(path_, budget_ns_);
-        // Frames committed while it loaded are the next tail's.
-        publish(std::move(whole), nullptr);
-        load_tail();
-      } catch (const std::exception&) {
-        // The file went (a simulation renames LOG.partial when done): keep what was loaded.
-      }
-      reloading_ = false;
-    });
-  }
+  auto tail = tail_after(*base);
+  const bool long_tail = tail && tail->reader().frame_count() >= options_.reload_after_frames;
+  publish(base, std::move(tail), false);
+  if (!long_tail || reloading_) return;
+  if (reload_.joinable()) reload_.join();
+  reloading_ = true;
+  // The whole log again, on a thread of its own: the polls go on meanwhile with the old base.
+  reload_ = std::thread([this] {
+    try {
+      const auto whole = LoadedLog::open(path_, budget_ns_);
+      // With what was committed while it loaded; again if the polls got further meanwhile.
+      for (int attempt = 0; attempt < 5; ++attempt)
+        if (publish(whole, tail_after(*whole), true)) break;
+    } catch (const std::exception&) {
+      // The file went (a simulation renames LOG.partial when done): keep what was loaded.
+    }
+    reloading_ = false;
+  });
 }
 
 void FollowedLog::poll() {
@@ -131,13 +140,10 @@ void FollowedLog::poll() {
         (!(now == last) || std::chrono::steady_clock::now() - last_load > kForcedReload)) {
       last = now;
       last_load = std::chrono::steady_clock::now();
-      // A reload of the base publishes on its own thread; meanwhile the tail is not touched.
-      if (!reloading_) {
-        try {
-          load_tail();
-        } catch (const std::exception&) {
-          // A commit half seen, or the file gone: what was loaded stays, the next poll retries.
-        }
+      try {
+        load_tail();
+      } catch (const std::exception&) {
+        // A commit half seen, or the file gone: what was loaded stays, the next poll retries.
       }
     }
     lock.lock();

@@ -41,7 +41,11 @@ class FollowedLog final : public LogSource {
   void poll();
   // Loads what was committed after the base's last frame and publishes the new snapshot.
   void load_tail();
-  void publish(std::shared_ptr<const LoadedLog> base, std::shared_ptr<const LoadedLog> tail);
+  std::shared_ptr<const LoadedLog> tail_after(const LoadedLog& base) const;
+  // Makes (base, tail) the snapshot served, unless it is older than the one served, or (unless
+  // `new_base`) its base is no longer the one served. Returns whether it did.
+  bool publish(const std::shared_ptr<const LoadedLog>& base, std::shared_ptr<const LoadedLog> tail,
+               bool new_base);
 
   const std::string path_;
   const std::int64_t budget_ns_;

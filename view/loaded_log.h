@@ -3,7 +3,10 @@
 // without locks; a followed log is replaced by a newer LoadedLog, never changed in place.
 #pragma once
 #include <cstdint>
+#include <future>
 #include <memory>
+#include <mutex>
+#include <string>
 
 #include "core/clock/match_timing.h"
 #include "replay/replay.h"
@@ -17,22 +20,26 @@ class LoadedLog {
   static std::shared_ptr<const LoadedLog> open(const std::string& path,
                                                std::int64_t budget_ns = kTickBudgetNs);
 
+  // Returns once the log is read; the timeline and the summary are built meanwhile on other
+  // threads, and their accessors wait for them.
   explicit LoadedLog(replay::MatchLogReader reader, std::int64_t budget_ns = kTickBudgetNs);
+  ~LoadedLog();
   LoadedLog(const LoadedLog&) = delete;
   LoadedLog& operator=(const LoadedLog&) = delete;
 
   const replay::MatchLogReader& reader() const { return reader_; }
   const replay::FrameInspector& inspector() const { return inspector_; }
-  const MatchTimeline& timeline() const { return timeline_; }
-  const replay::LogSummary& summary() const { return summary_; }
+  const MatchTimeline& timeline() const;
+  const replay::LogSummary& summary() const;
   std::int64_t budget_ns() const { return budget_ns_; }
 
  private:
   replay::MatchLogReader reader_;
   replay::FrameInspector inspector_;  // refers to reader_
   std::int64_t budget_ns_;
-  MatchTimeline timeline_;
-  replay::LogSummary summary_;
+  MatchTimeline timeline_;      // set by derived_'s task
+  replay::LogSummary summary_;  // likewise
+  std::shared_future<void> derived_;
 };
 
 // What the API answers from at one moment: the loaded log and, when following a log still being
@@ -41,7 +48,8 @@ class LoadedLog {
 struct LogSnapshot {
   std::shared_ptr<const LoadedLog> base;
   std::shared_ptr<const LoadedLog> tail;  // null, or the frames after base's last frame
-  std::shared_ptr<const MatchTimeline> timeline;
+  // Of base and tail together; null for the base's own (built while frames are already served).
+  std::shared_ptr<const MatchTimeline> merged_timeline;
   std::int64_t first_frame = 0, last_frame = -1, frame_count = 0;
   bool follows = false;
 
@@ -49,8 +57,20 @@ struct LogSnapshot {
   const LoadedLog& holding(std::int64_t frame) const {
     return tail && frame > base->reader().last_frame() ? *tail : *base;
   }
+  const MatchTimeline& timeline() const {
+    return merged_timeline ? *merged_timeline : base->timeline();
+  }
   // One log, whole.
   static std::shared_ptr<const LogSnapshot> of(std::shared_ptr<const LoadedLog> log);
+
+  // /api/timeline's and /api/timing's bodies, made on first use (the tick times of a full match
+  // are 70,000 numbers) and then kept with the snapshot.
+  const std::string& timeline_body() const;
+  const std::string& timing_body() const;
+
+ private:
+  mutable std::once_flag timeline_once_, timing_once_;
+  mutable std::string timeline_body_, timing_body_;
 };
 
 // Where the viewer's API takes the log from: one fixed log, or a followed one that grows.

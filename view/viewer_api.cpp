@@ -174,8 +174,6 @@ ApiResponse match(const LogSnapshot& s, const Query&) {
                           {"traced", r.traced(t.color)},
                           {"defends_positive_x", t.defends_positive_x},
                           {"swaps_sides_at_half", t.swaps_sides_at_half}});
-  // As `replay info --json` gives it; while following, of the log as last loaded whole.
-  j["summary"] = ordered_json::parse(replay::log_summary_json(log.summary()));
   return json_response(j.dump());
 }
 
@@ -285,16 +283,26 @@ ApiResponse ViewerApi::get(const std::string& path, const QueryParams& params) c
     }
     const std::string endpoint = path.substr(5);
     if (endpoint == "wait") {
-      const Query q(params, {"after", "timeout_ms"});
+      const Query q(params, {"after", "timeout_ms", "frame"});
       const std::int64_t after = q.required_integer("after");
       const std::int64_t timeout_ms = q.integer("timeout_ms").value_or(kMaxWaitMs);
       if (timeout_ms < 0 || timeout_ms > kMaxWaitMs)
         throw Refusal{400,
                       fmt::format("timeout_ms={} is not between 0 and {}", timeout_ms, kMaxWaitMs)};
+      const bool with_frame = q.flag("frame");
       const auto s = source_.wait_for_frame_after(after, static_cast<int>(timeout_ms));
       ordered_json j = extent_json(*s);
       j["follow"] = s->follows;
-      return json_response(j.dump());
+      std::string body = j.dump();
+      // The newest frame in the same answer: a live page draws it without another request.
+      if (with_frame && s->last_frame > after && s->last_frame >= s->first_frame) {
+        body.pop_back();
+        body += ",\"newest\":" +
+                frame_body(s->holding(s->last_frame), s->last_frame,
+                           frame_request(s->holding(s->last_frame))) +
+                "}";
+      }
+      return json_response(body);
     }
     const auto s = source_.snapshot();
     if (endpoint == "match") return match(*s, Query(params, {}));
@@ -303,11 +311,16 @@ ApiResponse ViewerApi::get(const std::string& path, const QueryParams& params) c
     if (endpoint == "rrt") return rrt(*s, Query(params, {"frame", "team"}));
     if (endpoint == "timeline") {
       Query(params, {});
-      return json_response(timeline_json(*s->timeline));
+      return json_response(s->timeline_body());
     }
     if (endpoint == "timing") {
       Query(params, {});
-      return json_response(timing_json(*s->timeline));
+      return json_response(s->timing_body());
+    }
+    if (endpoint == "summary") {
+      Query(params, {});
+      // As `replay info --json` gives it; while following, of the log as last loaded whole.
+      return json_response(replay::log_summary_json(s->base->summary()));
     }
     if (endpoint == "trees") return trees(*s->base, Query(params, {"team"}));
     if (endpoint == "positioning") return positioning(*s->base, Query(params, {"team"}));

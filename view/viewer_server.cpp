@@ -21,7 +21,14 @@ namespace {
 
 void answer(httplib::Response& res, const ApiResponse& a) {
   res.status = a.status;
-  res.set_content(a.body, a.content_type.c_str());
+  // Through a content provider of known length, which httplib sends as it is: a body set
+  // directly it compresses (brotli, for any browser) at a cost of 40 ms a frame and 110 ms for
+  // viewer.js here, for bytes that never leave the machine.
+  auto body = std::make_shared<const std::string>(a.body);
+  res.set_content_provider(body->size(), a.content_type.c_str(),
+                           [body](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
+                             return sink.write(body->data() + offset, length);
+                           });
   // A followed log changes under the same URLs; and nothing here is worth a stale answer.
   res.set_header("Cache-Control", "no-store");
 }
@@ -41,7 +48,12 @@ ViewerServer::ViewerServer(const LogSource& source, const ServerOptions& options
     int yes = 1;
     setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, reinterpret_cast<const void*>(&yes), sizeof yes);
   });
+  // httplib writes an answer's headers and body apart; on a kept-alive connection Nagle's
+  // algorithm then holds the body until the browser's delayed ACK, 40 ms a request.
+  s.set_tcp_nodelay(true);
   s.set_read_timeout(5, 0);
+  // One connection for as many requests as a session makes (httplib's default closes it after 5).
+  s.set_keep_alive_max_count(100000);
   s.set_write_timeout(5, 0);
   const ViewerApi& api = impl_->api;
   s.Get(".*", [&api](const httplib::Request& req, httplib::Response& res) {
@@ -60,7 +72,7 @@ ViewerServer::ViewerServer(const LogSource& source, const ServerOptions& options
   // What httplib refuses on its own (a request line too long, a malformed request) gets a JSON
   // body like every other error.
   s.set_error_handler([](const httplib::Request&, httplib::Response& res) {
-    if (!res.body.empty()) return;
+    if (!res.body.empty() || res.content_length_ > 0) return;  // the API's own answer
     answer(res, error_response(res.status,
                                res.status == 414
                                    ? std::string("the request's URL is too long")

@@ -159,7 +159,10 @@ TEST(FollowedLog, ServesFramesCommittedAfterItLoadedTheLog) {
   EXPECT_GE(waited_s, 0.2);
   EXPECT_LT(waited_s, 2.0);
   rec.record_to(421);
-  EXPECT_EQ(get("/api/wait?after=420&timeout_ms=5000")["last_frame"], 421);
+  const json newest = get("/api/wait?after=420&timeout_ms=5000&frame=1");
+  EXPECT_EQ(newest["last_frame"], 421);
+  EXPECT_EQ(newest["newest"]["inspection"]["frame"], 421);
+  EXPECT_FALSE(get("/api/wait?after=421&timeout_ms=0&frame=1").contains("newest"));
   // Polling stops before the recording closes: a reader attached at that moment keeps the writer
   // from folding its WAL into the file, and close() reports the log locked (docs/viewer.md).
   log.stop();

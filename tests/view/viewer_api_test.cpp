@@ -125,7 +125,9 @@ TEST_F(ViewerApiTest, MatchGivesTheFramesTeamsAndField) {
     EXPECT_EQ(t["traced"], true);
     EXPECT_EQ(t["runs_strategy"], true);
   }
-  EXPECT_EQ(j["summary"]["frames"], reader().frame_count());
+  const json summary = get_json("/api/summary");
+  EXPECT_EQ(summary, json::parse(replay::log_summary_json(replay::summarize_log(reader()))));
+  EXPECT_EQ(summary["frames"], reader().frame_count());
 }
 
 TEST_F(ViewerApiTest, FrameIsTheInspectionOfInspectJson) {
@@ -291,6 +293,17 @@ TEST_F(ViewerApiTest, AHugeQueryIsRefused) {
   expect_error("/api/frame?frame=" + std::string(100000, '1'), 414, "too long");
   // The server still answers after.
   EXPECT_EQ(get_json("/api/frame?frame=5")["inspection"]["frame"], 5);
+}
+
+// A browser asks for brotli; compressing a frame cost 40 ms for bytes that stay on the machine.
+TEST_F(ViewerApiTest, AnswersAreSentUncompressed) {
+  for (const char* url : {"/api/frame?frame=10", "/viewer.js", "/api/nothing"}) {
+    const auto res = client_->Get(url, {{"Accept-Encoding", "gzip, deflate, br"}});
+    ASSERT_TRUE(res) << url;
+    EXPECT_FALSE(res->has_header("Content-Encoding")) << url;
+    EXPECT_EQ(res->get_header_value_count("Content-Type"), 1u) << url;
+  }
+  EXPECT_EQ(client_->Get("/api/nothing")->body.find("no such endpoint") != std::string::npos, true);
 }
 
 TEST_F(ViewerApiTest, OnlyGetIsServed) {

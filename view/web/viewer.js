@@ -115,9 +115,13 @@
     return null;
   }
   const sortedUnique = (a) => [...new Set(a)].sort((x, y) => x - y);
-  const switchFrames = () => sortedUnique(Object.values(state.timeline.switches).flat().map((s) => s.frame));
-  const eventFrames = () => sortedUnique(state.timeline.events.filter((e) => e.kind === 'goal' || e.kind === 'foul').map((e) => e.frame));
-  const overFrames = () => sortedUnique(Object.values(state.timeline.over_budget).flat());
+  // Until the timeline has arrived (it is built while the first frames are served) there is
+  // nowhere to jump to.
+  const noTimeline = { switches: {}, events: [], over_budget: {}, referee: [], gaps: [] };
+  const tl = () => state.timeline || noTimeline;
+  const switchFrames = () => sortedUnique(Object.values(tl().switches).flat().map((s) => s.frame));
+  const eventFrames = () => sortedUnique(tl().events.filter((e) => e.kind === 'goal' || e.kind === 'foul').map((e) => e.frame));
+  const overFrames = () => sortedUnique(Object.values(tl().over_budget).flat());
 
   function jump(frames, dir) {
     const f = nextIn(frames, dir);
@@ -319,7 +323,8 @@
     renderWhy(i);
     renderTimeline();
     renderTiming();
-    state.drawn = { frame: i.frame, count: state.drawn.count + 1 };
+    // `at`: the wall time (ms since the epoch) it was drawn, for the measurements of docs/viewer.md.
+    state.drawn = { frame: i.frame, count: state.drawn.count + 1, at: performance.timeOrigin + performance.now() };
     const hash = `#frame=${i.frame}&team=${state.team || ''}`;
     if (location.hash !== hash && !state.playing) history.replaceState(null, '', hash);
   }
@@ -415,8 +420,8 @@
       parts.push(`<div class="switch" data-team="${t.color}" data-robot="${s.robot}"><b>${t.color} ${s.robot}: ${s.from} &rarr; ${s.to}</b><div class="reason">${escapeHtml(s.reason)}</div>` +
         `<table><tr><th>robot</th><th>to ball s</th><th>to own goal m</th></tr>${rows}</table></div>`);
     }
-    if (!parts.length && state.team && state.timeline.switches[state.team]) {
-      const list = state.timeline.switches[state.team];
+    if (!parts.length && state.team && tl().switches[state.team]) {
+      const list = tl().switches[state.team];
       let last = null;
       for (const s of list) { if (s.frame > i.frame) break; last = s; }
       parts.push(last ? `<div class="last-switch">last switch of ${state.team}: frame ${last.frame}, robot ${last.robot} ${last.from} &rarr; ${last.to}: ${escapeHtml(last.reason)}</div>` :
@@ -438,15 +443,15 @@
 
   // The timeline's markers, each with the row it is drawn in and the frame it jumps to.
   function markers() {
-    const tl = state.timeline, out = [];
-    for (const r of tl.referee) out.push({ frame: r.frame, row: 0, color: '#999' });
-    for (const e of tl.events) {
+    const t = tl(), out = [];
+    for (const r of t.referee) out.push({ frame: r.frame, row: 0, color: '#999' });
+    for (const e of t.events) {
       if (e.kind === 'goal') out.push({ frame: e.frame, row: -1, color: '#3f3' });
       else if (e.kind === 'foul') out.push({ frame: e.frame, row: 1, color: '#f55' });
     }
-    const teams = Object.keys(tl.switches);
-    teams.forEach((team, k) => { for (const s of tl.switches[team]) out.push({ frame: s.frame, row: 2 + k, color: COLORS[team] }); });
-    for (const team of Object.keys(tl.over_budget)) for (const f of tl.over_budget[team]) out.push({ frame: f, row: 4, color: '#f0f' });
+    const teams = Object.keys(t.switches);
+    teams.forEach((team, k) => { for (const s of t.switches[team]) out.push({ frame: s.frame, row: 2 + k, color: COLORS[team] }); });
+    for (const team of Object.keys(t.over_budget)) for (const f of t.over_budget[team]) out.push({ frame: f, row: 4, color: '#f0f' });
     return out;
   }
 
@@ -457,7 +462,7 @@
     const [ctx, w, h] = fitCanvas($('timeline'));
     ctx.fillStyle = '#111'; ctx.fillRect(0, 0, w, h);
     const rowH = (h - 6) / 5;
-    for (const [a, b] of state.timeline.gaps) {
+    for (const [a, b] of tl().gaps) {
       ctx.fillStyle = '#402020';
       ctx.fillRect(frameX(a, w), 0, Math.max(1, frameX(b, w) - frameX(a, w)), h);
     }
@@ -475,7 +480,9 @@
   function renderTiming() {
     const [ctx, w, h] = fitCanvas($('timing'));
     ctx.fillStyle = '#111'; ctx.fillRect(0, 0, w, h);
-    const t = state.timing, team = state.team && t.tick_us[state.team] ? state.team : Object.keys(t.tick_us)[0];
+    const t = state.timing;
+    if (!t) return;
+    const team = state.team && t.tick_us[state.team] ? state.team : Object.keys(t.tick_us)[0];
     if (!team) return;
     const ticks = t.tick_us[team], z = state.zoom || [t.first_frame, t.last_frame];
     const span = Math.max(1, z[1] - z[0]);
@@ -585,9 +592,14 @@
 
   // ---- start --------------------------------------------------------------------------------
 
-  async function loadMatch() {
-    const [match, timeline, timing] = await Promise.all([api('/api/match'), api('/api/timeline'), api('/api/timing')]);
-    state.match = match; state.timeline = timeline; state.timing = timing; state.follow = match.follow;
+  // The timeline and the tick times come when the server has built them; the first frame is
+  // drawn without waiting for them.
+  async function loadTimeline() {
+    const [timeline, timing] = await Promise.all([api('/api/timeline'), api('/api/timing')]);
+    state.timeline = timeline; state.timing = timing;
+    renderTimeline(); renderTiming();
+    const d = state.cache.get(state.frame);
+    if (d) renderWhy(d.inspection);
   }
 
   // --follow: a long poll answers as soon as a frame after the newest known one is committed;
@@ -598,16 +610,16 @@
     let lastTimeline = performance.now();
     for (;;) {
       try {
-        const w = await api(`/api/wait?after=${state.match.last_frame}&timeout_ms=10000`);
+        const w = await api(`/api/wait?after=${state.match.last_frame}&timeout_ms=10000&frame=${state.live ? 1 : 0}`);
         if (w.last_frame <= state.match.last_frame) continue;
+        if (w.newest) remember(w.last_frame, w.newest);
         Object.assign(state.match, { first_frame: w.first_frame, last_frame: w.last_frame, frames: w.frames, duration_s: w.duration_s });
         showTitle();
+        if (state.live) await seek(state.match.last_frame, { keepLive: true });
         if (performance.now() - lastTimeline > TIMELINE_REFRESH_MS) {
           lastTimeline = performance.now();
-          const [timeline, timing] = await Promise.all([api('/api/timeline'), api('/api/timing')]);
-          state.timeline = timeline; state.timing = timing;
+          loadTimeline().catch(showError);  // not waited for: the next frame may come first
         }
-        if (state.live) await seek(state.match.last_frame, { keepLive: true });
         else { renderTimeline(); renderTiming(); renderHeader((state.cache.get(state.frame) || {}).inspection || { time_s: 0, frame: state.frame, referee: { foul: '', team: 'none', half: '' } }); }
       } catch (e) {
         showError(e);
@@ -627,19 +639,31 @@
     seek(state.match.last_frame, { keepLive: true });
   }
 
+  // Resolves once everything is loaded; frame 0 (or the URL's) is drawn before the timeline
+  // has arrived.
   async function start() {
-    await loadMatch();
+    state.match = await api('/api/match');
+    state.follow = state.match.follow;
     const m = state.match;
     showTitle();
-    for (const t of m.teams.filter((x) => x.runs_strategy && x.traced)) {
-      try { state.trees[t.color] = await api(`/api/trees?team=${t.color}`); } catch (e) { continue; }
+    const h = parseHash();
+    if (state.follow) state.live = h.frame === null;
+    const first = clampFrame(h.frame !== null ? h.frame : state.live ? m.last_frame : m.first_frame);
+    const timeline = loadTimeline();
+    const strategy = m.teams.filter((x) => x.runs_strategy && x.traced);
+    const [trees] = await Promise.all([
+      Promise.all(strategy.map((t) => api(`/api/trees?team=${t.color}`).catch(() => null))),
+      frameData(first).catch(() => null),
+    ]);
+    strategy.forEach((t, k) => {
+      if (!trees[k]) return;
+      state.trees[t.color] = trees[k];
       const b = document.createElement('button');
       b.textContent = `${t.color} trees`;
       b.dataset.team = t.color;
       b.onclick = () => setTeam(t.color);
       $('team-tabs').appendChild(b);
-    }
-    const h = parseHash();
+    });
     state.team = h.team && state.trees[h.team] ? h.team : Object.keys(state.trees)[0] || null;
     for (const b of $('team-tabs').children) b.className = b.dataset.team === state.team ? 'shown' : '';
     $('play').onclick = () => (state.playing ? pause() : play());
@@ -656,7 +680,9 @@
     window.addEventListener('mouseup', () => { dragging = false; });
     $('timing').addEventListener('wheel', (e) => {
       e.preventDefault();
-      const t = state.timing, z = state.zoom || [t.first_frame, t.last_frame], rect = $('timing').getBoundingClientRect();
+      const t = state.timing;
+      if (!t) return;
+      const z = state.zoom || [t.first_frame, t.last_frame], rect = $('timing').getBoundingClientRect();
       const at = z[0] + ((e.clientX - rect.left) / rect.width) * (z[1] - z[0]);
       const k = e.deltaY < 0 ? 0.7 : 1 / 0.7, a = at - (at - z[0]) * k, b = at + (z[1] - at) * k;
       state.zoom = b - a >= t.last_frame - t.first_frame ? null : [Math.max(t.first_frame, Math.round(a)), Math.min(t.last_frame, Math.round(b))];
@@ -664,7 +690,9 @@
     }, { passive: false });
     $('timing').addEventListener('dblclick', () => { state.zoom = null; renderTiming(); });
     $('timing').addEventListener('click', (e) => {
-      const t = state.timing, z = state.zoom || [t.first_frame, t.last_frame], rect = $('timing').getBoundingClientRect();
+      const t = state.timing;
+      if (!t) return;
+      const z = state.zoom || [t.first_frame, t.last_frame], rect = $('timing').getBoundingClientRect();
       pause(); seek(z[0] + ((e.clientX - rect.left) / rect.width) * (z[1] - z[0]));
     });
     $('field').addEventListener('mousemove', onHover);
@@ -679,9 +707,9 @@
     if (state.follow) {
       $('go-live').hidden = false;
       $('go-live').onclick = goLive;
-      state.live = h.frame === null;
     }
-    await seek(h.frame !== null ? h.frame : state.live ? m.last_frame : m.first_frame, { keepLive: state.live });
+    await seek(first, { keepLive: state.live });
+    await timeline;
     if (state.follow) follow();
   }
 
