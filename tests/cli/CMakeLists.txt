@@ -10,3 +10,7 @@ endforeach()
 add_test(NAME cli.format_1_0_log COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format_1_0_test.sh $<TARGET_FILE:vsss>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 vsss_sanitize_tests(cli.format_1_0_log)
+# The last release of format 1 (1.2), which format 2's reader must still read as it did.
+add_test(NAME cli.format_1_2_log COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format_1_2_test.sh $<TARGET_FILE:vsss>
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+vsss_sanitize_tests(cli.format_1_2_log)
