@@ -1,5 +1,5 @@
-// `vsss replay info | inspect | verify | diff`: read a match log and re-execute the strategy
-// core over its recorded frames (docs/replay.md).
+// `vsss replay info | upgrade | inspect | verify | diff`: read a match log and re-execute the
+// strategy core over its recorded frames (docs/replay.md).
 #include <fmt/core.h>
 
 #include <unistd.h>
@@ -32,11 +32,27 @@ struct InfoOptions {
 };
 
 int run_info(const InfoOptions& o) {
-  const MatchLogReader log = MatchLogReader::open(o.log);
-  replay::LogSummary summary = replay::summarize_log(log);
+  // A format 2 log's summary, written at close, spares reading every frame.
+  replay::LogSummary summary = replay::summarize_log_file(o.log);
   summary.path = o.log;  // as the user named it
   fmt::print("{}",
              o.json ? replay::log_summary_json(summary) + "\n" : replay::log_summary_text(summary));
+  return 0;
+}
+
+// ------------------------------------------------------------------------------------- upgrade
+
+struct UpgradeOptions {
+  std::string old_log, new_log;
+  bool force = false;
+};
+
+int run_upgrade(const UpgradeOptions& o) {
+  const replay::UpgradeResult r = replay::upgrade_log(
+      o.old_log, o.new_log, replay::LogWriterOptions{.option = "NEW", .replace = o.force});
+  fmt::print("{} (format {}.{}) -> {} (format {}.{}): {} frames, {} traces\n", o.old_log,
+             r.from_major, r.from_minor, o.new_log, replay::kLogFormatMajor,
+             replay::kLogFormatMinor, r.frames, r.traces);
   return 0;
 }
 
@@ -253,6 +269,14 @@ CLI::App& add_replay_command(CLI::App& app, Runner& run) {
   c->add_option("log", info->log, "Match log (.vsslog)")->required();
   c->add_flag("--json", info->json, "Print one JSON object");
   c->callback([info, &run] { run = [info] { return run_info(*info); }; });
+
+  auto upg = std::make_shared<UpgradeOptions>();
+  c = cmd->add_subcommand("upgrade", "Rewrite a match log of an older format in the current one");
+  c->add_option("old", upg->old_log, "Match log to read (.vsslog, format 1.x)")->required();
+  c->add_option("new", upg->new_log, "Match log to write")->required();
+  c->add_flag("--force", upg->force,
+              "Replace an existing NEW log (only ever a regular file, as for simulate --out)");
+  c->callback([upg, &run] { run = [upg] { return run_upgrade(*upg); }; });
 
   auto ins = std::make_shared<InspectOptions>();
   c = cmd->add_subcommand("inspect", "One frame: referee, roles, trees, RRT calls, timing");

@@ -6,6 +6,7 @@ namespace vsss::replay::detail {
 
 // Keep in step with docs/log-format.md. Team is always the integer code of TeamColor (0 blue,
 // 1 yellow, 2 none); the tables with one row per team tick use id = frame * 2 + team as key.
+// Format 2: the frames' and ticks' blobs are in `chunks` (replay/log_chunk.h), not in their rows.
 const char* const kSchemaSql = R"sql(
 CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE team_colors (team INTEGER PRIMARY KEY, color TEXT NOT NULL);
@@ -20,13 +21,15 @@ CREATE TABLE strings (id INTEGER PRIMARY KEY, text TEXT NOT NULL);
 CREATE TABLE frames (
   frame INTEGER PRIMARY KEY, time_s REAL,
   ball_seen INTEGER, ball_x REAL, ball_y REAL,
-  ball_has_velocity INTEGER, ball_vx REAL, ball_vy REAL,
-  robots BLOB NOT NULL);
+  ball_has_velocity INTEGER, ball_vx REAL, ball_vy REAL);
 CREATE TABLE ticks (
   id INTEGER PRIMARY KEY, frame INTEGER NOT NULL, team INTEGER NOT NULL, time_s REAL,
   world_ns INTEGER, coach_ns INTEGER, total_ns INTEGER,
-  robot0 INTEGER, role0 INTEGER, robot1 INTEGER, role1 INTEGER, robot2 INTEGER, role2 INTEGER,
-  trace BLOB NOT NULL);
+  robot0 INTEGER, role0 INTEGER, robot1 INTEGER, role1 INTEGER, robot2 INTEGER, role2 INTEGER);
+CREATE TABLE chunks (
+  chunk INTEGER PRIMARY KEY, first_frame INTEGER NOT NULL, last_frame INTEGER NOT NULL,
+  items INTEGER NOT NULL, codec INTEGER NOT NULL, raw_bytes INTEGER NOT NULL,
+  xxh64 INTEGER NOT NULL, data BLOB NOT NULL);
 CREATE TABLE role_switches (
   id INTEGER PRIMARY KEY, team INTEGER NOT NULL, frame INTEGER NOT NULL, time_s REAL,
   robot INTEGER NOT NULL, from_role TEXT NOT NULL, to_role TEXT NOT NULL, reason TEXT NOT NULL,

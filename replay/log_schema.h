@@ -11,12 +11,13 @@
 
 namespace vsss::replay::detail {
 
-// 32 KiB pages keep every table of a match at two b-tree levels (one root page written at the
+// 8 KiB pages keep every table of a match at two b-tree levels (one root page written at the
 // start of the file, leaves after it): a file cut short then loses only the rows cut off,
-// whereas with deeper trees the late interior pages take earlier leaves with them.
-inline constexpr int kPageSize = 32768;
+// whereas with deeper trees the late interior pages take earlier leaves with them. Format 1 had
+// 32 KiB, which format 2's chunks (about 23 KB compressed, one to a page) would waste a fifth of.
+inline constexpr int kPageSize = 8192;
 
-// The whole schema, run once by the writer in one transaction.
+// The whole schema (format 2), run once by the writer in one transaction.
 extern const char* const kSchemaSql;
 
 // Commands and robot ids kept as plain columns for the first robots of a tick; the rest (5 vs 5)

@@ -5,6 +5,8 @@
 #include <charconv>
 #include <nlohmann/json.hpp>
 
+#include "replay/summary_recorder.h"
+
 namespace vsss::replay {
 
 namespace {
@@ -23,6 +25,38 @@ std::optional<FinalScore> recorded_final_score(const MatchLogReader& log) {
   const auto b = whole_number(log.final_value("score_blue"));
   if (!y || !b) return std::nullopt;
   return FinalScore{*y, *b};
+}
+
+namespace {
+
+// What summarize_log counts from the small tables and the metadata.
+LogSummary summarize_head(const MatchLogReader& log, std::int64_t budget_ns) {
+  LogSummary s;
+  s.path = log.path();
+  s.meta = log.metadata();
+  s.budget_ns = budget_ns;
+  for (const TeamInfo& t : s.meta.teams) s.traces[t.color];
+  s.score = recorded_final_score(log);
+  s.referee_commands = static_cast<std::int64_t>(log.referee_commands().size());
+  const auto events = log.events();
+  s.events = static_cast<std::int64_t>(events.size());
+  for (const MatchEvent& e : events) s.events_by_kind[e.kind]++;
+  s.damage = log.damage();
+  return s;
+}
+
+}  // namespace
+
+LogSummary summarize_log_file(const std::string& path, std::int64_t budget_ns) {
+  {
+    // No frame: the metadata and the small tables only.
+    const auto head = MatchLogReader::open(path, ReadWindow{.first_frame = 1, .last_frame = 0});
+    if (!head.recorded_summary().empty()) {
+      LogSummary s = summarize_head(head, budget_ns);
+      if (detail::apply_recorded_summary(head.recorded_summary(), s)) return s;
+    }
+  }
+  return summarize_log(MatchLogReader::open(path), budget_ns);
 }
 
 LogSummary summarize_log(const MatchLogReader& log, std::int64_t budget_ns) {

@@ -1,5 +1,6 @@
 // What a match log holds, as plain data: `vsss replay info` renders it as text or JSON, the
-// viewer's /api/match serves it. Reading it scans the traces once.
+// viewer's /api/match serves it. Reading it scans the traces once, or reads the summary a format
+// 2 log stores at close.
 #pragma once
 #include <cstdint>
 #include <map>
@@ -42,6 +43,11 @@ struct LogSummary {
 };
 
 LogSummary summarize_log(const MatchLogReader& log, std::int64_t budget_ns = kTickBudgetNs);
+// The same, reading only the metadata, the small tables and the summary a format 2 log stores
+// at close (under 0.1 s for a full match); a log without one (format 1, cut short, written with
+// replaced items) or asked about another budget is read whole. Damage is then only what the
+// metadata and small tables show: the chunks are not read (`vsss replay verify` reads them).
+LogSummary summarize_log_file(const std::string& path, std::int64_t budget_ns = kTickBudgetNs);
 
 std::string log_summary_text(const LogSummary& s);
 std::string log_summary_json(const LogSummary& s);

@@ -18,9 +18,10 @@ namespace vsss::replay {
 
 // The version of the file layout. A reader reads every minor version of its major (a minor
 // version only adds tables, columns or meta keys) and refuses a newer major.
-inline constexpr int kLogFormatMajor = 1;
-// 1.1: teams.defends_positive_x, events.reason; 1.2: teams.swaps_sides_at_half.
-inline constexpr int kLogFormatMinor = 2;
+// 1.1: teams.defends_positive_x, events.reason; 1.2: teams.swaps_sides_at_half. 2.0: the blobs
+// of about a second of match compressed and checksummed together in `chunks`.
+inline constexpr int kLogFormatMajor = 2;
+inline constexpr int kLogFormatMinor = 0;
 inline constexpr const char* kLogSuffix = ".vsslog";
 
 struct TeamInfo {

@@ -5,12 +5,14 @@
 #include <algorithm>
 #include <charconv>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <set>
 #include <string_view>
 #include <type_traits>
 
+#include "replay/log_chunk.h"
 #include "replay/log_codec.h"
 #include "replay/log_schema.h"
 #include "replay/log_sqlite.h"
@@ -35,6 +37,18 @@ constexpr const char* kFrameColumns =
 constexpr const char* kTickColumns =
     "id, frame, team, time_s, world_ns, coach_ns, total_ns, robot0, role0, robot1, role1, "
     "robot2, role2, trace";
+// Format 2: the same rows without their blobs, which are in `chunks`.
+constexpr const char* kFrameColumns2 =
+    "frame, time_s, ball_seen, ball_x, ball_y, ball_has_velocity, ball_vx, ball_vy";
+constexpr const char* kTickColumns2 =
+    "id, frame, team, time_s, world_ns, coach_ns, total_ns, robot0, role0, robot1, role1, "
+    "robot2, role2";
+// A chunk's data is asked for on its own: SQLite reads every column a statement names, overflow
+// pages included, and a reader of a few seconds must not read the whole match.
+constexpr const char* kChunkColumns = "first_frame, last_frame, items, codec, raw_bytes, xxh64";
+// Far beyond any chunk the writer makes (about 30 KB a second of match, 65 KB for the synthetic
+// worst case), so that a damaged size never makes the reader allocate much.
+constexpr std::int64_t kMaxChunkRawBytes = std::int64_t{64} << 20;
 
 template <class T>
 std::optional<T> parse_int(const std::string& s) {
@@ -109,6 +123,19 @@ std::string key_text(const std::string& table, std::int64_t key) {
   return "row " + std::to_string(key);
 }
 
+// Whether the file is as long as its SQLite header says (page size at byte 16, page count at
+// byte 28, big-endian): a log cut short after it was closed still has the summary written at
+// close in its first pages, which no longer describes it.
+bool as_long_as_its_header_says(const std::string& path, std::uintmax_t file_bytes) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char h[32] = {};
+  if (!in.read(reinterpret_cast<char*>(h), sizeof h)) return false;
+  const std::uint32_t page = h[16] << 8 | h[17];
+  const std::uint32_t pages = std::uint32_t{h[28]} << 24 | h[29] << 16 | h[30] << 8 | h[31];
+  const std::uintmax_t page_bytes = page == 1 ? 65536 : page;
+  return page_bytes * pages <= file_bytes;
+}
+
 bool playing(TeamColor team) {
   return team == TeamColor::Blue || team == TeamColor::Yellow;
 }
@@ -134,6 +161,7 @@ struct MatchLogReader::Impl {
   detail::Database db;  // open during open() only
   MatchMetadata meta;
   std::map<std::string, std::string> finals;
+  std::string summary;  // meta "summary" (format 2, written at close), or empty
   std::map<std::uint64_t, std::string> strings;
   std::vector<std::pair<std::int64_t, RefereeCommand>> referee;
   std::vector<MatchEvent> events;
@@ -191,7 +219,15 @@ struct MatchLogReader::Impl {
   const FrameRef* find_frame(std::int64_t number) const;
   const TickRef* find_tick(TeamColor team, std::int64_t frame) const;
 
+  // The file's format is `major`.`minor` or later.
+  bool at_least(int major, int minor) const {
+    return meta.format_major > major || (meta.format_major == major && meta.format_minor >= minor);
+  }
   void load_meta();
+  // Format 2: the plain rows, then the chunks holding their blobs.
+  void load_chunked(std::int64_t from, std::int64_t to);
+  void add_chunk_item(const detail::ChunkItem& item, std::int64_t from, std::int64_t to,
+                      int& missing_strings);
   void load_teams();
   void load_small_tables();
   void load_frames_and_ticks(const ReadWindow& window);
@@ -376,6 +412,8 @@ void MatchLogReader::Impl::load_meta() {
       traced[0] = true;
     } else if (k == "traced.yellow") {
       traced[1] = true;
+    } else if (k == "summary") {
+      summary = v;
     } else if (k == "writer.dropped_items") {
       note("writer: " + v + " item(s) beyond the format's limits were not recorded");
     }
@@ -386,8 +424,8 @@ void MatchLogReader::Impl::load_teams() {
   std::map<std::int64_t, TeamInfo> teams;
   // Format 1.0 kept the side as text: "extra.blue_on_left", anything but "false" (or no key)
   // meaning blue defended -x, FIRASim's default. Before 1.2 no match changed ends at half time.
-  const bool typed_side = meta.format_minor >= 1;
-  const bool typed_swap = meta.format_minor >= 2;
+  const bool typed_side = at_least(1, 1);
+  const bool typed_swap = at_least(1, 2);
   const auto legacy = meta.extra.find("blue_on_left");
   const bool blue_on_left = legacy == meta.extra.end() || legacy->second != "false";
   const std::string columns = !typed_side ? "team, name, kind"
@@ -447,7 +485,7 @@ void MatchLogReader::Impl::load_small_tables() {
   std::stable_sort(referee.begin(), referee.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
 
-  const bool typed_reason = meta.format_minor >= 1;
+  const bool typed_reason = at_least(1, 1);
   scan("events",
        typed_reason ? "frame, time_s, kind, team, robot, detail, reason"
                     : "frame, time_s, kind, team, robot, detail",
@@ -491,6 +529,7 @@ void MatchLogReader::Impl::load_frames_and_ticks(const ReadWindow& window) {
   const std::int64_t from = std::clamp(window.first_frame, -kMaxKey / 4, kMaxKey / 4);
   const std::int64_t to = std::clamp(window.last_frame, -kMaxKey / 4, kMaxKey / 4);
   if (from > to) return;
+  if (at_least(2, 0)) return load_chunked(from, to);
   scan(
       "frames", kFrameColumns,
       [&](const Statement& s) {
@@ -534,6 +573,153 @@ void MatchLogReader::Impl::load_frames_and_ticks(const ReadWindow& window) {
   if (missing_strings)
     note("strings: " + std::to_string(missing_strings) +
          " RRT purposes refer to a missing string (they read \"?\")");
+}
+
+void MatchLogReader::Impl::load_chunked(std::int64_t from, std::int64_t to) {
+  std::map<std::int64_t, detail::FrameColumns> frame_rows;
+  scan(
+      "frames", kFrameColumns2,
+      [&](const Statement& s) {
+        const std::int64_t number = s.int64(0);
+        try {
+          frame_rows[number] = read_frame_columns(s, 1);
+        } catch (const DecodeError& e) {
+          note("frames: frame " + std::to_string(number) + " damaged (" + e.what() + ")");
+        }
+      },
+      from, to);
+  std::map<std::int64_t, detail::TickColumns> tick_rows[2];
+  scan(
+      "ticks", kTickColumns2,
+      [&](const Statement& s) {
+        try {
+          std::int64_t frame = 0;
+          TeamColor team = TeamColor::None;
+          const detail::TickColumns cols = read_tick_columns(s, 1, frame, team);
+          tick_rows[static_cast<int>(team)][frame] = cols;
+        } catch (const DecodeError& e) {
+          note("ticks: " + key_text("ticks", s.int64(0)) + " damaged (" + e.what() + ")");
+        }
+      },
+      *detail::team_frame_id(from, TeamColor::Blue), *detail::team_frame_id(to, TeamColor::Yellow));
+
+  // A later chunk's item for the same frame replaces an earlier one's, as a replaced row did.
+  std::map<std::int64_t, FrameRef> got_frames;
+  std::map<std::int64_t, TickRef> got_ticks[2];
+  std::vector<std::pair<std::int64_t, std::int64_t>> lost;  // frame ranges of damaged chunks
+  std::string raw;
+  int missing_strings = 0;
+  std::int64_t rowless = 0;  // items whose frames or ticks row is missing or unreadable
+  struct ChunkRow {
+    std::int64_t chunk, first_frame, last_frame, items, codec, raw_bytes;
+    std::uint64_t xxh64;
+  };
+  std::vector<ChunkRow> chunk_rows;
+  scan("chunks", kChunkColumns, [&](const Statement& s) {
+    const ChunkRow c{s.int64(0),
+                     s.int64(1),
+                     s.int64(2),
+                     s.int64(3),
+                     s.int64(4),
+                     s.int64(5),
+                     static_cast<std::uint64_t>(s.int64(6))};
+    if (c.last_frame >= from && c.first_frame <= to) chunk_rows.push_back(c);
+  });
+  Statement data_of;
+  try {
+    data_of = Statement(db, "SELECT data FROM chunks WHERE chunk = ?1");
+  } catch (const SqliteError& e) {
+    if (!chunk_rows.empty()) note(std::string("chunks: unreadable (") + e.what() + ")");
+    chunk_rows.clear();
+  }
+  for (const ChunkRow& c : chunk_rows) {
+    const std::string where = "chunks: chunk " + std::to_string(c.chunk) + " (frames " +
+                              std::to_string(c.first_frame) + " to " +
+                              std::to_string(c.last_frame) + ")";
+    std::vector<detail::ChunkItem> items;
+    try {
+      data_of.reset();
+      data_of.bind(1, c.chunk);
+      if (!data_of.step()) throw DecodeError("its row went missing");
+      items = detail::open_chunk(c.chunk, c.codec, c.xxh64, c.raw_bytes, data_of.blob(0), raw,
+                                 kMaxChunkRawBytes);
+      if (static_cast<std::int64_t>(items.size()) != c.items)
+        throw DecodeError("holds another number of items than its row says");
+      for (const auto& item : items)
+        if (item.frame < c.first_frame || item.frame > c.last_frame)
+          throw DecodeError("holds a frame outside its range");
+    } catch (const DecodeError& e) {
+      lost.emplace_back(c.first_frame, c.last_frame);
+      note(where + " damaged (" + e.what() + "), its frames are lost");
+      continue;
+    } catch (const SqliteError& e) {
+      lost.emplace_back(c.first_frame, c.last_frame);
+      note(where + " unreadable (" + e.what() + "), its frames are lost");
+      continue;
+    }
+    for (const auto& item : items) {
+      if (item.frame < from || item.frame > to) continue;
+      const std::size_t offset = arena.size();
+      try {
+        if (item.kind == detail::ChunkItemKind::Frame) {
+          const auto row = frame_rows.find(item.frame);
+          if (row == frame_rows.end()) {
+            ++rowless;  // its row is missing or unreadable
+            continue;
+          }
+          detail::decode_frame(item.frame, row->second, item.blob);
+          arena.append(item.blob);
+          got_frames[item.frame] = {item.frame, row->second, offset, item.blob.size()};
+        } else {
+          const int team = static_cast<int>(item.kind) - 1;
+          const auto& rows = tick_rows[team];
+          const auto row = rows.find(item.frame);
+          if (row == rows.end()) {
+            ++rowless;
+            continue;
+          }
+          TickRef ref{item.frame, row->second, offset, item.blob.size()};
+          arena.append(item.blob);
+          decode(ref, missing_strings);
+          got_ticks[team][item.frame] = ref;
+          traced[team] = true;
+        }
+      } catch (const DecodeError& e) {
+        arena.resize(offset);
+        note((item.kind == detail::ChunkItemKind::Frame
+                  ? "frames: frame " + std::to_string(item.frame)
+                  : "ticks: frame " + std::to_string(item.frame) + " " +
+                        to_string(static_cast<TeamColor>(static_cast<int>(item.kind) - 1))) +
+             " damaged (" + e.what() + ")");
+      }
+    }
+  }
+  if (missing_strings)
+    note("strings: " + std::to_string(missing_strings) +
+         " RRT purposes refer to a missing string (they read \"?\")");
+
+  // Rows whose blob no chunk holds, outside the chunks already reported: a chunks row lost.
+  auto in_lost = [&](std::int64_t frame) {
+    for (const auto& [a, b] : lost)
+      if (frame >= a && frame <= b) return true;
+    return false;
+  };
+  std::int64_t orphans = 0;
+  for (const auto& [number, cols] : frame_rows)
+    if (!got_frames.count(number) && !in_lost(number)) ++orphans;
+  for (int team = 0; team < 2; ++team)
+    for (const auto& [frame, cols] : tick_rows[team])
+      if (!got_ticks[team].count(frame) && !in_lost(frame)) ++orphans;
+  if (orphans)
+    note("chunks: " + std::to_string(orphans) +
+         " frame or tick rows have no blob in any chunk (a chunk is missing)");
+  if (rowless)
+    note("chunks: " + std::to_string(rowless) +
+         " blobs have no readable frame or tick row to decode with (they are lost)");
+
+  for (auto& [number, ref] : got_frames) frames.push_back(ref);
+  for (int team = 0; team < 2; ++team)
+    for (auto& [frame, ref] : got_ticks[team]) ticks[team].push_back(ref);
 }
 
 void MatchLogReader::Impl::find_complete_range() {
@@ -590,13 +776,23 @@ MatchLogReader MatchLogReader::open(const std::string& path, const ReadWindow& w
   } catch (const SqliteError& e) {
     throw std::runtime_error(std::string(e.what()));
   }
+  // One read transaction, so that a log still being written is read as one snapshot: rows and
+  // the chunk holding their blobs are committed together.
+  try {
+    d->db.exec("BEGIN");
+  } catch (const SqliteError&) {
+    // A file too damaged for that fails below, saying why.
+  }
   d->load_meta();
+  std::error_code size_error;
+  const auto file_bytes = std::filesystem::file_size(path, size_error);
+  if (!d->summary.empty() && (size_error || !as_long_as_its_header_says(path, file_bytes)))
+    d->summary.clear();
   d->load_teams();
   d->load_small_tables();
   // The blobs of a whole match make most of the file: reserve for them once.
-  std::error_code size_error;
-  const auto file_bytes = std::filesystem::file_size(path, size_error);
-  if (!size_error && window.first_frame <= kMaxKey / 4 && window.last_frame >= -kMaxKey / 4)
+  if (!size_error && window.first_frame <= window.last_frame && window.first_frame <= kMaxKey / 4 &&
+      window.last_frame >= -kMaxKey / 4)
     d->arena.reserve(static_cast<std::size_t>(std::min<std::uintmax_t>(file_bytes, 1u << 30)));
   d->load_frames_and_ticks(window);
   d->find_complete_range();
@@ -628,6 +824,24 @@ std::int64_t MatchLogReader::first_frame() const {
 
 std::int64_t MatchLogReader::last_frame() const {
   return impl_->last;
+}
+
+std::int64_t MatchLogReader::first_recorded_frame() const {
+  const Impl& d = *impl_;
+  std::optional<std::int64_t> v;
+  if (!d.frames.empty()) v = d.frames.front().number;
+  for (const auto& t : d.ticks)
+    if (!t.empty()) v = std::min(v.value_or(t.front().frame), t.front().frame);
+  return v.value_or(-1);
+}
+
+std::int64_t MatchLogReader::last_recorded_frame() const {
+  const Impl& d = *impl_;
+  std::optional<std::int64_t> v;
+  if (!d.frames.empty()) v = d.frames.back().number;
+  for (const auto& t : d.ticks)
+    if (!t.empty()) v = std::max(v.value_or(t.back().frame), t.back().frame);
+  return v.value_or(-2);
 }
 
 std::optional<Frame> MatchLogReader::frame(std::int64_t number) const {
@@ -699,6 +913,14 @@ std::vector<std::string> MatchLogReader::damage() const {
   if (impl_->damage_dropped)
     out.push_back("... and " + std::to_string(impl_->damage_dropped) + " more damage reports");
   return out;
+}
+
+const std::map<std::string, std::string>& MatchLogReader::final_values() const {
+  return impl_->finals;
+}
+
+const std::string& MatchLogReader::recorded_summary() const {
+  return impl_->summary;
 }
 
 std::string MatchLogReader::final_value(const std::string& key) const {

@@ -3,7 +3,8 @@
 // a call throw or crash once open() has succeeded: what can be read is read, unreadable rows
 // are skipped and damage() says what was lost.
 // open() reads the whole file (or the window of frames asked for), read-only, and keeps the rows
-// that decode in memory in their encoded form (about the file's size, 40 MB for a full match);
+// that decode in memory in their encoded form (about the file's size, 40 MB for a full match;
+// for format 2, the decompressed blobs of its chunks, about 18 MB);
 // every later call answers from there, consistently with what open() found, and the file is closed
 // again. Opened during a live recording, a reader sees what had been committed by then. A reader is
 // immutable after open(): its const methods may be called from several threads.
@@ -11,6 +12,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -54,6 +56,11 @@ class MatchLogReader {
   std::int64_t first_frame() const;
   std::int64_t last_frame() const;
 
+  // The smallest and largest frame number of any frame or trace read, complete or not (-1 and
+  // -2 when none): the whole range frame() and trace() answer for.
+  std::int64_t first_recorded_frame() const;
+  std::int64_t last_recorded_frame() const;
+
   // Any frame or trace the file holds, complete frame or not; nullopt when absent or damaged.
   // RRT trees (tree_vertex_m, tree_edge) come back empty: replay regenerates them.
   std::optional<Frame> frame(std::int64_t number) const;
@@ -81,6 +88,11 @@ class MatchLogReader {
   std::vector<std::string> damage() const;
   // A value set with MatchLogWriter::set_final, or "" when absent.
   std::string final_value(const std::string& key) const;
+  // Every value set with MatchLogWriter::set_final, by key.
+  const std::map<std::string, std::string>& final_values() const;
+  // The summary the writer stored at close (format 2: meta "summary", JSON, read by
+  // summarize_log_file); empty for a log cut short or of format 1.
+  const std::string& recorded_summary() const;
 
  private:
   struct Impl;

@@ -22,9 +22,11 @@
 #include "core/version.h"
 #include "platform/output_path.h"
 #include "platform/staged_output_file.h"
+#include "replay/log_chunk.h"
 #include "replay/log_codec.h"
 #include "replay/log_schema.h"
 #include "replay/log_sqlite.h"
+#include "replay/summary_recorder.h"
 
 namespace vsss::replay {
 
@@ -53,10 +55,17 @@ constexpr std::size_t kQueueReserve = 8192;
 // The tick wakes the writer only when this many items wait; otherwise the writer polls.
 constexpr std::size_t kWakeItems = 256;
 constexpr auto kPollPeriod = std::chrono::milliseconds(20);
-// Commit policy: what a SIGKILL may lose.
-constexpr int kCommitFrames = 30;
-constexpr double kCommitMatchSeconds = 0.5;
+// Chunk policy, which is also the commit policy (a chunk is committed with its rows): what a
+// SIGKILL may lose. A second of match compresses well, and loses little.
+constexpr int kChunkFrames = 60;
+constexpr double kChunkMatchSeconds = 1.0;
 constexpr auto kCommitWallTime = std::chrono::milliseconds(250);
+// Also ended early past this many bytes of blobs, far beyond a real second (30 KB), so that a
+// chunk stays well inside what a reader accepts.
+constexpr std::int64_t kChunkMaxRawBytes = std::int64_t{8} << 20;
+// zstd's default level: the slower ones take only a few per cent more off these bit streams
+// (docs/log-format.md, "Size").
+constexpr int kZstdLevel = 3;
 constexpr std::int64_t kNoFrame = std::numeric_limits<std::int64_t>::min();
 
 // SQLite's files beside a database: a log replaced takes them along, and a new log never opens
@@ -113,8 +122,8 @@ struct MatchLogWriter::Impl {
   int uncaught = std::uncaught_exceptions();
   std::uint64_t match_seed = 0;
   detail::Database db;
-  detail::Statement insert_frame, insert_tick, insert_switch, delete_switches, insert_referee,
-      insert_event, insert_latency, put_meta, insert_string;
+  detail::Statement insert_frame, insert_tick, insert_chunk, insert_switch, delete_switches,
+      insert_referee, insert_event, insert_latency, put_meta, insert_string;
 
   // Used by the writer thread only.
   detail::BitWriter blob;
@@ -127,9 +136,12 @@ struct MatchLogWriter::Impl {
   std::vector<TraceItem> pending_ticks;
   std::int64_t last_tick_frame[3] = {kNoFrame, kNoFrame, kNoFrame};
   bool in_txn = false;
-  int frames_in_txn = 0;
-  std::optional<double> txn_first_time_s;
   Clock::time_point txn_begin;
+  detail::ChunkBuilder chunk;
+  std::int64_t chunk_number = 0;
+  int frames_in_chunk = 0;
+  std::optional<double> chunk_first_time_s;
+  detail::SummaryRecorder summary;
   std::string error;         // the first write failure; later items are dropped
   std::int64_t dropped = 0;  // items that could not be encoded (beyond the format's limits)
 
@@ -155,6 +167,8 @@ struct MatchLogWriter::Impl {
   void write_frame(const Frame& f);
   void write_trace(TeamColor team, const TickTrace& t);
   void flush_ticks();
+  // Writes the chunk being built (its rows are in the open transaction) and commits.
+  void finish_chunk();
   void write_referee(const RefereeItem& r);
   void write_event(const MatchEvent& e);
   void write_latency(const LatencySample& s);
@@ -225,8 +239,8 @@ void MatchLogWriter::Impl::open_database(const MatchMetadata& meta) {
 }
 
 void MatchLogWriter::Impl::release_statements() {
-  for (auto* s : {&insert_frame, &insert_tick, &insert_switch, &delete_switches, &insert_referee,
-                  &insert_event, &insert_latency, &put_meta, &insert_string})
+  for (auto* s : {&insert_frame, &insert_tick, &insert_chunk, &insert_switch, &delete_switches,
+                  &insert_referee, &insert_event, &insert_latency, &put_meta, &insert_string})
     *s = detail::Statement();
 }
 
@@ -274,12 +288,16 @@ void MatchLogWriter::Impl::prepare() {
   insert_frame = detail::Statement(
       db,
       "INSERT OR REPLACE INTO frames (frame, time_s, ball_seen, ball_x, ball_y, "
-      "ball_has_velocity, ball_vx, ball_vy, robots) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)");
+      "ball_has_velocity, ball_vx, ball_vy) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
   insert_tick = detail::Statement(
       db,
       "INSERT OR REPLACE INTO ticks (id, frame, team, time_s, world_ns, coach_ns, total_ns, "
-      "robot0, role0, robot1, role1, robot2, role2, trace) "
-      "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14)");
+      "robot0, role0, robot1, role1, robot2, role2) "
+      "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13)");
+  insert_chunk = detail::Statement(
+      db,
+      "INSERT INTO chunks (chunk, first_frame, last_frame, items, codec, raw_bytes, xxh64, data) "
+      "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
   insert_switch = detail::Statement(
       db,
       "INSERT INTO role_switches (team, frame, time_s, robot, from_role, to_role, reason, costs) "
@@ -325,7 +343,7 @@ void MatchLogWriter::Impl::run() {
         Clock::now() - txn_begin >= kCommitWallTime) {
       try {
         flush_ticks();
-        commit();
+        finish_chunk();
       } catch (const std::exception& e) {
         error = e.what();
       }
@@ -368,8 +386,6 @@ void MatchLogWriter::Impl::begin() {
   if (in_txn) return;
   db.exec("BEGIN");
   in_txn = true;
-  frames_in_txn = 0;
-  txn_first_time_s.reset();
   txn_begin = Clock::now();
 }
 
@@ -396,14 +412,14 @@ void MatchLogWriter::Impl::flush_ticks() {
 
 void MatchLogWriter::Impl::write_frame(const Frame& f) {
   flush_ticks();  // the previous frame's
-  // Committing before a new frame, never after one, ends each transaction after the traces of
-  // its last frame: what survives a kill is whole frames.
-  if (in_txn && (frames_in_txn >= kCommitFrames ||
-                 (txn_first_time_s && f.time_s - *txn_first_time_s >= kCommitMatchSeconds)))
-    commit();
+  // Ending a chunk before a new frame, never after one, ends it after the traces of its last
+  // frame: what survives a kill is whole frames.
+  if (frames_in_chunk >= kChunkFrames || chunk.raw_bytes() >= kChunkMaxRawBytes ||
+      (chunk_first_time_s && f.time_s - *chunk_first_time_s >= kChunkMatchSeconds))
+    finish_chunk();
   begin();
-  if (!txn_first_time_s) txn_first_time_s = f.time_s;
-  ++frames_in_txn;
+  if (!chunk_first_time_s) chunk_first_time_s = f.time_s;
+  ++frames_in_chunk;
 
   detail::encode_frame(f, frame_cols, blob);
   auto& s = insert_frame;
@@ -415,9 +431,30 @@ void MatchLogWriter::Impl::write_frame(const Frame& f) {
   s.bind(6, std::int64_t{frame_cols.ball_has_velocity});
   s.bind(7, frame_cols.ball_vx);
   s.bind(8, frame_cols.ball_vy);
-  const std::string& bytes = blob.bytes();
-  s.bind_blob(9, bytes.data(), bytes.size());
   s.run();
+  chunk.add(detail::ChunkItemKind::Frame, f.number, blob.bytes());
+  summary.frame(f.number);
+}
+
+void MatchLogWriter::Impl::finish_chunk() {
+  if (!chunk.empty()) {
+    begin();
+    const detail::StoredChunk c = chunk.finish(chunk_number, kZstdLevel);
+    auto& s = insert_chunk;
+    s.bind(1, chunk_number);
+    s.bind(2, c.first_frame);
+    s.bind(3, c.last_frame);
+    s.bind(4, c.items);
+    s.bind(5, std::int64_t{c.codec});
+    s.bind(6, c.raw_bytes);
+    s.bind(7, static_cast<std::int64_t>(c.xxh64));
+    s.bind_blob(8, c.data.data(), c.data.size());
+    s.run();
+    ++chunk_number;
+  }
+  frames_in_chunk = 0;
+  chunk_first_time_s.reset();
+  commit();
 }
 
 std::uint64_t MatchLogWriter::Impl::intern(const std::string& text) {
@@ -448,9 +485,11 @@ void MatchLogWriter::Impl::write_trace(TeamColor team, const TickTrace& t) {
     s.bind(8 + 2 * i, slot.robot_id);
     s.bind(9 + 2 * i, slot.role);
   }
-  const std::string& bytes = blob.bytes();
-  s.bind_blob(14, bytes.data(), bytes.size());
   s.run();
+  chunk.add(
+      team == TeamColor::Blue ? detail::ChunkItemKind::BlueTick : detail::ChunkItemKind::YellowTick,
+      t.frame_number, blob.bytes());
+  summary.trace(team, t);
 
   // A replaced tick takes its switches with it.
   auto& last = last_tick_frame[static_cast<int>(team)];
@@ -534,6 +573,18 @@ void MatchLogWriter::Impl::finish() {
     }
   };
   attempt([this] { flush_ticks(); });
+  attempt([this] { finish_chunk(); });
+  // Only a log closed after every write succeeded has a summary: `replay info` trusts it.
+  if (error.empty()) {
+    if (const auto json = summary.json()) {
+      attempt([&] {
+        begin();
+        put_meta.bind(1, std::string_view("summary"));
+        put_meta.bind(2, *json);
+        put_meta.run();
+      });
+    }
+  }
   if (dropped > 0) {
     attempt([this] {
       begin();

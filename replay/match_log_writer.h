@@ -1,8 +1,9 @@
 // Records a match into a .vsslog file (replay/match_log.h) without ever making the tick wait
-// for the disk: add_* move the item into a queue and return; a background thread encodes and
-// writes batches in SQLite transactions, committing at least every 0.5 s of match time (or 30
-// frames, or 0.25 s of wall time when frames stop coming), so a recording killed with SIGKILL
-// still holds everything up to about its last half second.
+// for the disk: add_* move the item into a queue and return; a background thread encodes, inserts
+// the rows and gathers the blobs into chunks of 60 frames or 1 s of match (replay/log_chunk.h),
+// committing each chunk with its rows (or after 0.25 s of wall time when frames stop coming), so
+// a recording killed with SIGKILL still holds everything up to the chunk being filled, at most
+// its last second. At close it stores the summary `replay info` reads (meta "summary").
 // Nothing at the path is ever destroyed (platform/output_path.h): an existing log is replaced
 // only with LogWriterOptions::replace, and only when it is a regular file. A log is written as
 // PATH.partial and renamed onto PATH when closed, so that PATH never holds a log cut short and an

@@ -11,7 +11,7 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev
   libbox2d-dev
   libsqlite3-dev sqlite3
-  libzstd-dev zlib1g-dev
+  libzstd-dev libxxhash-dev zlib1g-dev
   libpugixml-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   libopencv-dev libgraphviz-dev graphviz
   libprotobuf-dev protobuf-compiler

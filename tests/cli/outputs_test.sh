@@ -63,8 +63,11 @@ rm "$log"
 expect_exit 2 "$vsss" simulate --duration 2 --out "$log"
 echo "$err" | grep -qF "$log.partial exists" || fail "message: $err"
 
-# A log cut short: nothing to verify is not "ok".
-head -c 300000 "$dir/b.copy" > "$dir/cut.vsslog"
+# A log cut short: nothing to verify is not "ok". The first 20 pages of 8 KiB of a 10 s match hold
+# the schema, the small tables and the configuration files, and none of its chunks (a 2 s match
+# fits whole in them).
+"$vsss" simulate --seed 2 --duration 10 --out "$dir/long.vsslog" >/dev/null || fail "simulate 10 s"
+head -c 163840 "$dir/long.vsslog" > "$dir/cut.vsslog"
 out=$("$vsss" replay verify "$dir/cut.vsslog" 2>/dev/null)
 rc=$?
 [ $rc = 1 ] || fail "verify of a cut log exited $rc: $out"

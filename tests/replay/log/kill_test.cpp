@@ -1,11 +1,13 @@
 // A recording killed mid-match (SIGKILL, or an exit that never closes the writer) opens
-// afterwards with every frame up to about half a second before the kill, exactly as written:
+// afterwards with every frame up to the chunk being filled (at most a second before the kill:
+// docs/log-format.md, "Writing, and what survives a crash"), exactly as written:
 // as PATH.partial, the log that was at PATH untouched, for a simulated match; at PATH for a live
 // one, written there from the start so that a reader may open a recording in progress.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <fstream>
 #include <iterator>
@@ -103,15 +105,15 @@ void check_killed_recording(Death death, Recording recording) {
   EXPECT_TRUE(reader.damage().empty()) << reader.damage().front();
 }
 
-TEST(MatchLogKilled, SigkillKeepsAllButTheLastHalfSecondInThePartialFile) {
+TEST(MatchLogKilled, SigkillKeepsAllButTheLastSecondInThePartialFile) {
   check_killed_recording(Death::Sigkill, Recording::Simulated);
 }
 
-TEST(MatchLogKilled, ExitWithoutCloseKeepsAllButTheLastHalfSecondInThePartialFile) {
+TEST(MatchLogKilled, ExitWithoutCloseKeepsAllButTheLastSecondInThePartialFile) {
   check_killed_recording(Death::ExitWithoutClose, Recording::Simulated);
 }
 
-TEST(MatchLogKilled, SigkillOfALiveRecordingKeepsAllButTheLastHalfSecond) {
+TEST(MatchLogKilled, SigkillOfALiveRecordingKeepsAllButTheLastSecond) {
   check_killed_recording(Death::Sigkill, Recording::Live);
 }
 
@@ -141,6 +143,64 @@ TEST(MatchLogLive, ReaderDuringRecordingSeesCommittedFrames) {
   writer.close();  // the reader has let the file go: the WAL folds back into it
   EXPECT_FALSE(std::filesystem::exists(path + "-wal"));
   EXPECT_TRUE(MatchLogReader::open(path).frame(100));
+}
+
+// The viewer follows a live log by opening it again and again: every time, the reader sees whole
+// chunks only (each committed with its rows), no damage, and frames that only ever grow, each
+// exactly as written.
+TEST(MatchLogLive, AReaderPollingAGrowingLogSeesWholeChunksAndNoDamage) {
+  TempDir dir;
+  const std::string path = dir.file("growing.vsslog");
+  constexpr int kFrames = 360;
+  std::vector<Frame> frames;
+  std::vector<TickTrace> blue;
+  {
+    SyntheticMatch match({.seed = 12});
+    for (int i = 0; i < kFrames; ++i) {
+      frames.push_back(match.next_frame());
+      blue.push_back(match.trace(TeamColor::Blue));
+    }
+  }
+  SyntheticMatch match({.seed = 12});
+  LogWriterOptions options;
+  options.readable_while_recording = true;
+  MatchLogWriter writer(path, match.metadata(), options);
+  std::atomic<bool> done{false};
+  std::thread recorder([&] {
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < kFrames; ++i) {
+      // Four times real time.
+      std::this_thread::sleep_until(start + std::chrono::duration<double>(i / 240.0));
+      writer.add_frame(frames[i]);
+      writer.add_trace(TeamColor::Blue, blue[i]);
+    }
+    done = true;
+  });
+  std::int64_t seen = -1;
+  int polls = 0;
+  while (!done) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(60));
+    const auto reader = MatchLogReader::open(path);
+    ++polls;
+    ASSERT_TRUE(reader.damage().empty()) << reader.damage().front();
+    ASSERT_GE(reader.last_frame(), seen);
+    seen = reader.last_frame();
+    if (seen < 0) continue;
+    EXPECT_EQ(reader.frame_count(), seen + 1);
+    for (std::int64_t i = 0; i <= seen; i += 7) {
+      const auto f = reader.frame(i);
+      ASSERT_TRUE(f) << i;
+      EXPECT_EQ(*f, frames[i]);
+      const auto t = reader.trace(TeamColor::Blue, i);
+      ASSERT_TRUE(t) << i;
+      expect_same_trace(blue[i], *t);
+    }
+  }
+  recorder.join();
+  writer.close();
+  EXPECT_GE(polls, 10);
+  EXPECT_GE(seen, 0) << "the reader never saw a chunk during the recording";
+  EXPECT_EQ(MatchLogReader::open(path).last_frame(), kFrames - 1);
 }
 
 }  // namespace

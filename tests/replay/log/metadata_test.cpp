@@ -98,7 +98,9 @@ TEST(MatchLogVersion, NewerMajorIsRefusedWithAClearMessage) {
   write_synthetic_match(path, 10);
   set_meta(path, "format_major", "3");
   const std::string error = open_error(path);
-  EXPECT_NE(error.find("log format 3.x is newer than this program reads (1.x)"), std::string::npos)
+  EXPECT_NE(error.find("log format 3.x is newer than this program reads (" +
+                       std::to_string(kLogFormatMajor) + ".x)"),
+            std::string::npos)
       << error;
   EXPECT_NE(error.find(path), std::string::npos) << error;
 }
@@ -135,7 +137,12 @@ TEST(MatchLogSides, AFormat11LogReadsAsNoSwap) {
   TempDir dir;
   const std::string path = dir.file("format_1_1.vsslog");
   { MatchLogWriter writer(path, sample_metadata()); }
+  // Made a format 1.1 file: the blob columns back, no chunks, no swap column.
   sql(path, "ALTER TABLE teams DROP COLUMN swaps_sides_at_half");
+  sql(path, "ALTER TABLE frames ADD COLUMN robots BLOB");
+  sql(path, "ALTER TABLE ticks ADD COLUMN trace BLOB");
+  sql(path, "DROP TABLE chunks");
+  set_meta(path, "format_major", "1");
   set_meta(path, "format_minor", "1");
   const auto reader = MatchLogReader::open(path);
   EXPECT_EQ(reader.metadata().format_minor, 1);

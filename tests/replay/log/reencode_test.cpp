@@ -1,8 +1,9 @@
 // The blob codec writes exactly the bytes of the logs already written: every frame and trace of a
 // log, decoded and encoded again, gives back the stored blob byte for byte and the stored plain
 // columns. Checked on a simulated match with vision noise, on a synthetic one full of awkward
-// values, on the format 1.0 log of the previous release (tests/data/logs/), and on any logs
+// values, on the format 1.0 and 1.2 logs of earlier releases (tests/data/logs/), and on any logs
 // named in VSSS_REENCODE_LOGS (colon separated): logs written by an older build, for instance.
+// A format 2 log holds the same blobs in its chunks (replay/log_chunk.h), which are checked too.
 #include <sqlite3.h>
 
 #include <cmath>
@@ -13,6 +14,7 @@
 
 #include "core/clock/clock.h"
 #include "core/team/team_config.h"
+#include "replay/log_chunk.h"
 #include "replay/log_codec.h"
 #include "replay/log_schema.h"
 #include "replay/log_sqlite.h"
@@ -25,6 +27,32 @@ namespace {
 using detail::Statement;
 
 constexpr const char* kReleaseLog = "tests/data/logs/format_1_0.vsslog";
+constexpr const char* kFormat12Log = "tests/data/logs/format_1_2.vsslog";
+
+// The blobs of a log, by (chunk item kind, frame): from the rows' blob columns (format 1) or from
+// the chunks, each of which must pass its checksum and decompress (format 2).
+using Blobs = std::map<std::pair<int, std::int64_t>, std::string>;
+
+Blobs blobs_of(const detail::Database& db, int format_major) {
+  Blobs out;
+  if (format_major < 2) {
+    Statement f(db, "SELECT frame, robots FROM frames");
+    while (f.step()) out[{0, f.int64(0)}] = std::string(f.blob(1));
+    Statement t(db, "SELECT frame, team, trace FROM ticks");
+    while (t.step()) out[{1 + static_cast<int>(t.int64(1)), t.int64(0)}] = std::string(t.blob(2));
+    return out;
+  }
+  Statement c(db, "SELECT chunk, codec, xxh64, raw_bytes, data FROM chunks ORDER BY chunk");
+  std::string raw;
+  while (c.step()) {
+    const auto items =
+        detail::open_chunk(c.int64(0), c.int64(1), static_cast<std::uint64_t>(c.int64(2)),
+                           c.int64(3), c.blob(4), raw, std::int64_t{1} << 30);
+    for (const auto& item : items)
+      out[{static_cast<int>(item.kind), item.frame}] = std::string(item.blob);
+  }
+  return out;
+}
 
 // A REAL column as the reader sees it: NULL reads NaN and is flagged.
 double real_column(const Statement& s, int c, bool& null_flag) {
@@ -47,10 +75,10 @@ struct Counts {
   int frames = 0, ticks = 0;
 };
 
-void reencode_frames(const detail::Database& db, Counts& n) {
+void reencode_frames(const detail::Database& db, const Blobs& blobs, Counts& n) {
   Statement s(db,
               "SELECT frame, time_s, ball_seen, ball_x, ball_y, ball_has_velocity, ball_vx, "
-              "ball_vy, robots FROM frames ORDER BY frame");
+              "ball_vy FROM frames ORDER BY frame");
   detail::BitWriter w;
   while (s.step()) {
     const std::int64_t number = s.int64(0);
@@ -63,7 +91,9 @@ void reencode_frames(const detail::Database& db, Counts& n) {
     stored.ball_has_velocity = s.int64(5) != 0;
     stored.ball_vx = real_column(s, 6, stored.any_null);
     stored.ball_vy = real_column(s, 7, stored.any_null);
-    const std::string_view blob = s.blob(8);
+    const auto found = blobs.find({0, number});
+    ASSERT_NE(found, blobs.end()) << "no blob";
+    const std::string_view blob = found->second;
 
     const Frame f = detail::decode_frame(number, stored, blob);
     detail::FrameColumns cols;
@@ -80,7 +110,8 @@ void reencode_frames(const detail::Database& db, Counts& n) {
   }
 }
 
-void reencode_ticks(const detail::Database& db, std::uint64_t match_seed, Counts& n) {
+void reencode_ticks(const detail::Database& db, const Blobs& blobs, std::uint64_t match_seed,
+                    Counts& n) {
   std::map<std::uint64_t, std::string> text_of;
   std::map<std::string, std::uint64_t> id_of;
   Statement strings(db, "SELECT id, text FROM strings");
@@ -97,7 +128,7 @@ void reencode_ticks(const detail::Database& db, std::uint64_t match_seed, Counts
 
   Statement s(db,
               "SELECT id, frame, time_s, world_ns, coach_ns, total_ns, robot0, role0, robot1, "
-              "role1, robot2, role2, trace FROM ticks ORDER BY id");
+              "role1, robot2, role2 FROM ticks ORDER BY id");
   detail::BitWriter w;
   while (s.step()) {
     SCOPED_TRACE("ticks row " + std::to_string(s.int64(0)));
@@ -113,7 +144,9 @@ void reencode_ticks(const detail::Database& db, std::uint64_t match_seed, Counts
       slot.robot_id = s.int64(6 + 2 * i);
       slot.role = s.int64(7 + 2 * i);
     }
-    const std::string_view blob = s.blob(12);
+    const auto found = blobs.find({1 + static_cast<int>(s.int64(0) % 2), s.int64(1)});
+    ASSERT_NE(found, blobs.end()) << "no blob";
+    const std::string_view blob = found->second;
 
     int missing = 0;
     const TickTrace t = detail::decode_trace(s.int64(1), stored, blob, match_seed, lookup, missing);
@@ -143,9 +176,13 @@ Counts reencode_log(const std::string& path) {
   std::uint64_t match_seed = 0;
   Statement seed(db, "SELECT value FROM meta WHERE key = 'match_seed'");
   if (seed.step()) match_seed = std::stoull(seed.text(0));
+  Statement major(db, "SELECT value FROM meta WHERE key = 'format_major'");
+  const int format_major = major.step() ? std::stoi(major.text(0)) : 0;
+  const Blobs blobs = blobs_of(db, format_major);
   Counts n;
-  reencode_frames(db, n);
-  reencode_ticks(db, match_seed, n);
+  reencode_frames(db, blobs, n);
+  reencode_ticks(db, blobs, match_seed, n);
+  EXPECT_EQ(static_cast<std::size_t>(n.frames + n.ticks), blobs.size()) << "blobs without a row";
   std::cout << path << ": " << n.frames << " frame blobs and " << n.ticks
             << " trace blobs re-encoded byte for byte\n";
   return n;
@@ -186,6 +223,14 @@ TEST(MatchLogReencode, TheReleaseLog) {
   const Counts n = reencode_log(kReleaseLog);
   EXPECT_EQ(n.frames, 1800);
   EXPECT_EQ(n.ticks, 1800);
+}
+
+// Bytes the last release of format 1 wrote (format 1.2, 12 s of vsss against vsss).
+TEST(MatchLogReencode, TheFormat12ReleaseLog) {
+  ASSERT_TRUE(std::filesystem::exists(kFormat12Log)) << kFormat12Log << " is missing";
+  const Counts n = reencode_log(kFormat12Log);
+  EXPECT_EQ(n.frames, 720);
+  EXPECT_EQ(n.ticks, 1440);
 }
 
 TEST(MatchLogReencode, LogsNamedInTheEnvironment) {
