@@ -87,9 +87,11 @@ std::vector<ChunkItem> open_chunk(std::int64_t number, std::int64_t codec, std::
   raw.resize(static_cast<std::size_t>(raw_bytes));
   const std::size_t n = ZSTD_decompress(raw.data(), raw.size(), data.data(), data.size());
   if (ZSTD_isError(n) || n != raw.size()) throw DecodeError("does not decompress");
+  return split_chunk(raw);
+}
 
+std::vector<ChunkItem> split_chunk(std::string_view all) {
   std::vector<ChunkItem> items;
-  const std::string_view all(raw);
   std::size_t pos = 0;
   std::int64_t first = 0;
   while (pos < all.size()) {

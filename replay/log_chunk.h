@@ -54,6 +54,10 @@ class ChunkBuilder {
 // The checksum a stored chunk must carry.
 std::uint64_t chunk_checksum(std::int64_t number, std::string_view data);
 
+// Splits a decompressed chunk into its items (views into `raw`); throws DecodeError when an item
+// does not fit.
+std::vector<ChunkItem> split_chunk(std::string_view raw);
+
 // Checks the checksum, decompresses into `raw` (at most `max_raw_bytes`) and splits it into
 // its items; throws DecodeError saying what is wrong (a checksum that does not match, a size
 // or an item that does not fit).
