@@ -22,7 +22,7 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev
   libbox2d-dev
   libsqlite3-dev sqlite3
-  libzstd-dev zlib1g-dev
+  libzstd-dev libxxhash-dev zlib1g-dev
   libpugixml-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   # Only the four OpenCV modules the video writer uses (cmake/FindVsssOpenCV.cmake): Debian's
   # libopencv-dev would add every other module and 114 packages more (88 MB: Qt, VTK, Open MPI).
