@@ -177,8 +177,15 @@ ApiResponse match(const LogSnapshot& s, const Query&) {
   return json_response(j.dump());
 }
 
+// A frame inside the log's range that its file lost (damage: the timeline's gaps).
+void require_readable(const LoadedLog& log, std::int64_t frame) {
+  if (!log.reader().frame(frame))
+    throw Refusal{404, fmt::format("frame {} is not in the log: it was lost to damage", frame)};
+}
+
 ApiResponse frame(const LogSnapshot& s, const Query& q) {
   const std::int64_t n = frame_in_log(s, q.required_integer("frame"));
+  require_readable(s.holding(n), n);
   return json_response(frame_body(s.holding(n), n, frame_request(s.holding(n))));
 }
 
@@ -204,6 +211,7 @@ ApiResponse frames(const LogSnapshot& s, const Query& q) {
 ApiResponse rrt(const LogSnapshot& s, const Query& q) {
   const std::int64_t n = frame_in_log(s, q.required_integer("frame"));
   const LoadedLog& log = s.holding(n);
+  require_readable(log, n);
   replay::InspectionRequest r = frame_request(log);
   r.regenerate_trees = true;
   if (const auto team = q.team()) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <httplib.h>
 #include <netinet/in.h>
+#include <sqlite3.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -391,6 +392,32 @@ TEST_F(ViewerApiTest, TheLogIsNeverModified) {
   EXPECT_EQ(std::filesystem::last_write_time(path()), before);
   for (const char* suffix : {"-wal", "-shm", "-journal"})
     EXPECT_FALSE(std::filesystem::exists(path() + suffix)) << suffix;
+}
+
+// A log with frames lost (their rows gone, as damage leaves them): the timeline lists the gap, a
+// lost frame is a 404 that says so, and the frames around it are served.
+TEST_F(ViewerApiTest, FramesLostToDamageAreGaps) {
+  const std::string damaged = dir_->file("damaged.vsslog");
+  std::filesystem::copy_file(path(), damaged, std::filesystem::copy_options::overwrite_existing);
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(damaged.c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db, "DELETE FROM frames WHERE frame BETWEEN 100 AND 109", nullptr, nullptr,
+                         nullptr),
+            SQLITE_OK);
+  sqlite3_close(db);
+  FixedLog log(LoadedLog::open(damaged));
+  const ViewerApi api(log);
+  const json tl = json::parse(api.get("/api/timeline", {}).body);
+  EXPECT_EQ(tl["gaps"], json::parse("[[100, 109]]"));
+  const ApiResponse lost = api.get("/api/frame", {{"frame", "105"}});
+  EXPECT_EQ(lost.status, 404);
+  EXPECT_NE(lost.body.find("lost to damage"), std::string::npos) << lost.body;
+  EXPECT_EQ(api.get("/api/rrt", {{"frame", "100"}}).status, 404);
+  EXPECT_EQ(api.get("/api/frame", {{"frame", "110"}}).status, 200);
+  const json run = json::parse(api.get("/api/frames", {{"first", "95"}, {"count", "20"}}).body);
+  ASSERT_EQ(run["frames"].size(), 10u);
+  EXPECT_EQ(run["frames"][4]["inspection"]["frame"], 99);
+  EXPECT_EQ(run["frames"][5]["inspection"]["frame"], 110);
 }
 
 }  // namespace

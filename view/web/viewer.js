@@ -76,11 +76,21 @@
     return Math.max(m.first_frame, Math.min(m.last_frame, Math.round(n)));
   }
 
+  // A frame lost to damage (a gap of the timeline) is stepped over, in the direction of travel.
+  function skipGap(n, dir) {
+    for (const [a, b] of tl().gaps) {
+      if (n < a || n > b) continue;
+      const out = dir > 0 && b < state.match.last_frame ? b + 1 : a > state.match.first_frame ? a - 1 : b + 1;
+      return clampFrame(out);
+    }
+    return n;
+  }
+
   // Shows frame n: resolves once the field, the trees and the reason are drawn. A later seek
   // overtakes an earlier one still loading, which then draws nothing.
   async function seek(n, opts = {}) {
     if (!state.match || state.match.last_frame < state.match.first_frame) return;
-    n = clampFrame(n);
+    n = skipGap(clampFrame(n), n >= state.frame ? 1 : -1);
     const token = ++state.seekToken;
     const t0 = performance.now();
     try {
