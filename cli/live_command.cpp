@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
+#include <thread>
 
 #include "cli/commands.h"
 #include "cli/option_values.h"
@@ -22,6 +24,7 @@
 #include "platform/output_path.h"
 #include "platform/tsc_clock.h"
 #include "replay/match_log_writer.h"
+#include "view/view.h"
 
 namespace vsss::cli {
 
@@ -38,6 +41,7 @@ struct LiveOptions {
   bool record_given = false;  // --record "" is an error, not the default name
   bool force = false;
   bool no_record = false;
+  std::string view;  // --view ADDR:PORT, empty: no viewer
   std::string config = "config";
   double duration_s = 0.0;
   std::int64_t frames = 0;
@@ -133,7 +137,52 @@ nlohmann::ordered_json to_json(const live::LiveSummary& m, const std::string& lo
   return j;
 }
 
+// --view's ADDR:PORT; checked before anything is opened or created.
+view::ServerOptions view_server_options(const std::string& address) {
+  const auto colon = address.rfind(':');
+  int port = -1;
+  if (colon != std::string::npos) {
+    try {
+      std::size_t used = 0;
+      port = std::stoi(address.substr(colon + 1), &used);
+      if (used != address.size() - colon - 1) port = -1;
+    } catch (const std::exception&) {
+      port = -1;
+    }
+  }
+  if (colon == std::string::npos || colon == 0 || port < 0 || port > 65535)
+    throw std::runtime_error("--view " + address + ": expected ADDR:PORT (127.0.0.1:0)");
+  view::ServerOptions o;
+  o.bind_address = address.substr(0, colon);
+  o.port = port;
+  return o;
+}
+
+// `vsss view --follow` inside the live process, on the log being recorded.
+class LiveViewer {
+ public:
+  LiveViewer(const std::string& log_path, const view::ServerOptions& options)
+      : log_(log_path, kTickBudgetNs), server_(log_, options) {
+    fmt::print(stderr, "vsss live: view {}\n", server_.url());
+    serving_ = std::thread([this] { server_.run(); });
+  }
+  ~LiveViewer() {
+    log_.stop();  // wakes the long polls and closes the log
+    server_.stop();
+    serving_.join();
+  }
+  LiveViewer(const LiveViewer&) = delete;
+  LiveViewer& operator=(const LiveViewer&) = delete;
+
+ private:
+  view::FollowedLog log_;
+  view::ViewerServer server_;
+  std::thread serving_;
+};
+
 int run_live_command(const LiveOptions& o) {
+  const std::optional<view::ServerOptions> viewing =
+      o.view.empty() ? std::nullopt : std::optional(view_server_options(o.view));
   live::LiveSettings s;
   s.team = parse_team_color(o.team);
   // FIRASim's default: blue defends the left goal (-x), yellow the right one.
@@ -172,12 +221,18 @@ int run_live_command(const LiveOptions& o) {
     fmt::print(stderr, "vsss live: {} team, vision {}, referee {}, commands to {}, {}\n", o.team,
                s.vision.to_string(), s.referee ? s.referee->to_string() : "none",
                output->description(), log ? "recording " + log_path : "not recording");
+  // --view: the recording in a browser while it is played (docs/viewer.md), its server's
+  // threads started here, so that they inherit the blocked signals and are not raised.
+  std::unique_ptr<LiveViewer> viewer;
+  if (viewing) viewer = std::make_unique<LiveViewer>(log_path, *viewing);
   // After the log writer's thread exists, so that only this (the loop's) thread is raised.
   const std::string scheduling = live::request_realtime_priority(o.realtime_priority);
   if (!o.json && scheduling.rfind("SCHED_FIFO", 0) != 0)
     fmt::print(stderr, "vsss live: scheduling {}\n", scheduling);
   TscClock clock;
   const live::LiveSummary m = live::run_live(s, config, *output, log.get(), signals, clock, stderr);
+  // Before the log closes: a reader attached then keeps the writer from folding its WAL in.
+  viewer.reset();
   if (log) {
     log->set_final("frames", std::to_string(m.frames_ticked));
     log->set_final("frames_skipped", std::to_string(m.frames_skipped));
@@ -243,6 +298,11 @@ void add_live_command(CLI::App& app, Runner& run) {
   cmd->add_flag("--no-record", o->no_record, "Do not record")
       ->excludes(record)
       ->excludes(add_force_flag(*cmd, o->force, "an existing --record log"));
+  cmd->add_option("--view", o->view,
+                  "Serve the recording in a browser while playing (vsss view --follow) on "
+                  "ADDR:PORT, loopback unless ADDR says otherwise; 127.0.0.1:0 lets the kernel "
+                  "pick the port (the URL is printed)")
+      ->excludes("--no-record");
   cmd->add_option("--config", o->config, "Configuration directory")->capture_default_str();
   cmd->add_option("--duration", o->duration_s, "Stop after this many seconds (0: on SIGINT)")
       ->check(finite_in(0.0, kMaxTimeOptionS, "s"));

@@ -57,6 +57,39 @@ if command -v sqlite3 > /dev/null; then
   echo "latency p99 from the log: $p99 ns"
   [ "$p99" -gt 0 ] && [ "$p99" -lt 100000000 ] || fail "latency p99 $p99 ns"
 fi
+# --view: the recording served while it is played (vsss view --follow in the live process); a
+# frame committed during the match is answered by the long poll, and the log closes cleanly.
+vlog=$dir/viewed.vsslog
+"$vsss" live --team blue --vision 127.0.0.1:$vport --interface 127.0.0.1 --referee none \
+  --output firasim:127.0.0.1:$cport --record "$vlog" --frames 300 --duration 60 --no-status \
+  --view 127.0.0.1:0 > "$dir/vout.txt" 2> "$dir/err.txt" &
+pid=$!
+"$feeder" 127.0.0.1:$vport $cport 360 60 > "$dir/feeder.txt" &
+feeding=$!
+url=
+for _ in $(seq 100); do
+  url=$(grep -o 'view http://127\.0\.0\.1:[0-9]*/' "$dir/err.txt" | head -1)
+  [ -n "$url" ] && break
+  sleep 0.05
+done
+[ -n "$url" ] || fail "no view URL"
+hostport=${url#view http://}
+hostport=${hostport%/}
+exec 3<>"/dev/tcp/${hostport%:*}/${hostport#*:}" || fail "connect to $url"
+printf 'GET /api/wait?after=60&timeout_ms=8000 HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n' >&3
+answer=$(cat <&3)
+exec 3<&-
+grep -q '"follow":true' <<<"$answer" || fail "wait: $answer"
+last=$(grep -o '"last_frame":[0-9]*' <<<"$answer" | cut -d: -f2)
+[ -n "$last" ] && [ "$last" -gt 60 ] || fail "no frame after 60 while playing: $answer"
+wait $feeding || fail "feeder: $(cat "$dir/feeder.txt")"
+wait $pid
+rc=$?
+pid=
+[ $rc = 0 ] || fail "vsss live --view exited $rc: $(cat "$dir/vout.txt")"
+out=$("$vsss" replay verify "$vlog" 2>&1) || fail "verify the viewed log: $out"
+[ -e "$vlog-wal" ] && fail "the viewed log kept its WAL"
+
 # An existing log is never recorded over without --force (a live log is written under its name
 # from the start: refused before any socket opens), nor anything but a regular file with it.
 cp "$log" "$dir/m.copy"
