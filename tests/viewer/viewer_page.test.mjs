@@ -21,8 +21,10 @@ const shots = process.env.SCREENSHOTS || join(tmpdir(), "vsss-viewer-screenshots
 mkdirSync(shots, { recursive: true });
 const dir = mkdtempSync(join(tmpdir(), "vsss-viewer-"));
 const log = join(dir, "match.vsslog");
-// A budget far under the ticks' real times, so that the match has ticks over it to jump to.
-const BUDGET_MS = "0.1";
+// A budget under a few of the ticks' real times, so that the match has ticks over it to jump to,
+// but not so many that the timeline is all markers: the 99.5th percentile of the recorded tick
+// times (set in before(); a sanitizer build ticks several times slower).
+let BUDGET_MS = "0.1";
 const COLORS = { yellow: [245, 208, 0], blue: [40, 100, 255], ball: [255, 128, 0] };
 
 let browser, viewer, url;
@@ -82,6 +84,11 @@ async function press(page, key, shift = false) {
 before(async () => {
   execFileSync(vsss, ["simulate", "--seed", "4", "--duration", "30", "--yellow", "vsss",
     "--blue", "vsss", "--out", log], { stdio: "ignore" });
+  const first = await startView([log]);
+  const timing = await (await fetch(first.url + "api/timing")).json();
+  const ticks = Object.values(timing.tick_us).flat().filter((t) => t >= 0).sort((a, b) => a - b);
+  BUDGET_MS = String(ticks[Math.floor(ticks.length * 0.995)] / 1000);
+  first.child.kill("SIGTERM");
   ({ url } = await startView([log, "--budget-ms", BUDGET_MS]));
   browser = await puppeteer.launch({
     executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
@@ -175,7 +182,8 @@ test("keys and clicks reach the frames replay step reaches", async () => {
   const marked = [...tl.referee, ...tl.events, ...Object.values(tl.switches).flat()].map((e) => e.frame)
     .concat(Object.values(tl.over_budget).flat());
   let free = Math.round((m.first_frame + m.last_frame) / 2);
-  while (marked.some((f) => Math.abs(x(f) - x(free)) < 6)) free += 10;
+  while (free <= m.last_frame && marked.some((f) => Math.abs(x(f) - x(free)) < 6)) free += 10;
+  assert.ok(free <= m.last_frame, "the second half of the timeline has a place without markers");
   await page.mouse.click(x(free), box.y + box.h / 2);
   await page.waitForFunction((e) => window.vsssViewer.state.drawn.frame !== e, {}, event);
   const got = await shownFrame(page);
