@@ -373,7 +373,7 @@ TEST(AnalysisQuality, TwoRobotsPushingEachOtherForTwoSecondsAreAJam) {
   EXPECT_NEAR(e.place_m.y, 0.0, 1e-9);
   const StuckEpisode& later = q.stuck[1];
   EXPECT_GT(later.first_frame, e.last_frame + 1);  // moving in between
-  EXPECT_NEAR(later.place_m.x, -0.25, 0.01);  // the window reaches back into the last cm
+  EXPECT_NEAR(later.place_m.x, -0.25, 0.01);       // the window reaches back into the last cm
   EXPECT_NEAR(e.duration_s + later.duration_s, *robot(q, TeamColor::Yellow, 0).stuck_s, 1e-9);
   const auto stuck_csv = table_named(tables(q), "quality_stuck");
   ASSERT_EQ(stuck_csv.rows.size(), 2u);
