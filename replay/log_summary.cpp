@@ -60,10 +60,7 @@ LogSummary summarize_log_file(const std::string& path, std::int64_t budget_ns) {
 }
 
 LogSummary summarize_log(const MatchLogReader& log, std::int64_t budget_ns) {
-  LogSummary s;
-  s.path = log.path();
-  s.meta = log.metadata();
-  s.budget_ns = budget_ns;
+  LogSummary s = summarize_head(log, budget_ns);
   for (const TeamInfo& t : s.meta.teams) {
     TraceCounts& c = s.traces[t.color];
     log.for_each_trace(t.color, [&](const TickTrace& tr) {
@@ -80,15 +77,11 @@ LogSummary summarize_log(const MatchLogReader& log, std::int64_t budget_ns) {
         }
     });
   }
-  s.score = recorded_final_score(log);
   s.frames = log.frame_count();
   s.first_frame = log.first_frame();
   s.last_frame = log.last_frame();
   s.duration_s = s.frames > 0 ? static_cast<double>(s.last_frame + 1) / kCameraRateHz : 0.0;
-  s.referee_commands = static_cast<std::int64_t>(log.referee_commands().size());
-  const auto events = log.events();
-  s.events = static_cast<std::int64_t>(events.size());
-  for (const MatchEvent& e : events) s.events_by_kind[e.kind]++;
+  // Read after the traces, so that damage found while decoding them is listed too.
   s.damage = log.damage();
   return s;
 }
