@@ -10,17 +10,13 @@ vsss=$1
 data=tests/data/logs
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
+source "$(dirname "$0")/test_helpers.sh"
 cp "$data/format_1_0.vsslog" "$dir/"
 cd "$dir"
 
 "$vsss" replay info format_1_0.vsslog --json > info.json || fail "info"
 diff "$OLDPWD/$data/format_1_0_info.json" info.json || fail "info --json differs from the release's"
 
-# The recorded facts of inspect's text: without what re-execution regenerates, and with each
-# tree node's line cut to its id, name and recorded status (the parameters shown are those of
-# today's leaves, which may have gained some).
-recorded() { grep -v "regenerated" "$1" | sed -E 's/^( *\[[0-9]+\] [^ ]+).* (-> .*)$/\1 \2/'; }
 "$vsss" replay inspect format_1_0.vsslog --frame 900 > inspect.txt
 recorded inspect.txt > got.txt
 recorded "$OLDPWD/$data/format_1_0_inspect_900.txt" > expected.txt
@@ -35,11 +31,5 @@ case $rc in
 esac
 
 "$vsss" report format_1_0.vsslog --out report >/dev/null || fail "report"
-n=0
-for expected in "$OLDPWD/$data/format_1_0_report/"*.csv; do
-  cmp -s "$expected" "report/$(basename "$expected")" ||
-    fail "report table $(basename "$expected") differs from the release's"
-  n=$((n + 1))
-done
-[ "$n" -eq 20 ] || fail "expected 20 tables, compared $n"
-echo "ok: format 1.0 log reads as the release read it ($n tables)"
+same_tables "$OLDPWD/$data/format_1_0_report" report 20
+echo "ok: format 1.0 log reads as the release read it (20 tables)"

@@ -10,16 +10,13 @@ vsss=$1
 data=tests/data/logs
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
+source "$(dirname "$0")/test_helpers.sh"
 cp "$data/format_1_2.vsslog" "$dir/"
 cd "$dir"
 
 "$vsss" replay info format_1_2.vsslog --json > info.json || fail "info"
 diff "$OLDPWD/$data/format_1_2_info.json" info.json || fail "info --json differs from the release's"
 
-# The recorded facts of inspect's text: without what re-execution regenerates, and with each
-# tree node's line cut to its id, name and recorded status.
-recorded() { grep -v "regenerated" "$1" | sed -E 's/^( *\[[0-9]+\] [^ ]+).* (-> .*)$/\1 \2/'; }
 "$vsss" replay inspect format_1_2.vsslog --frame 568 --team blue > inspect.txt ||
   fail "inspect --frame 568"
 recorded inspect.txt > got.txt
@@ -36,11 +33,5 @@ case $rc in
 esac
 
 "$vsss" report format_1_2.vsslog --out report >/dev/null || fail "report"
-n=0
-for expected in "$OLDPWD/$data/format_1_2_report/"*.csv; do
-  cmp -s "$expected" "report/$(basename "$expected")" ||
-    fail "report table $(basename "$expected") differs from the release's"
-  n=$((n + 1))
-done
-[ "$n" -eq 23 ] || fail "expected 23 tables, compared $n"
-echo "ok: format 1.2 log reads as the release read it ($n tables)"
+same_tables "$OLDPWD/$data/format_1_2_report" report 23
+echo "ok: format 1.2 log reads as the release read it (23 tables)"
