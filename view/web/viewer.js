@@ -91,6 +91,9 @@
   async function seek(n, opts = {}) {
     if (!state.match || state.match.last_frame < state.match.first_frame) return;
     n = skipGap(clampFrame(n), n >= state.frame ? 1 : -1);
+    // A move of the user's leaves live at once, not when its frame arrives: otherwise a live
+    // update started meanwhile takes the newer seek token and the user's move is dropped.
+    if (!opts.keepLive) state.live = false;
     const token = ++state.seekToken;
     const t0 = performance.now();
     try {
@@ -98,7 +101,6 @@
       const [data, rrt] = await Promise.all([frameData(n), wantRrt ? rrtData(n) : null]);
       if (token !== state.seekToken) return;
       state.frame = n;
-      if (!opts.keepLive) state.live = false;
       render(data, rrt);
       state.lastSeekMs = performance.now() - t0;
       if ($('show-trail').checked) ensureTrail(n);
