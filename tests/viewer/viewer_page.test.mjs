@@ -277,7 +277,11 @@ test("--follow shows the frames appended while the page is open, and scrubbing b
     // One frame back: the view stays there while the recording goes on.
     await page.click("#field");
     await press(page, "ArrowLeft");
-    await page.waitForFunction(() => !window.vsssViewer.state.live);
+    // The page leaves live at once; the frame one back is drawn when it arrives.
+    await page.waitForFunction(() => {
+      const s = window.vsssViewer.state;
+      return !s.live && s.drawn.frame === s.wanted;
+    });
     const held = await shownFrame(page);
     const known = await page.evaluate(() => window.vsssViewer.state.match.last_frame);
     await page.waitForFunction((k) => window.vsssViewer.state.match.last_frame > k + 300, { timeout: 10000 }, known);

@@ -15,7 +15,7 @@
   const state = {
     match: null, timeline: null, timing: null, trees: {}, positioning: {},
     frame: -1, team: null, playing: false, speed: 1, playPos: 0, lastTick: 0,
-    cache: new Map(), rrt: new Map(), pending: new Map(), seekToken: 0,
+    cache: new Map(), rrt: new Map(), pending: new Map(), seekToken: 0, wanted: null,
     drawn: { frame: -1, count: 0 }, lastSeekMs: null, zoom: null, follow: false, live: false,
   };
 
@@ -94,6 +94,7 @@
     // A move of the user's leaves live at once, not when its frame arrives: otherwise a live
     // update started meanwhile takes the newer seek token and the user's move is dropped.
     if (!opts.keepLive) state.live = false;
+    state.wanted = n;  // what the newest seek asked for: drawn.frame reaches it when it is shown
     const token = ++state.seekToken;
     const t0 = performance.now();
     try {
