@@ -53,7 +53,7 @@ void ChunkBuilder::add(ChunkItemKind kind, std::int64_t frame, std::string_view 
   last_ = std::max(last_, frame);
 }
 
-StoredChunk ChunkBuilder::finish(std::int64_t number, int zstd_level) {
+StoredChunk ChunkBuilder::compress(std::int64_t number, int zstd_level) const {
   StoredChunk c;
   c.first_frame = first_;
   c.last_frame = last_;
@@ -65,6 +65,11 @@ StoredChunk ChunkBuilder::finish(std::int64_t number, int zstd_level) {
   if (ZSTD_isError(n)) throw std::runtime_error(std::string("zstd: ") + ZSTD_getErrorName(n));
   c.data.resize(n);
   c.xxh64 = chunk_checksum(number, c.data);
+  return c;
+}
+
+StoredChunk ChunkBuilder::finish(std::int64_t number, int zstd_level) {
+  StoredChunk c = compress(number, zstd_level);
   raw_.clear();
   items_ = 0;
   return c;

@@ -41,7 +41,9 @@ class ChunkBuilder {
   bool empty() const { return items_ == 0; }
   std::int64_t raw_bytes() const { return static_cast<std::int64_t>(raw_.size()); }
   std::int64_t first_frame() const { return first_; }
-  // Compresses what was added into a chunk numbered `number` and starts a new one.
+  // Compresses what was added so far into a chunk numbered `number`; adding goes on.
+  StoredChunk compress(std::int64_t number, int zstd_level) const;
+  // compress(), and starts a new chunk.
   StoredChunk finish(std::int64_t number, int zstd_level);
 
  private:

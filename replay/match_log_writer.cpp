@@ -54,11 +54,16 @@ using Item = std::variant<Frame, RefereeItem, TraceItem, MatchEvent, LatencyItem
 constexpr std::size_t kQueueReserve = 8192;
 // The tick wakes the writer only when this many items wait; otherwise the writer polls.
 constexpr std::size_t kWakeItems = 256;
-constexpr auto kPollPeriod = std::chrono::milliseconds(20);
-// Chunk policy, which is also the commit policy (a chunk is committed with its rows): what a
-// SIGKILL may lose. A second of match compresses well, and loses little.
+constexpr auto kPollPeriod = std::chrono::milliseconds(10);
+// Chunk policy: a second of match compresses well. A chunk is committed with its rows.
 constexpr int kChunkFrames = 60;
 constexpr double kChunkMatchSeconds = 1.0;
+// A chunk that fills slower than this (a live recording: 1 s) is also committed as it grows,
+// whole frames at a time, its row replaced each time: a viewer following the log sees a frame
+// within this and a poll of being handed over, and a SIGKILL loses only what came since.
+constexpr auto kOpenChunkCommit = std::chrono::milliseconds(10);
+// A frame whose traces do not all come (a team stopped tracing) holds the open chunk's commits
+// back at most this long.
 constexpr auto kCommitWallTime = std::chrono::milliseconds(250);
 // Also ended early past this many bytes of blobs, far beyond a real second (30 KB), so that a
 // chunk stays well inside what a reader accepts.
@@ -141,6 +146,8 @@ struct MatchLogWriter::Impl {
   std::int64_t chunk_number = 0;
   int frames_in_chunk = 0;
   std::optional<double> chunk_first_time_s;
+  Clock::time_point chunk_started, last_commit;
+  std::int64_t newest_frame = kNoFrame;
   detail::SummaryRecorder summary;
   std::string error;         // the first write failure; later items are dropped
   std::int64_t dropped = 0;  // items that could not be encoded (beyond the format's limits)
@@ -169,6 +176,12 @@ struct MatchLogWriter::Impl {
   void flush_ticks();
   // Writes the chunk being built (its rows are in the open transaction) and commits.
   void finish_chunk();
+  // Whether the traces of the newest frame are all in from every team traced so far.
+  bool newest_frame_whole() const;
+  // Commits the chunk being built as it is so far (the same chunk's row, replaced), when its
+  // frames are whole and it has been open and uncommitted for kOpenChunkCommit.
+  void commit_open_chunk();
+  void write_chunk_row(const detail::StoredChunk& c);
   void write_referee(const RefereeItem& r);
   void write_event(const MatchEvent& e);
   void write_latency(const LatencySample& s);
@@ -294,10 +307,10 @@ void MatchLogWriter::Impl::prepare() {
       "INSERT OR REPLACE INTO ticks (id, frame, team, time_s, world_ns, coach_ns, total_ns, "
       "robot0, role0, robot1, role1, robot2, role2) "
       "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13)");
-  insert_chunk = detail::Statement(
-      db,
-      "INSERT INTO chunks (chunk, first_frame, last_frame, items, codec, raw_bytes, xxh64, data) "
-      "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
+  insert_chunk = detail::Statement(db,
+                                   "INSERT OR REPLACE INTO chunks (chunk, first_frame, last_frame, "
+                                   "items, codec, raw_bytes, xxh64, data) "
+                                   "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
   insert_switch = detail::Statement(
       db,
       "INSERT INTO role_switches (team, frame, time_s, robot, from_role, to_role, reason, costs) "
@@ -339,11 +352,14 @@ void MatchLogWriter::Impl::run() {
     batch.clear();
     // Frames stopped coming (a live stream paused): commit what is there, the traces held
     // back for ordering included.
-    if ((in_txn || !pending_ticks.empty()) && error.empty() &&
-        Clock::now() - txn_begin >= kCommitWallTime) {
+    if ((in_txn || !pending_ticks.empty()) && error.empty()) {
       try {
-        flush_ticks();
-        finish_chunk();
+        if (Clock::now() - txn_begin >= kCommitWallTime) {
+          flush_ticks();
+          finish_chunk();
+        } else {
+          commit_open_chunk();
+        }
       } catch (const std::exception& e) {
         error = e.what();
       }
@@ -393,6 +409,7 @@ void MatchLogWriter::Impl::commit() {
   if (!in_txn) return;
   in_txn = false;
   db.exec("COMMIT");
+  last_commit = Clock::now();
 }
 
 void MatchLogWriter::Impl::flush_ticks() {
@@ -418,8 +435,12 @@ void MatchLogWriter::Impl::write_frame(const Frame& f) {
       (chunk_first_time_s && f.time_s - *chunk_first_time_s >= kChunkMatchSeconds))
     finish_chunk();
   begin();
-  if (!chunk_first_time_s) chunk_first_time_s = f.time_s;
+  if (!chunk_first_time_s) {
+    chunk_first_time_s = f.time_s;
+    chunk_started = Clock::now();
+  }
   ++frames_in_chunk;
+  newest_frame = std::max(newest_frame, f.number);
 
   detail::encode_frame(f, frame_cols, blob);
   auto& s = insert_frame;
@@ -436,27 +457,50 @@ void MatchLogWriter::Impl::write_frame(const Frame& f) {
   summary.frame(f.number);
 }
 
+bool MatchLogWriter::Impl::newest_frame_whole() const {
+  for (int team = 0; team < 3; ++team) {
+    if (last_tick_frame[team] == kNoFrame || last_tick_frame[team] >= newest_frame) continue;
+    const bool pending = std::any_of(pending_ticks.begin(), pending_ticks.end(), [&](auto& t) {
+      return static_cast<int>(t.team) == team && t.trace.frame_number >= newest_frame;
+    });
+    if (!pending) return false;
+  }
+  return true;
+}
+
+void MatchLogWriter::Impl::commit_open_chunk() {
+  const auto now = Clock::now();
+  if (!in_txn || chunk.empty() || now - chunk_started < kOpenChunkCommit ||
+      now - last_commit < kOpenChunkCommit || !newest_frame_whole())
+    return;
+  flush_ticks();
+  write_chunk_row(chunk.compress(chunk_number, kZstdLevel));
+  commit();
+}
+
+void MatchLogWriter::Impl::write_chunk_row(const detail::StoredChunk& c) {
+  auto& s = insert_chunk;
+  s.bind(1, chunk_number);
+  s.bind(2, c.first_frame);
+  s.bind(3, c.last_frame);
+  s.bind(4, c.items);
+  s.bind(5, std::int64_t{c.codec});
+  s.bind(6, c.raw_bytes);
+  s.bind(7, static_cast<std::int64_t>(c.xxh64));
+  s.bind_blob(8, c.data.data(), c.data.size());
+  s.run();
+}
+
 void MatchLogWriter::Impl::finish_chunk() {
   if (!chunk.empty()) {
     begin();
-    const detail::StoredChunk c = chunk.finish(chunk_number, kZstdLevel);
-    auto& s = insert_chunk;
-    s.bind(1, chunk_number);
-    s.bind(2, c.first_frame);
-    s.bind(3, c.last_frame);
-    s.bind(4, c.items);
-    s.bind(5, std::int64_t{c.codec});
-    s.bind(6, c.raw_bytes);
-    s.bind(7, static_cast<std::int64_t>(c.xxh64));
-    s.bind_blob(8, c.data.data(), c.data.size());
-    s.run();
+    write_chunk_row(chunk.finish(chunk_number, kZstdLevel));
     ++chunk_number;
   }
   frames_in_chunk = 0;
   chunk_first_time_s.reset();
   commit();
 }
-
 std::uint64_t MatchLogWriter::Impl::intern(const std::string& text) {
   if (auto it = strings.find(text); it != strings.end()) return it->second;
   const std::uint64_t id = strings.size() + 1;

@@ -17,7 +17,7 @@
 namespace vsss::view {
 
 struct FollowOptions {
-  int poll_ms = 20;  // how often the file is looked at (its size and time, and its -wal's)
+  int poll_ms = 10;  // how often the file is looked at (its size and time, and its -wal's)
   // The tail's length, in frames, at which the whole log is loaded again (10 s of play).
   std::int64_t reload_after_frames = 600;
 };

@@ -19,3 +19,7 @@ else()
   set_tests_properties(viewer.page_in_chromium PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
 endif()
 vsss_sanitize_tests(viewer.page_in_chromium)
+
+# Not a test: what tests/viewer/measure.mjs records a log again with, at the pace of live play.
+add_executable(viewer_paced_record paced_record.cpp)
+target_link_libraries(viewer_paced_record PRIVATE vsss_replay)

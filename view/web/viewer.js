@@ -15,7 +15,7 @@
   const state = {
     match: null, timeline: null, timing: null, trees: {}, positioning: {},
     frame: -1, team: null, playing: false, speed: 1, playPos: 0, lastTick: 0,
-    cache: new Map(), rrt: new Map(), pending: new Map(), seekToken: 0, wanted: null,
+    cache: new Map(), rrt: new Map(), pending: new Map(), seekToken: 0, wanted: null, overviewVersion: 0,
     drawn: { frame: -1, count: 0 }, lastSeekMs: null, zoom: null, follow: false, live: false,
   };
 
@@ -331,11 +331,13 @@
       ctx.fillStyle = BALL;
       ctx.beginPath(); ctx.arc(bx, by, Math.max(3, state.match.field.ball_radius_m * view.scale), 0, 2 * Math.PI); ctx.fill();
     }
+    // The canvases first: their sizes are read before the panels' text changes, which would
+    // otherwise force a layout of the whole page in the middle of the frame (4 ms a frame).
+    renderTimeline();
+    renderTiming();
     renderHeader(i);
     renderTrees(i);
     renderWhy(i);
-    renderTimeline();
-    renderTiming();
     // `at`: the wall time (ms since the epoch) it was drawn, for the measurements of docs/viewer.md.
     state.drawn = { frame: i.frame, count: state.drawn.count + 1, at: performance.timeOrigin + performance.now() };
     const hash = `#frame=${i.frame}&team=${state.team || ''}`;
@@ -471,55 +473,86 @@
   const frameX = (f, w) => { const m = state.match, span = Math.max(1, m.last_frame - m.first_frame); return ((f - m.first_frame) / span) * (w - 8) + 4; };
   const xFrame = (x, w) => { const m = state.match; return m.first_frame + ((x - 4) / (w - 8)) * Math.max(1, m.last_frame - m.first_frame); };
 
+  // The timeline and the tick-time strip without their cursor, kept while what they show stays
+  // the same: a match's markers and its 36,000 ticks are drawn again only when the data, the
+  // canvas's size, the team or the zoom changed, or a followed log grew by a pixel's worth of
+  // frames; a frame played or followed only copies them and draws the cursor (at 60 frames a
+  // second, drawing them whole each time made the page fall behind).
+  const backdrops = {};
+  function withBackdrop(canvas, key, draw) {
+    const [ctx, w, h] = fitCanvas(canvas);
+    const full = `${key}|${canvas.width}x${canvas.height}`;
+    let b = backdrops[canvas.id];
+    if (!b || b.key !== full) {
+      const c = document.createElement('canvas');
+      c.width = canvas.width; c.height = canvas.height;
+      const bctx = c.getContext('2d');
+      bctx.setTransform(canvas.width / w, 0, 0, canvas.height / h, 0, 0);
+      draw(bctx, w, h);
+      b = backdrops[canvas.id] = { key: full, canvas: c };
+    }
+    ctx.save(); ctx.setTransform(1, 0, 0, 1, 0, 0); ctx.drawImage(b.canvas, 0, 0); ctx.restore();
+    return [ctx, w, h];
+  }
+
   function renderTimeline() {
-    const [ctx, w, h] = fitCanvas($('timeline'));
-    ctx.fillStyle = '#111'; ctx.fillRect(0, 0, w, h);
-    const rowH = (h - 6) / 5;
-    for (const [a, b] of tl().gaps) {
-      ctx.fillStyle = '#402020';
-      ctx.fillRect(frameX(a, w), 0, Math.max(1, frameX(b, w) - frameX(a, w)), h);
-    }
-    for (const mk of markers()) {
-      const x = Math.round(frameX(mk.frame, w)) + 0.5;
-      ctx.strokeStyle = mk.color;
-      ctx.beginPath();
-      if (mk.row < 0) { ctx.moveTo(x, 0); ctx.lineTo(x, h); } else { ctx.moveTo(x, 3 + mk.row * rowH); ctx.lineTo(x, 3 + (mk.row + 1) * rowH - 1); }
-      ctx.stroke();
-    }
+    const m = state.match, canvas = $('timeline');
+    // Frames per pixel: the markers move by less than a pixel until the log grows by that much.
+    const perPx = Math.max(1, Math.floor((m.last_frame - m.first_frame) / Math.max(1, canvas.clientWidth)));
+    const key = `${state.overviewVersion}|${m.first_frame}|${Math.floor(m.last_frame / perPx)}`;
+    const [ctx, w, h] = withBackdrop(canvas, key, (ctx, w, h) => {
+      ctx.fillStyle = '#111'; ctx.fillRect(0, 0, w, h);
+      const rowH = (h - 6) / 5;
+      for (const [a, b] of tl().gaps) {
+        ctx.fillStyle = '#402020';
+        ctx.fillRect(frameX(a, w), 0, Math.max(1, frameX(b, w) - frameX(a, w)), h);
+      }
+      for (const mk of markers()) {
+        const x = Math.round(frameX(mk.frame, w)) + 0.5;
+        ctx.strokeStyle = mk.color;
+        ctx.beginPath();
+        if (mk.row < 0) { ctx.moveTo(x, 0); ctx.lineTo(x, h); } else { ctx.moveTo(x, 3 + mk.row * rowH); ctx.lineTo(x, 3 + (mk.row + 1) * rowH - 1); }
+        ctx.stroke();
+      }
+    });
     const x = frameX(state.frame, w);
     ctx.fillStyle = '#fff'; ctx.fillRect(x - 1, 0, 2, h);
   }
 
-  function renderTiming() {
-    const [ctx, w, h] = fitCanvas($('timing'));
-    ctx.fillStyle = '#111'; ctx.fillRect(0, 0, w, h);
+  function timingTeam() {
     const t = state.timing;
-    if (!t) return;
-    const team = state.team && t.tick_us[state.team] ? state.team : Object.keys(t.tick_us)[0];
-    if (!team) return;
-    const ticks = t.tick_us[team], z = state.zoom || [t.first_frame, t.last_frame];
-    const span = Math.max(1, z[1] - z[0]);
-    let top = t.budget_us * 1.5;
-    const cols = [];
-    for (let px = 0; px < w; ++px) {
-      const a = Math.floor(z[0] + (px / w) * span), b = Math.max(a, Math.floor(z[0] + ((px + 1) / w) * span) - 1);
-      let mx = -1;
-      for (let f = a; f <= b; ++f) { const v = ticks[f - t.first_frame]; if (v !== undefined && v > mx) mx = v; }
-      cols.push(mx);
-      if (mx > top) top = Math.min(mx, t.budget_us * 5);
-    }
-    cols.forEach((v, px) => {
-      if (v < 0) return;
-      const bh = Math.min(h, (v / top) * h);
-      ctx.fillStyle = v > t.budget_us ? '#f0f' : '#4a8';
-      ctx.fillRect(px, h - bh, 1, bh);
+    return t && (state.team && t.tick_us[state.team] ? state.team : Object.keys(t.tick_us)[0]);
+  }
+
+  function renderTiming() {
+    const t = state.timing, team = timingTeam();
+    const z = t ? state.zoom || [t.first_frame, t.last_frame] : [0, 0];
+    const [ctx, w, h] = withBackdrop($('timing'), `${state.overviewVersion}|${team}|${z[0]}|${z[1]}`, (ctx, w, h) => {
+      ctx.fillStyle = '#111'; ctx.fillRect(0, 0, w, h);
+      if (!team) return;
+      const ticks = t.tick_us[team], span = Math.max(1, z[1] - z[0]);
+      let top = t.budget_us * 1.5;
+      const cols = [];
+      for (let px = 0; px < w; ++px) {
+        const a = Math.floor(z[0] + (px / w) * span), b = Math.max(a, Math.floor(z[0] + ((px + 1) / w) * span) - 1);
+        let mx = -1;
+        for (let f = a; f <= b; ++f) { const v = ticks[f - t.first_frame]; if (v !== undefined && v > mx) mx = v; }
+        cols.push(mx);
+        if (mx > top) top = Math.min(mx, t.budget_us * 5);
+      }
+      cols.forEach((v, px) => {
+        if (v < 0) return;
+        const bh = Math.min(h, (v / top) * h);
+        ctx.fillStyle = v > t.budget_us ? '#f0f' : '#4a8';
+        ctx.fillRect(px, h - bh, 1, bh);
+      });
+      const by = h - (t.budget_us / top) * h;
+      ctx.strokeStyle = '#f44'; ctx.setLineDash([5, 3]);
+      ctx.beginPath(); ctx.moveTo(0, by); ctx.lineTo(w, by); ctx.stroke(); ctx.setLineDash([]);
+      ctx.fillStyle = '#f88'; ctx.fillText(`${(t.budget_us / 1000).toFixed(0)} ms budget · ${team}`, 4, Math.max(10, by - 2));
     });
-    const by = h - (t.budget_us / top) * h;
-    ctx.strokeStyle = '#f44'; ctx.setLineDash([5, 3]);
-    ctx.beginPath(); ctx.moveTo(0, by); ctx.lineTo(w, by); ctx.stroke(); ctx.setLineDash([]);
-    ctx.fillStyle = '#f88'; ctx.fillText(`${(t.budget_us / 1000).toFixed(0)} ms budget · ${team}`, 4, Math.max(10, by - 2));
-    if (state.frame >= z[0] && state.frame <= z[1]) {
-      ctx.fillStyle = '#fff'; ctx.fillRect(((state.frame - z[0]) / span) * w - 1, 0, 2, h);
+    if (team && state.frame >= z[0] && state.frame <= z[1]) {
+      ctx.fillStyle = '#fff'; ctx.fillRect(((state.frame - z[0]) / Math.max(1, z[1] - z[0])) * w - 1, 0, 2, h);
     }
   }
 
@@ -609,7 +642,7 @@
   // drawn without waiting for them.
   async function loadTimeline() {
     const [timeline, timing] = await Promise.all([api('/api/timeline'), api('/api/timing')]);
-    state.timeline = timeline; state.timing = timing;
+    state.timeline = timeline; state.timing = timing; ++state.overviewVersion;
     renderTimeline(); renderTiming();
     const d = state.cache.get(state.frame);
     if (d) renderWhy(d.inspection);
@@ -633,7 +666,7 @@
           lastTimeline = performance.now();
           loadTimeline().catch(showError);  // not waited for: the next frame may come first
         }
-        else { renderTimeline(); renderTiming(); renderHeader((state.cache.get(state.frame) || {}).inspection || { time_s: 0, frame: state.frame, referee: { foul: '', team: 'none', half: '' } }); }
+        else if (!state.live) { renderTimeline(); renderTiming(); renderHeader((state.cache.get(state.frame) || {}).inspection || { time_s: 0, frame: state.frame, referee: { foul: '', team: 'none', half: '' } }); }
       } catch (e) {
         showError(e);
         await new Promise((r) => setTimeout(r, 1000));

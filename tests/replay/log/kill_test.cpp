@@ -1,6 +1,7 @@
 // A recording killed mid-match (SIGKILL, or an exit that never closes the writer) opens
-// afterwards with every frame up to the chunk being filled (at most a second before the kill:
-// docs/log-format.md, "Writing, and what survives a crash"), exactly as written:
+// afterwards with every frame up to its last commit, a fraction of a second before the kill (the
+// chunk being filled is committed as it grows: docs/log-format.md, "Writing, and what survives a
+// crash"), exactly as written:
 // as PATH.partial, the log that was at PATH untouched, for a simulated match; at PATH for a live
 // one, written there from the start so that a reader may open a recording in progress.
 #include <signal.h>
@@ -78,9 +79,12 @@ void check_killed_recording(Death death, Recording recording) {
     ASSERT_TRUE(std::filesystem::exists(killed));
   }
   const auto reader = MatchLogReader::open(killed);
-  // T is the match time of the last frame handed over; everything up to T - 1 s must be there.
+  // T is the match time of the last frame handed over; everything up to T - 0.2 s must be there.
   const double t_kill = (kFramesBeforeKill - 1) / kFrameRateHz;
-  const auto must_have = static_cast<std::int64_t>((t_kill - 1.0) * kFrameRateHz);
+  // The chunk being filled is committed as it grows, whole frames at a time (10 ms of wall time
+  // and the writer's 10 ms poll): at twice real time a tenth of a second of wall time is 12
+  // frames, and more than the 250 ms after which a chunk would end were it not committed open.
+  const auto must_have = static_cast<std::int64_t>((t_kill - 0.2) * kFrameRateHz);
   EXPECT_GE(reader.last_frame(), must_have);
   EXPECT_LT(reader.last_frame(), kFramesBeforeKill);
   EXPECT_EQ(reader.first_frame(), 0);
@@ -105,15 +109,15 @@ void check_killed_recording(Death death, Recording recording) {
   EXPECT_TRUE(reader.damage().empty()) << reader.damage().front();
 }
 
-TEST(MatchLogKilled, SigkillKeepsAllButTheLastSecondInThePartialFile) {
+TEST(MatchLogKilled, SigkillKeepsAllButTheLastFramesInThePartialFile) {
   check_killed_recording(Death::Sigkill, Recording::Simulated);
 }
 
-TEST(MatchLogKilled, ExitWithoutCloseKeepsAllButTheLastSecondInThePartialFile) {
+TEST(MatchLogKilled, ExitWithoutCloseKeepsAllButTheLastFramesInThePartialFile) {
   check_killed_recording(Death::ExitWithoutClose, Recording::Simulated);
 }
 
-TEST(MatchLogKilled, SigkillOfALiveRecordingKeepsAllButTheLastSecond) {
+TEST(MatchLogKilled, SigkillOfALiveRecordingKeepsAllButTheLastFrames) {
   check_killed_recording(Death::Sigkill, Recording::Live);
 }
 
@@ -143,6 +147,48 @@ TEST(MatchLogLive, ReaderDuringRecordingSeesCommittedFrames) {
   writer.close();  // the reader has let the file go: the WAL folds back into it
   EXPECT_FALSE(std::filesystem::exists(path + "-wal"));
   EXPECT_TRUE(MatchLogReader::open(path).frame(100));
+}
+
+// A chunk that fills at the camera's pace is committed as it grows, so that a reader sees a frame
+// at once, not when its chunk of a second is full; and it goes on filling the same chunk (its row
+// replaced), not a new one per commit.
+TEST(MatchLogLive, TheChunkBeingFilledIsCommittedAsItGrows) {
+  TempDir dir;
+  const std::string path = dir.file("open-chunk.vsslog");
+  SyntheticMatch match({.seed = 5});
+  LogWriterOptions options;
+  options.readable_while_recording = true;
+  MatchLogWriter writer(path, match.metadata(), options);
+  const auto hand_over = [&](int frames) {
+    for (int i = 0; i < frames; ++i) {
+      writer.add_frame(match.next_frame());
+      writer.add_trace(TeamColor::Blue, match.trace(TeamColor::Blue));
+      writer.add_trace(TeamColor::Yellow, match.trace(TeamColor::Yellow));
+      std::this_thread::sleep_for(std::chrono::milliseconds(17));
+    }
+  };
+  hand_over(10);
+  // No more frames come: the ten are committed (waiting up to 10 s for a starved writer).
+  std::vector<std::string> chunks;
+  for (int i = 0; i < 1000; ++i) {
+    chunks = sql_rows(path, "SELECT chunk, first_frame, last_frame FROM chunks");
+    if (!chunks.empty() && chunks.back() == "0,0,9") break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_EQ(chunks, std::vector<std::string>{"0,0,9"});
+  {
+    const auto reader = MatchLogReader::open(path);
+    EXPECT_EQ(reader.last_frame(), 9);
+    EXPECT_TRUE(reader.trace(TeamColor::Blue, 9) && reader.trace(TeamColor::Yellow, 9));
+    EXPECT_TRUE(reader.damage().empty()) << reader.damage().front();
+  }
+  hand_over(10);
+  writer.close();
+  EXPECT_EQ(sql_rows(path, "SELECT chunk, first_frame, last_frame FROM chunks"),
+            std::vector<std::string>{"0,0,19"});
+  const auto reader = MatchLogReader::open(path);
+  EXPECT_EQ(reader.frame_count(), 20);
+  EXPECT_TRUE(reader.damage().empty());
 }
 
 // The viewer follows a live log by opening it again and again: every time, the reader sees whole

@@ -163,4 +163,24 @@ inline void sql(const std::string& path, const std::string& statement) {
   sqlite3_close(db);
 }
 
+// The rows a query gives, each as its columns' text joined by ",", opened read-only (as a reader
+// of a live log is).
+inline std::vector<std::string> sql_rows(const std::string& path, const std::string& query) {
+  std::vector<std::string> rows;
+  sqlite3* db = nullptr;
+  EXPECT_EQ(sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+  char* error = nullptr;
+  const auto add = [](void* out, int n, char** values, char**) {
+    std::string row;
+    for (int i = 0; i < n; ++i) row += (i ? "," : "") + std::string(values[i] ? values[i] : "");
+    static_cast<std::vector<std::string>*>(out)->push_back(row);
+    return 0;
+  };
+  EXPECT_EQ(sqlite3_exec(db, query.c_str(), add, &rows, &error), SQLITE_OK)
+      << (error ? error : "") << ": " << query;
+  sqlite3_free(error);
+  sqlite3_close(db);
+  return rows;
+}
+
 }  // namespace vsss::replay::test
