@@ -3,13 +3,16 @@
 #include <sqlite3.h>
 
 #include <algorithm>
+#include <atomic>
 #include <charconv>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
 #include <set>
 #include <string_view>
+#include <thread>
 #include <type_traits>
 
 #include "replay/log_chunk.h"
@@ -607,7 +610,6 @@ void MatchLogReader::Impl::load_chunked(std::int64_t from, std::int64_t to) {
   std::map<std::int64_t, FrameRef> got_frames;
   std::map<std::int64_t, TickRef> got_ticks[2];
   std::vector<std::pair<std::int64_t, std::int64_t>> lost;  // frame ranges of damaged chunks
-  std::string raw;
   int missing_strings = 0;
   std::int64_t rowless = 0;  // items whose frames or ticks row is missing or unreadable
   struct ChunkRow {
@@ -625,74 +627,148 @@ void MatchLogReader::Impl::load_chunked(std::int64_t from, std::int64_t to) {
                      static_cast<std::uint64_t>(s.int64(6))};
     if (c.last_frame >= from && c.first_frame <= to) chunk_rows.push_back(c);
   });
+  // The chunks' bytes are read in order (through the one SQLite connection); then they are
+  // checked, decompressed and every item decoded, the most of opening a long log (0.5 s for a
+  // 600 s match on one core), on as many threads as the machine has; then taken in chunk order,
+  // exactly as one thread would.
+  struct ItemCheck {
+    bool has_row = false;
+    std::string error;  // empty: it decodes
+  };
+  struct OpenedChunk {
+    std::string data;  // compressed, as read
+    std::string failure;
+    bool unreadable = false;  // failure is SQLite's, not the chunk's bytes
+    std::string raw;
+    std::vector<detail::ChunkItem> items;  // views into raw
+    std::vector<ItemCheck> checks;
+    int missing_strings = 0;
+  };
+  std::vector<OpenedChunk> opened(chunk_rows.size());
   Statement data_of;
   try {
     data_of = Statement(db, "SELECT data FROM chunks WHERE chunk = ?1");
   } catch (const SqliteError& e) {
     if (!chunk_rows.empty()) note(std::string("chunks: unreadable (") + e.what() + ")");
     chunk_rows.clear();
+    opened.clear();
   }
-  for (const ChunkRow& c : chunk_rows) {
-    const std::string where = "chunks: chunk " + std::to_string(c.chunk) + " (frames " +
-                              std::to_string(c.first_frame) + " to " +
-                              std::to_string(c.last_frame) + ")";
-    std::vector<detail::ChunkItem> items;
+  for (std::size_t k = 0; k < chunk_rows.size(); ++k) {
     try {
       data_of.reset();
-      data_of.bind(1, c.chunk);
-      if (!data_of.step()) throw DecodeError("its row went missing");
-      items = detail::open_chunk(c.chunk, c.codec, c.xxh64, c.raw_bytes, data_of.blob(0), raw,
-                                 kMaxChunkRawBytes);
-      if (static_cast<std::int64_t>(items.size()) != c.items)
+      data_of.bind(1, chunk_rows[k].chunk);
+      if (!data_of.step())
+        opened[k].failure = "its row went missing";
+      else
+        opened[k].data.assign(data_of.blob(0));
+    } catch (const SqliteError& e) {
+      opened[k].failure = e.what();
+      opened[k].unreadable = true;
+    }
+  }
+  const auto open_one = [&](std::size_t k) {
+    const ChunkRow& c = chunk_rows[k];
+    OpenedChunk& o = opened[k];
+    if (!o.failure.empty()) return;
+    try {
+      o.items = detail::open_chunk(c.chunk, c.codec, c.xxh64, c.raw_bytes, o.data, o.raw,
+                                   kMaxChunkRawBytes);
+      if (static_cast<std::int64_t>(o.items.size()) != c.items)
         throw DecodeError("holds another number of items than its row says");
-      for (const auto& item : items)
+      for (const auto& item : o.items)
         if (item.frame < c.first_frame || item.frame > c.last_frame)
           throw DecodeError("holds a frame outside its range");
     } catch (const DecodeError& e) {
-      lost.emplace_back(c.first_frame, c.last_frame);
-      note(where + " damaged (" + e.what() + "), its frames are lost");
-      continue;
-    } catch (const SqliteError& e) {
-      lost.emplace_back(c.first_frame, c.last_frame);
-      note(where + " unreadable (" + e.what() + "), its frames are lost");
-      continue;
+      o.failure = e.what();
+      o.items.clear();
+      return;
     }
-    for (const auto& item : items) {
+    o.data = std::string();
+    o.checks.resize(o.items.size());
+    for (std::size_t n = 0; n < o.items.size(); ++n) {
+      const detail::ChunkItem& item = o.items[n];
       if (item.frame < from || item.frame > to) continue;
-      const std::size_t offset = arena.size();
+      ItemCheck& check = o.checks[n];
       try {
         if (item.kind == detail::ChunkItemKind::Frame) {
           const auto row = frame_rows.find(item.frame);
-          if (row == frame_rows.end()) {
-            ++rowless;  // its row is missing or unreadable
-            continue;
-          }
+          if (row == frame_rows.end()) continue;  // its row is missing or unreadable
+          check.has_row = true;
           detail::decode_frame(item.frame, row->second, item.blob);
-          arena.append(item.blob);
-          got_frames[item.frame] = {item.frame, row->second, offset, item.blob.size()};
         } else {
-          const int team = static_cast<int>(item.kind) - 1;
-          const auto& rows = tick_rows[team];
+          const auto& rows = tick_rows[static_cast<int>(item.kind) - 1];
           const auto row = rows.find(item.frame);
-          if (row == rows.end()) {
-            ++rowless;
-            continue;
-          }
-          TickRef ref{item.frame, row->second, offset, item.blob.size()};
-          arena.append(item.blob);
-          decode(ref, missing_strings);
-          got_ticks[team][item.frame] = ref;
-          traced[team] = true;
+          if (row == rows.end()) continue;
+          check.has_row = true;
+          detail::decode_trace(
+              item.frame, row->second, item.blob, meta.match_seed,
+              [this](std::uint64_t sid) { return lookup_string(sid); }, o.missing_strings);
         }
       } catch (const DecodeError& e) {
-        arena.resize(offset);
+        check.error = e.what();
+      }
+    }
+  };
+  {
+    const std::size_t threads = std::clamp<std::size_t>(
+        std::min<std::size_t>(std::thread::hardware_concurrency(), opened.size() / 8), 1, 8);
+    std::atomic<std::size_t> next{0};
+    std::vector<std::exception_ptr> failed(threads);
+    const auto work = [&](std::size_t t) {
+      try {
+        for (std::size_t k; (k = next++) < opened.size();) open_one(k);
+      } catch (...) {
+        failed[t] = std::current_exception();  // out of memory, say: rethrown below
+        next = opened.size();
+      }
+    };
+    std::vector<std::thread> pool;
+    for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work, t);
+    work(0);
+    for (auto& t : pool) t.join();
+    for (const auto& e : failed)
+      if (e) std::rethrow_exception(e);
+  }
+  for (std::size_t k = 0; k < opened.size(); ++k) {
+    const ChunkRow& c = chunk_rows[k];
+    OpenedChunk& o = opened[k];
+    if (!o.failure.empty()) {
+      lost.emplace_back(c.first_frame, c.last_frame);
+      note("chunks: chunk " + std::to_string(c.chunk) + " (frames " +
+           std::to_string(c.first_frame) + " to " + std::to_string(c.last_frame) + ")" +
+           (o.unreadable ? " unreadable (" : " damaged (") + o.failure + "), its frames are lost");
+      continue;
+    }
+    missing_strings += o.missing_strings;
+    for (std::size_t n = 0; n < o.items.size(); ++n) {
+      const detail::ChunkItem& item = o.items[n];
+      if (item.frame < from || item.frame > to) continue;
+      const ItemCheck& check = o.checks[n];
+      if (!check.has_row) {
+        ++rowless;  // its row is missing or unreadable
+        continue;
+      }
+      if (!check.error.empty()) {
         note((item.kind == detail::ChunkItemKind::Frame
                   ? "frames: frame " + std::to_string(item.frame)
                   : "ticks: frame " + std::to_string(item.frame) + " " +
                         to_string(static_cast<TeamColor>(static_cast<int>(item.kind) - 1))) +
-             " damaged (" + e.what() + ")");
+             " damaged (" + check.error + ")");
+        continue;
+      }
+      const std::size_t offset = arena.size();
+      arena.append(item.blob);
+      if (item.kind == detail::ChunkItemKind::Frame) {
+        got_frames[item.frame] = {item.frame, frame_rows.find(item.frame)->second, offset,
+                                  item.blob.size()};
+      } else {
+        const int team = static_cast<int>(item.kind) - 1;
+        got_ticks[team][item.frame] = {item.frame, tick_rows[team].find(item.frame)->second, offset,
+                                       item.blob.size()};
+        traced[team] = true;
       }
     }
+    o = OpenedChunk();  // its bytes are in the arena now
   }
   if (missing_strings)
     note("strings: " + std::to_string(missing_strings) +

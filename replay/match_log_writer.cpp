@@ -58,10 +58,13 @@ constexpr auto kPollPeriod = std::chrono::milliseconds(10);
 // Chunk policy: a second of match compresses well. A chunk is committed with its rows.
 constexpr int kChunkFrames = 60;
 constexpr double kChunkMatchSeconds = 1.0;
-// A chunk that fills slower than this (a live recording: 1 s) is also committed as it grows,
-// whole frames at a time, its row replaced each time: a viewer following the log sees a frame
-// within this and a poll of being handed over, and a SIGKILL loses only what came since.
+// A recording at about the pace of play (live: a chunk takes 1 s to fill) also commits the
+// chunk being filled as it grows, whole frames at a time, its row replaced each time, this often:
+// a viewer following the log sees a frame within this and a poll of being handed over, and a
+// SIGKILL loses only what came since. A faster one (a simulation, even a slow one under the
+// sanitizers) fills its chunks too soon for that to matter, and its rows are written once.
 constexpr auto kOpenChunkCommit = std::chrono::milliseconds(10);
+constexpr double kOpenChunkMaxSpeed = 4.0;  // match time over wall time
 // A frame whose traces do not all come (a team stopped tracing) holds the open chunk's commits
 // back at most this long.
 constexpr auto kCommitWallTime = std::chrono::milliseconds(250);
@@ -148,6 +151,7 @@ struct MatchLogWriter::Impl {
   std::optional<double> chunk_first_time_s;
   Clock::time_point chunk_started, last_commit;
   std::int64_t newest_frame = kNoFrame;
+  double newest_time_s = 0.0;
   detail::SummaryRecorder summary;
   std::string error;         // the first write failure; later items are dropped
   std::int64_t dropped = 0;  // items that could not be encoded (beyond the format's limits)
@@ -440,6 +444,7 @@ void MatchLogWriter::Impl::write_frame(const Frame& f) {
     chunk_started = Clock::now();
   }
   ++frames_in_chunk;
+  if (f.number >= newest_frame) newest_time_s = f.time_s;
   newest_frame = std::max(newest_frame, f.number);
 
   detail::encode_frame(f, frame_cols, blob);
@@ -472,6 +477,9 @@ void MatchLogWriter::Impl::commit_open_chunk() {
   const auto now = Clock::now();
   if (!in_txn || chunk.empty() || now - chunk_started < kOpenChunkCommit ||
       now - last_commit < kOpenChunkCommit || !newest_frame_whole())
+    return;
+  const double wall_s = std::chrono::duration<double>(now - chunk_started).count();
+  if (chunk_first_time_s && newest_time_s - *chunk_first_time_s > kOpenChunkMaxSpeed * wall_s)
     return;
   flush_ticks();
   write_chunk_row(chunk.compress(chunk_number, kZstdLevel));
