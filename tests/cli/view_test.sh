@@ -69,6 +69,29 @@ kill "$pid"
 wait "$pid"
 pid=
 
+# --open: the desktop's browser is started on the URL (xdg-open, here a stand-in on PATH that
+# notes the URL it was given); without a desktop the viewer says to open the URL by hand.
+mkdir "$dir/bin"
+printf '#!/bin/sh\necho "$1" > "%s/opened"\n' "$dir" >"$dir/bin/xdg-open"
+chmod +x "$dir/bin/xdg-open"
+PATH="$dir/bin:$PATH" DISPLAY=:0 start_view "$dir/m.vsslog" --open
+for _ in $(seq 100); do [ -s "$dir/opened" ] && break; sleep 0.05; done
+[ "$(cat "$dir/opened" 2>/dev/null)" = "$url" ] || fail "--open gave xdg-open '$(cat "$dir/opened" 2>/dev/null)', not $url"
+grep -q "^HTTP/1.1 200" <<<"$(get /)" || fail "--open: the page is not served"
+kill "$pid"
+wait "$pid"
+pid=
+(
+  unset DISPLAY WAYLAND_DISPLAY
+  rm -f "$dir/opened"
+  PATH="$dir/bin:$PATH" start_view "$dir/m.vsslog" --open
+  kill "$pid"
+  wait "$pid"
+)
+[ -e "$dir/opened" ] && fail "--open without a desktop ran xdg-open"
+grep -q "no desktop here (DISPLAY is not set): open http://127.0.0.1:[0-9]*/ yourself" "$dir/err" ||
+  fail "--open without a desktop: $(cat "$dir/err")"
+
 echo "not a log" >"$dir/bad.vsslog"
 expect_exit 2 "$vsss" view "$dir/bad.vsslog"
 grep -q "bad.vsslog" <<<"$err" || fail "bad log: $err"
