@@ -15,11 +15,14 @@ cp "$dir/m.vsslog" "$dir/before.vsslog"
 
 # Starts `vsss view` in the background and waits for the URL it prints: sets $pid and $url.
 start_view() {
+  # The last viewer's output goes first: the background job truncates the files only once it
+  # runs, and a URL read before that would be the last viewer's.
+  rm -f "$dir/out" "$dir/err"
   # A background job of a script starts with SIGINT ignored; the test sends it, so restore it.
   env --default-signal=INT "$vsss" view "$@" >"$dir/out" 2>"$dir/err" &
   pid=$!
   for _ in $(seq 100); do
-    url=$(grep -m1 '^http://' "$dir/out")
+    url=$(grep -m1 '^http://' "$dir/out" 2>/dev/null)
     [ -n "$url" ] && return 0
     kill -0 "$pid" 2>/dev/null || fail "view exited: $(cat "$dir/err")"
     sleep 0.05
