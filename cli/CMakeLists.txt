@@ -14,7 +14,7 @@ target_link_libraries(vsss PRIVATE vsss_analysis)
 
 # The drawing commands run in a program of their own, so that OpenCV's libraries load only for
 # them (cli/report_main.cpp); vsss hands them over.
-add_executable(vsss-report batch_merge_command.cpp option_values.cpp report_main.cpp
+add_executable(vsss-report batch_merge_command.cpp figure_command.cpp option_values.cpp report_main.cpp
                            report_command.cpp render_command.cpp run_app.cpp)
 target_link_libraries(vsss-report PRIVATE vsss_batch_report vsss_reports vsss_platform CLI11::CLI11
                                           fmt::fmt)

@@ -21,6 +21,8 @@ CLI::App& add_replay_command(CLI::App& app, Runner& run);
 void add_report_command(CLI::App& app, Runner& run);
 // cli/render_command.cpp: `replay render` and `replay video` (in vsss-report).
 void add_render_commands(CLI::App& replay, Runner& run);
+// vsss figure (vsss-report).
+void add_figure_command(CLI::App& app, Runner& run);
 // cli/drawing_commands.cpp: `vsss report`, `vsss replay render|video`, `vsss batch merge`,
 // handed over to vsss-report with the command line `argv`.
 void add_drawing_commands(CLI::App& app, CLI::App& replay, CLI::App& batch, Runner& run, int argc,

@@ -1,4 +1,4 @@
-// `vsss report`, `vsss replay render`, `vsss replay video` and `vsss batch merge` run in
+// `vsss report`, `vsss figure`, `vsss replay render`, `vsss replay video` and `vsss batch merge` run in
 // vsss-report, the program beside this one that links OpenCV and Graphviz (cli/report_main.cpp says
 // why). Here they are listed for --help and handed over with the command line as it was typed.
 #include <fmt/core.h>
@@ -45,6 +45,10 @@ void add(CLI::App& parent, const char* name, const char* what, Runner& run, int 
 void add_drawing_commands(CLI::App& app, CLI::App& replay, CLI::App& batch, Runner& run, int argc,
                           char** argv) {
   add(app, "report", "A match's report: CSV tables, PNG figures and index.html (docs/reports.md)",
+      run, argc, argv);
+  add(app, "figure",
+      "A figure for a paper: the field, a robot's tree or a role timeline as PDF, SVG or PNG "
+      "(docs/figures.md)",
       run, argc, argv);
   add(replay, "render", "One frame as a PNG: the field with RRT trees and paths, or a robot's tree",
       run, argc, argv);

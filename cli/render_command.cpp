@@ -55,7 +55,8 @@ int run_render(const RenderOptions& o) {
     return 0;
   }
   const SteadyClock clock;
-  reports::render_log_frame(log, o.frame, clock).write_png(out.path());
+  const reports::FieldRenderSettings settings;
+  reports::render_log_frame(log, o.frame, clock, settings).write_png(out.path());
   out.publish();
   fmt::print("field at frame {}: {}\n", o.frame, o.out);
   return 0;

@@ -1,4 +1,4 @@
-// `vsss-report`: the commands that draw (`report`, `replay render`, `replay video`, `batch merge`),
+// `vsss-report`: the commands that draw (`report`, `figure`, `replay render`, `replay video`, `batch merge`),
 // in a program of their own because OpenCV's image and video I/O bring about 250 shared libraries,
 // which the dynamic loader takes 0.24 s to map on every start: `vsss` would pay that for every
 // command.
@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   vsss::cli::Runner run;
   vsss::cli::add_report_command(app, run);
+  vsss::cli::add_figure_command(app, run);
   CLI::App* replay = app.add_subcommand("replay", "Draw from a match log");
   replay->require_subcommand(1);
   vsss::cli::add_render_commands(*replay, run);

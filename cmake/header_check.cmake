@@ -18,6 +18,7 @@ set(VSSS_POISON_box2d__box2d "box2d/box2d.h")
 set(VSSS_POISON_CLI11__CLI11 "CLI/CLI.hpp")
 set(VSSS_POISON_PkgConfig__ZSTD "zstd.h")
 set(VSSS_POISON_PkgConfig__XXHASH "xxhash.h")
+set(VSSS_POISON_PkgConfig__CAIRO "cairo.h;cairo-pdf.h")
 set(VSSS_POISON_ZLIB__ZLIB "zlib.h")
 set(VSSS_POISON_protobuf__libprotobuf "google/protobuf/message.h;google/protobuf/stubs/common.h")
 

@@ -1,29 +1,38 @@
-# Figures, CSV tables and the per-match report (docs/reports.md). OpenCV's headers appear only in
-# canvas.cpp and Graphviz's only in graphviz_renderer.cpp; the rest of the module draws through
-# their small interfaces.
+# Figures, CSV tables and the per-match report (docs/reports.md). cairo's headers appear only in
+# cairo_renderer.cpp, OpenCV's only in video_writer.cpp and Graphviz's only in
+# graphviz_renderer.cpp; the rest of the module draws through their small interfaces.
 find_package(VsssOpenCV REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf)
 
 add_library(vsss_reports STATIC
   ball_heat_map_figure.cpp
+  cairo_renderer.cpp
   canvas.cpp
   chart.cpp
+  field_layers.cpp
   field_renderer.cpp
   field_scene_builder.cpp
+  figure.cpp
+  figure_palette.cpp
   frame_renderer.cpp
   graphviz_renderer.cpp
   html_index.cpp
+  legend.cpp
   match_video.cpp
   palette.cpp
   quality_figure.cpp
   report.cpp
   role_timeline_figure.cpp
+  svg_writer.cpp
   tick_time_histogram_figure.cpp
   timing_breakdown_figure.cpp
   trajectories_figure.cpp
-  tree_figure.cpp)
+  tree_at_frame_figure.cpp
+  tree_figure.cpp
+  video_writer.cpp)
 target_link_libraries(vsss_reports
   PUBLIC vsss_analysis vsss_replay
-  PRIVATE fmt::fmt VsssOpenCV::OpenCV PkgConfig::GVC)
+  PRIVATE fmt::fmt VsssOpenCV::OpenCV PkgConfig::GVC PkgConfig::CAIRO)
 vsss_check_module_headers(vsss_reports)

@@ -29,6 +29,7 @@ struct PlanMark {
   bool chosen = false;       // the path the robot followed (its last call of the tick)
   std::vector<Vec2> tree_vertex_m;
   std::vector<RrtEdge> tree_edge;
+  int call = 0;  // the RRT call's index among the robot's calls of the tick
 };
 
 struct TargetMark {
@@ -45,6 +46,14 @@ struct TriangulationMark {
   int ball_triangle = -1;  // the triangle holding the ball, -1 when outside
 };
 
+// Where a robot (or the ball: team None) was over a window of frames, for trails.
+struct TrailMark {
+  TeamColor team = TeamColor::None;
+  int id = 0;
+  std::vector<double> time_s;  // match time of each position
+  std::vector<Vec2> position_m;
+};
+
 struct FieldScene {
   FieldGeometry field;
   std::optional<Vec2> ball_m;              // nullopt when the camera did not see it
@@ -54,7 +63,9 @@ struct FieldScene {
   std::vector<PlanMark> plans;
   std::vector<TargetMark> targets;
   std::vector<TriangulationMark> triangulations;
-  std::string caption;  // time, frame, referee state
+  std::vector<TrailMark> trails;                // empty unless asked for
+  double trail_from_s = 0.0, trail_to_s = 0.0;  // the window the trails cover
+  std::string caption;                          // time, frame, referee state
 };
 
 }  // namespace vsss::reports

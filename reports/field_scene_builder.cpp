@@ -113,7 +113,7 @@ FieldScene FieldSceneBuilder::build(
       for (std::size_t k = 0; k < r.rrt_calls.size(); ++k) {
         const RrtCall& c = r.rrt_calls[k];
         scene.plans.push_back({team, r.robot_id, c.path_m, k + 1 == r.rrt_calls.size(),
-                               c.tree_vertex_m, c.tree_edge});
+                               c.tree_vertex_m, c.tree_edge, static_cast<int>(k)});
       }
       scene.targets.push_back({team, r.robot_id, r.target_m});
     }
@@ -128,6 +128,33 @@ std::string frame_caption(const Frame& frame, const RefereeCommand& referee) {
   return fmt::format("t = {:.2f} s   frame {}   {}{}{}", frame.time_s, frame.number,
                      to_string(referee.foul), referee.team == TeamColor::None ? "" : " for ",
                      referee.team == TeamColor::None ? "" : to_string(referee.team));
+}
+
+std::vector<TrailMark> trails_of(const replay::MatchLogReader& log, std::int64_t from,
+                                 std::int64_t to) {
+  std::map<std::pair<TeamColor, int>, TrailMark> robots;
+  TrailMark ball;
+  for (std::int64_t n = from; n <= to; ++n) {
+    const auto f = log.frame(n);
+    if (!f) continue;
+    for (TeamColor team : {TeamColor::Yellow, TeamColor::Blue})
+      for (const RobotObservation& r : f->team(team)) {
+        if (!r.seen) continue;
+        TrailMark& t = robots[{team, r.id}];
+        t.team = team;
+        t.id = r.id;
+        t.time_s.push_back(f->time_s);
+        t.position_m.push_back(r.pose.position_m);
+      }
+    if (f->ball.seen) {
+      ball.time_s.push_back(f->time_s);
+      ball.position_m.push_back(f->ball.position_m);
+    }
+  }
+  std::vector<TrailMark> out;
+  for (auto& [key, t] : robots) out.push_back(std::move(t));
+  if (!ball.position_m.empty()) out.push_back(std::move(ball));
+  return out;
 }
 
 }  // namespace vsss::reports

@@ -15,6 +15,7 @@
 #include "core/trace/tick_trace.h"
 #include "core/world/frame.h"
 #include "replay/match_log.h"
+#include "replay/match_log_reader.h"
 #include "reports/field_scene.h"
 
 namespace vsss::reports {
@@ -47,6 +48,11 @@ class FieldSceneBuilder {
   TriangulationMark triangulation(TeamColor team, const Positioning& p, Half half,
                                   const std::optional<Vec2>& ball_m) const;
 };
+
+// Where every robot seen and the ball went from frame `from` to frame `to` (inclusive), one
+// trail each (robots of both teams, then the ball), for a field frame's trails.
+std::vector<TrailMark> trails_of(const replay::MatchLogReader& log, std::int64_t from,
+                                 std::int64_t to);
 
 // "t = 84.70 s  frame 5082  GAME_ON": the caption of a frame.
 std::string frame_caption(const Frame& frame, const RefereeCommand& referee);

@@ -26,6 +26,19 @@ struct FieldView {
     return v;
   }
 
+  // The view that fits the rectangle from `min_m` to `max_m` (field coordinates) into the
+  // rectangle from `top_left`, centred: a crop.
+  static FieldView fit_region(const FieldGeometry& field, Vec2 min_m, Vec2 max_m,
+                              PixelPoint top_left, double width_px, double height_px) {
+    FieldView v;
+    v.field = field;
+    v.px_per_m = std::min(width_px / (max_m.x - min_m.x), height_px / (max_m.y - min_m.y));
+    const Vec2 mid = (min_m + max_m) * 0.5;
+    v.centre_px = {top_left.x + width_px / 2.0 - mid.x * v.px_per_m,
+                   top_left.y + height_px / 2.0 + mid.y * v.px_per_m};
+    return v;
+  }
+
   PixelPoint to_px(Vec2 p_m) const {
     return {centre_px.x + p_m.x * px_per_m, centre_px.y - p_m.y * px_per_m};
   }

@@ -4,8 +4,9 @@
 
 #include <stdexcept>
 
+#include "replay/frame_inspection.h"
 #include "replay/reexecution.h"
-#include "reports/tree_figure.h"
+#include "reports/tree_at_frame_figure.h"
 
 namespace vsss::reports {
 
@@ -37,28 +38,37 @@ Canvas render_log_frame(const replay::MatchLogReader& log, const FieldSceneBuild
                       settings);
 }
 
+Canvas render_tree_at_frame(const replay::MatchLogReader& log, TeamColor team, int robot_id,
+                            std::int64_t frame, GraphvizRenderer& graphviz) {
+  const replay::FrameInspector inspector(log);
+  replay::InspectionRequest request;
+  request.teams = {team};
+  request.robot = robot_id;
+  const replay::FrameInspection inspection = inspector.inspect(frame, request);
+  for (const replay::TeamInspection& t : inspection.teams) {
+    if (t.color != team) continue;
+    if (!t.has_trace)
+      throw std::runtime_error(
+          fmt::format("{} holds no {} trace at frame {}", log.path(), to_string(team), frame));
+    for (const replay::RobotInspection& r : t.robots) {
+      if (r.trace.robot_id != robot_id || !r.trace.present) continue;
+      if (!r.tree)
+        throw std::runtime_error(fmt::format("no tree for role {}", to_string(r.trace.role)));
+      TreeFigureSettings settings;
+      settings.title = fmt::format("{} robot {} ({}) at frame {}, t = {:.2f} s: root {}",
+                                   to_string(team), robot_id, to_string(r.trace.role), frame,
+                                   t.trace.time_s, to_string(r.trace.root_status));
+      return tree_at_frame_figure(r, settings, graphviz).canvas;
+    }
+  }
+  throw std::runtime_error(
+      fmt::format("{} robot {} was not ticked at frame {}", to_string(team), robot_id, frame));
+}
+
 void write_tree_at_frame(const replay::MatchLogReader& log, TeamColor team, int robot_id,
                          std::int64_t frame, GraphvizRenderer& graphviz,
                          const std::string& png_path) {
-  const auto trace = log.trace(team, frame);
-  if (!trace)
-    throw std::runtime_error(
-        fmt::format("{} holds no {} trace at frame {}", log.path(), to_string(team), frame));
-  const RobotTrace* robot = nullptr;
-  for (const RobotTrace& r : trace->robots)
-    if (r.robot_id == robot_id) robot = &r;
-  if (!robot || !robot->present)
-    throw std::runtime_error(
-        fmt::format("{} robot {} was not ticked at frame {}", to_string(team), robot_id, frame));
-  const auto config = replay::recorded_config(log.metadata(), team);
-  const auto& tree = config->trees[static_cast<int>(robot->role)];
-  if (!tree) throw std::runtime_error(fmt::format("no tree for role {}", to_string(robot->role)));
-  graphviz.render_png(
-      tree_at_frame_dot(*tree, *robot,
-                        fmt::format("{} robot {} ({}) at frame {}, t = {:.2f} s: root {}",
-                                    to_string(team), robot_id, to_string(robot->role), frame,
-                                    trace->time_s, to_string(robot->root_status))),
-      png_path);
+  render_tree_at_frame(log, team, robot_id, frame, graphviz).write_png(png_path);
 }
 
 }  // namespace vsss::reports

@@ -27,9 +27,12 @@ Canvas render_log_frame(const replay::MatchLogReader& log, const FieldSceneBuild
                         std::int64_t frame, const std::map<TeamColor, TickTrace>& traces,
                         const FieldRenderSettings& settings = {});
 
-// Writes the PNG of robot `robot_id`'s tree of `team` at `frame`, from the recorded trace (the
-// statuses are in the log; nothing is re-executed). Throws std::runtime_error when the log has
-// no trace of that team at that frame or the robot was not ticked.
+// Robot `robot_id`'s tree of `team` at `frame` with each node's status (FrameInspection's: the
+// recorded trace, nothing re-executed), titled, at screen size. Throws std::runtime_error when
+// the log has no trace of that team at that frame or the robot was not ticked.
+Canvas render_tree_at_frame(const replay::MatchLogReader& log, TeamColor team, int robot_id,
+                            std::int64_t frame, GraphvizRenderer& graphviz);
+// The same written as a PNG.
 void write_tree_at_frame(const replay::MatchLogReader& log, TeamColor team, int robot_id,
                          std::int64_t frame, GraphvizRenderer& graphviz,
                          const std::string& png_path);

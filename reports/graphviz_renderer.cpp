@@ -39,21 +39,49 @@ GraphvizRenderer::GraphvizRenderer() {
 }
 
 void GraphvizRenderer::render_png(const std::string& dot, const std::string& png_path) {
+  render(dot, "png", png_path);
+}
+
+void GraphvizRenderer::render_svg(const std::string& dot, const std::string& svg_path) {
+  render(dot, "svg", svg_path);
+}
+
+void GraphvizRenderer::render(const std::string& dot, const char* format, const std::string& path) {
   SharedContext& context = shared_context();
   const std::lock_guard lock(context.mutex);
   Agraph_t* graph = agmemread(dot.c_str());
-  if (!graph)
-    throw std::runtime_error("Graphviz: the DOT text for " + png_path + " does not parse");
+  if (!graph) throw std::runtime_error("Graphviz: the DOT text for " + path + " does not parse");
   std::string error;
   if (gvLayout(context.gvc, graph, "dot") != 0) {
-    error = "Graphviz: layout failed for " + png_path;
+    error = "Graphviz: layout failed for " + path;
   } else {
-    if (gvRenderFilename(context.gvc, graph, "png", png_path.c_str()) != 0)
-      error = "Graphviz: cannot render " + png_path;
+    if (gvRenderFilename(context.gvc, graph, format, path.c_str()) != 0)
+      error = "Graphviz: cannot render " + path;
     gvFreeLayout(context.gvc, graph);
   }
   agclose(graph);
   if (!error.empty()) throw std::runtime_error(error);
+}
+
+GraphvizRenderer::Layout GraphvizRenderer::layout(const std::string& dot) {
+  SharedContext& context = shared_context();
+  const std::lock_guard lock(context.mutex);
+  Agraph_t* graph = agmemread(dot.c_str());
+  if (!graph) throw std::runtime_error("Graphviz: the DOT text of a tree does not parse");
+  Layout out;
+  if (gvLayout(context.gvc, graph, "dot") != 0) {
+    agclose(graph);
+    throw std::runtime_error("Graphviz: the layout of a tree failed");
+  }
+  // Graphviz's y goes up from the bounding box's bottom; the canvas's goes down from its top.
+  const boxf bb = GD_bb(graph);
+  out.width_pt = bb.UR.x - bb.LL.x;
+  out.height_pt = bb.UR.y - bb.LL.y;
+  for (Agnode_t* n = agfstnode(graph); n; n = agnxtnode(graph, n))
+    out.nodes.push_back({agnameof(n), ND_coord(n).x - bb.LL.x, bb.UR.y - ND_coord(n).y});
+  gvFreeLayout(context.gvc, graph);
+  agclose(graph);
+  return out;
 }
 
 }  // namespace vsss::reports

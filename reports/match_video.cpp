@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "replay/reexecution.h"
-#include "reports/canvas.h"
 #include "reports/field_scene_builder.h"
+#include "reports/video_writer.h"
 
 namespace vsss::reports {
 

@@ -93,6 +93,17 @@ std::vector<Snapshot> plan_snapshots(const analysis::MatchAnalysis& match,
   return out;
 }
 
+// X.svg beside X.png.
+std::string svg_beside(const std::string& png) {
+  return fs::path(png).replace_extension(".svg").string();
+}
+
+// Every figure of the report is a PNG for the page and an SVG of the same drawing beside it.
+void write_png_and_svg(const Canvas& canvas, const std::string& png) {
+  canvas.write_png(png);
+  canvas.write_svg(svg_beside(png));
+}
+
 // One re-execution pass per strategy team regenerates every snapshot's RRT trees; then each
 // snapshot is drawn and written.
 std::vector<ReportFile> write_snapshots(const replay::MatchLogReader& log,
@@ -112,8 +123,8 @@ std::vector<ReportFile> write_snapshots(const replay::MatchLogReader& log,
       auto it = by_frame.find(s.frame);
       if (it != by_frame.end()) traces.emplace(team, it->second);
     }
-    render_log_frame(log, builder, s.frame, traces, field)
-        .write_png((fs::path(dir) / s.file.name).string());
+    write_png_and_svg(render_log_frame(log, builder, s.frame, traces, field),
+                      (fs::path(dir) / s.file.name).string());
     out.push_back(s.file);
   }
   return out;
@@ -158,7 +169,7 @@ ReportSummary write_report(const replay::MatchLogReader& log, const std::string&
 
   const FieldGeometry& field = log.metadata().field;
   const auto chart = [&](const Canvas& c, const std::string& name, const std::string& caption) {
-    c.write_png((fs::path(out_dir) / name).string());
+    write_png_and_svg(c, (fs::path(out_dir) / name).string());
     summary.figures.push_back({name, caption, kCharts});
   };
   chart(role_timeline_figure(match), "role_timeline.png",
@@ -191,11 +202,13 @@ ReportSummary write_report(const replay::MatchLogReader& log, const std::string&
       for (const analysis::NodeStats& n : match.trees.nodes)
         if (n.team == team && n.role == role) stats.push_back(n);
       const std::string name = fmt::format("tree_{}_{}.png", to_string(team), role_file_name(role));
-      graphviz.render_png(
+      const std::string dot =
           tree_stats_dot(*tree, stats,
                          fmt::format("{} {} tree over the match ({})", to_string(team),
-                                     to_string(role), fs::path(tree->file).filename().string())),
-          (fs::path(out_dir) / name).string());
+                                     to_string(role), fs::path(tree->file).filename().string()));
+      const std::string png = (fs::path(out_dir) / name).string();
+      graphviz.render_png(dot, png);
+      graphviz.render_svg(dot, svg_beside(png));
       summary.figures.push_back(
           {name,
            fmt::format("The {} {}'s behaviour tree: how often each node succeeded, failed and ran "
@@ -212,8 +225,8 @@ ReportSummary write_report(const replay::MatchLogReader& log, const std::string&
                              return a.tree_us < b.tree_us;
                            });
       const std::string name = fmt::format("tree_slowest_tick_{}.png", to_string(team));
-      write_tree_at_frame(log, team, slowest->robot_id, w.frame, graphviz,
-                          (fs::path(out_dir) / name).string());
+      write_png_and_svg(render_tree_at_frame(log, team, slowest->robot_id, w.frame, graphviz),
+                        (fs::path(out_dir) / name).string());
       summary.figures.push_back(
           {name,
            fmt::format("The tree of {} robot {} at the team's slowest tick (frame {}, {:.2f} ms, "

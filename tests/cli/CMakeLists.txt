@@ -1,7 +1,7 @@
 # The `vsss` command end to end: each NAME_test.sh runs as cli.NAME with the vsss binary as its
 # argument, from the source root (it reads config/ and tests/data/).
 foreach(name tree_validate simulate physics_compare replay tree_leaves outputs option_values
-             config_keys bad_logs batch slurm export view upgrade)
+             config_keys bad_logs batch slurm export view upgrade figure)
   add_test(NAME cli.${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${name}_test.sh $<TARGET_FILE:vsss>
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   vsss_sanitize_tests(cli.${name})

@@ -6,7 +6,8 @@ vsss_add_test(test_reports
   SOURCES
     charts_test.cpp
     field_render_test.cpp
+    figure_test.cpp
     report_test.cpp
     tree_figure_test.cpp
     video_test.cpp
-  LIBS vsss_reports vsss_sim_recording fmt::fmt VsssOpenCV::OpenCV)
+  LIBS vsss_reports vsss_sim_recording fmt::fmt VsssOpenCV::OpenCV pugixml::pugixml)
