@@ -1,6 +1,7 @@
-// `vsss report`, `vsss figure`, `vsss replay render`, `vsss replay video` and `vsss batch merge` run in
-// vsss-report, the program beside this one that links OpenCV and Graphviz (cli/report_main.cpp says
-// why). Here they are listed for --help and handed over with the command line as it was typed.
+// `vsss report`, `vsss figure`, `vsss replay render`, `vsss replay video` and `vsss batch merge`
+// run in vsss-report, the program beside this one that links cairo, OpenCV and Graphviz
+// (cli/report_main.cpp says why). Here they are listed for --help and handed over with the command
+// line as it was typed.
 #include <fmt/core.h>
 #include <unistd.h>
 
@@ -50,8 +51,9 @@ void add_drawing_commands(CLI::App& app, CLI::App& replay, CLI::App& batch, Runn
       "A figure for a paper: the field, a robot's tree or a role timeline as PDF, SVG or PNG "
       "(docs/figures.md)",
       run, argc, argv);
-  add(replay, "render", "One frame as a PNG: the field with RRT trees and paths, or a robot's tree",
-      run, argc, argv);
+  add(replay, "render",
+      "One frame as a PNG, SVG or PDF: the field with RRT trees and paths, or a robot's tree", run,
+      argc, argv);
   add(replay, "video", "The match as an MJPEG AVI with the field overlays", run, argc, argv);
   add(batch, "merge",
       "One report over a batch's matches: results with intervals, figures, significance (CSV, "

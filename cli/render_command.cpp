@@ -43,12 +43,15 @@ struct RenderOptions {
 };
 
 int run_render(const RenderOptions& o) {
+  // The same drawing as PNG, SVG or PDF, as the name says (docs/figures.md).
+  const reports::ImageFormat format = reports::image_format_of(o.out);
   StagedOutputFile out = staged_out(o.out, o.force);
   const MatchLogReader log = MatchLogReader::open(o.log);
   if (o.tree_robot) {
     const TeamColor team = team_or_first_strategy_team(log, o.team);
     reports::GraphvizRenderer graphviz;
-    reports::write_tree_at_frame(log, team, *o.tree_robot, o.frame, graphviz, out.path());
+    reports::render_tree_at_frame(log, team, *o.tree_robot, o.frame, graphviz)
+        .write(out.path(), format);
     out.publish();
     fmt::print("{} robot {} tree at frame {}: {}\n", to_string(team), *o.tree_robot, o.frame,
                o.out);
@@ -56,7 +59,7 @@ int run_render(const RenderOptions& o) {
   }
   const SteadyClock clock;
   const reports::FieldRenderSettings settings;
-  reports::render_log_frame(log, o.frame, clock, settings).write_png(out.path());
+  reports::render_log_frame(log, o.frame, clock, settings).write(out.path(), format);
   out.publish();
   fmt::print("field at frame {}: {}\n", o.frame, o.out);
   return 0;
@@ -91,12 +94,13 @@ int run_video(const VideoCommandOptions& o) {
 void add_render_commands(CLI::App& replay, Runner& run) {
   auto ren = std::make_shared<RenderOptions>();
   CLI::App* c = replay.add_subcommand(
-      "render", "One frame as a PNG: the field with RRT trees and paths, or a robot's tree");
+      "render",
+      "One frame as a PNG, SVG or PDF: the field with RRT trees and paths, or a robot's tree");
   c->add_option("log", ren->log, "Match log (.vsslog)")->required();
   c->add_option("--frame", ren->frame, "Frame number")
       ->required()
       ->check(whole_number_in(0, std::numeric_limits<std::int64_t>::max()));
-  c->add_option("--out", ren->out, "PNG file to write")->required();
+  c->add_option("--out", ren->out, "File to write: F.png, F.svg or F.pdf")->required();
   add_force_flag(*c, ren->force, "an existing --out file");
   c->add_option("--tree", ren->tree_robot,
                 "Draw this robot's behaviour tree with each node's status instead (Graphviz)")

@@ -3,6 +3,7 @@
 # graphviz_renderer.cpp; the rest of the module draws through their small interfaces.
 find_package(VsssOpenCV REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(ZLIB REQUIRED)
 pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf)
 
@@ -22,6 +23,7 @@ add_library(vsss_reports STATIC
   legend.cpp
   match_video.cpp
   palette.cpp
+  png_encoder.cpp
   quality_figure.cpp
   report.cpp
   role_timeline_figure.cpp
@@ -30,9 +32,10 @@ add_library(vsss_reports STATIC
   timing_breakdown_figure.cpp
   trajectories_figure.cpp
   tree_at_frame_figure.cpp
-  tree_figure.cpp
+  tree_drawing.cpp
+  tree_stats_figure.cpp
   video_writer.cpp)
 target_link_libraries(vsss_reports
   PUBLIC vsss_analysis vsss_replay
-  PRIVATE fmt::fmt VsssOpenCV::OpenCV PkgConfig::GVC PkgConfig::CAIRO)
+  PRIVATE fmt::fmt VsssOpenCV::OpenCV PkgConfig::GVC PkgConfig::CAIRO ZLIB::ZLIB)
 vsss_check_module_headers(vsss_reports)

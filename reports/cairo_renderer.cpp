@@ -224,13 +224,6 @@ RasterImage rasterise(const DisplayList& list, double pixels_per_unit) {
   return out;
 }
 
-void write_png_file(const DisplayList& list, double pixels_per_unit, const std::string& path) {
-  const SurfacePtr surface = raster_surface(list, pixels_per_unit);
-  const cairo_status_t s = cairo_surface_write_to_png(surface.get(), path.c_str());
-  if (s != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error("cannot write " + path + ": " + cairo_status_to_string(s));
-}
-
 void write_pdf_file(const DisplayList& list, const std::string& path) {
   const double scale = list.points_per_unit;
   SurfacePtr surface(

@@ -1,7 +1,7 @@
-// cairo behind a small interface: a display list rendered to pixels, to a PNG file or to a PDF
-// file, and the text metrics every output shares. cairo's header stays in cairo_renderer.cpp.
-// Text is set with cairo's toy font API, which finds the family through fontconfig; the PDF
-// surface embeds the subset of the font used.
+// cairo behind a small interface: a display list rendered to pixels (which png_encoder.h
+// writes) or to a PDF file, and the text metrics every output shares. cairo's header stays in
+// cairo_renderer.cpp. Text is set with cairo's toy font API, which finds the family through
+// fontconfig; the PDF surface embeds the subset of the font used.
 #pragma once
 #include <memory>
 #include <string>
@@ -34,9 +34,8 @@ class TextMeasurer {
 };
 
 RasterImage rasterise(const DisplayList& list, double pixels_per_unit);
-// Throw std::runtime_error naming the path when the file cannot be written.
-void write_png_file(const DisplayList& list, double pixels_per_unit, const std::string& path);
 // One page of the canvas's size (list.points_per_unit points a unit).
+// Throws std::runtime_error naming the path when the file cannot be written.
 void write_pdf_file(const DisplayList& list, const std::string& path);
 
 }  // namespace vsss::reports

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "reports/cairo_renderer.h"
+#include "reports/png_encoder.h"
 #include "reports/svg_writer.h"
 
 namespace vsss::reports {
@@ -145,7 +146,7 @@ RasterImage Canvas::raster(double pixels_per_unit) const {
 }
 
 void Canvas::write_png(const std::string& path, double pixels_per_unit) const {
-  write_png_file(list_, pixels_per_unit, path);
+  reports::write_png(rasterise(list_, pixels_per_unit), path);
 }
 
 void Canvas::write_svg(const std::string& path) const {

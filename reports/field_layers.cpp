@@ -1,37 +1,36 @@
 #include "reports/field_layers.h"
 
+#include <algorithm>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace vsss::reports {
 
 FieldLayers parse_field_layers(const std::string& list) {
-  FieldLayers l{false, false, false, false, false, false, false, false, false};
+  static constexpr std::pair<const char*, bool FieldLayers::*> kParts[] = {
+      {"robots", &FieldLayers::robots},
+      {"ball", &FieldLayers::ball},
+      {"prediction", &FieldLayers::prediction},
+      {"targets", &FieldLayers::targets},
+      {"paths", &FieldLayers::paths},
+      {"rrt", &FieldLayers::rrt},
+      {"triangulation", &FieldLayers::triangulation},
+      {"trails", &FieldLayers::trails},
+      {"labels", &FieldLayers::labels}};
+  FieldLayers l;
+  for (const auto& [name, member] : kParts) l.*member = false;
   std::stringstream in(list);
   std::string part;
   while (std::getline(in, part, ',')) {
-    if (part == "robots")
-      l.robots = true;
-    else if (part == "ball")
-      l.ball = true;
-    else if (part == "prediction")
-      l.prediction = true;
-    else if (part == "targets")
-      l.targets = true;
-    else if (part == "paths")
-      l.paths = true;
-    else if (part == "rrt")
-      l.rrt = true;
-    else if (part == "triangulation")
-      l.triangulation = true;
-    else if (part == "trails")
-      l.trails = true;
-    else if (part == "labels")
-      l.labels = true;
-    else
+    const auto* found = std::find_if(std::begin(kParts), std::end(kParts),
+                                     [&](const auto& p) { return part == p.first; });
+    if (found == std::end(kParts))
       throw std::invalid_argument("--show: unknown part '" + part +
                                   "' (known: robots, ball, prediction, targets, paths, rrt, "
                                   "triangulation, trails, labels)");
+    l.*(found->second) = true;
   }
   return l;
 }

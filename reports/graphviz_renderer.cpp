@@ -38,31 +38,6 @@ GraphvizRenderer::GraphvizRenderer() {
   shared_context();  // a Graphviz that cannot start fails here, before any figure is drawn
 }
 
-void GraphvizRenderer::render_png(const std::string& dot, const std::string& png_path) {
-  render(dot, "png", png_path);
-}
-
-void GraphvizRenderer::render_svg(const std::string& dot, const std::string& svg_path) {
-  render(dot, "svg", svg_path);
-}
-
-void GraphvizRenderer::render(const std::string& dot, const char* format, const std::string& path) {
-  SharedContext& context = shared_context();
-  const std::lock_guard lock(context.mutex);
-  Agraph_t* graph = agmemread(dot.c_str());
-  if (!graph) throw std::runtime_error("Graphviz: the DOT text for " + path + " does not parse");
-  std::string error;
-  if (gvLayout(context.gvc, graph, "dot") != 0) {
-    error = "Graphviz: layout failed for " + path;
-  } else {
-    if (gvRenderFilename(context.gvc, graph, format, path.c_str()) != 0)
-      error = "Graphviz: cannot render " + path;
-    gvFreeLayout(context.gvc, graph);
-  }
-  agclose(graph);
-  if (!error.empty()) throw std::runtime_error(error);
-}
-
 GraphvizRenderer::Layout GraphvizRenderer::layout(const std::string& dot) {
   SharedContext& context = shared_context();
   const std::lock_guard lock(context.mutex);

@@ -1,7 +1,7 @@
-// Graphviz as a library (gvc): a DOT text laid out with "dot", and either rendered to PNG or SVG
-// by Graphviz or handed back as positions for the module's own canvas to draw (the tree figures
-// at a frame: tree_at_frame_figure.h). The layout is Graphviz's, never hand-made. Graphviz stays
-// inside graphviz_renderer.cpp.
+// Graphviz as a library (gvc): a DOT text laid out with "dot" and handed back as positions, which
+// the module's own canvas draws (tree_drawing.h): the tree figures' layout is Graphviz's, never
+// hand-made, and their drawing is every other figure's. Graphviz stays inside
+// graphviz_renderer.cpp.
 #pragma once
 #include <string>
 #include <vector>
@@ -16,14 +16,9 @@ class GraphvizRenderer {
   // Throws std::runtime_error when Graphviz cannot start.
   GraphvizRenderer();
 
-  // Throws std::runtime_error when the DOT does not parse, the layout fails or the file cannot
-  // be written.
-  void render_png(const std::string& dot, const std::string& png_path);
-  // The same drawn by Graphviz's SVG renderer (text as <text>).
-  void render_svg(const std::string& dot, const std::string& svg_path);
-
   // Where "dot" puts each node: its name and centre, in points from the drawing's top-left (y
-  // down), and the drawing's size. Throws as render_png does.
+  // down), and the drawing's size. Throws std::runtime_error when the DOT does not parse or the
+  // layout fails.
   struct NodePlace {
     std::string name;
     double x_pt = 0.0, y_pt = 0.0;
@@ -33,9 +28,6 @@ class GraphvizRenderer {
     std::vector<NodePlace> nodes;
   };
   Layout layout(const std::string& dot);
-
- private:
-  void render(const std::string& dot, const char* format, const std::string& path);
 };
 
 }  // namespace vsss::reports

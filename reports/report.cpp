@@ -23,7 +23,7 @@
 #include "reports/tick_time_histogram_figure.h"
 #include "reports/timing_breakdown_figure.h"
 #include "reports/trajectories_figure.h"
-#include "reports/tree_figure.h"
+#include "reports/tree_stats_figure.h"
 
 namespace vsss::reports {
 
@@ -202,13 +202,13 @@ ReportSummary write_report(const replay::MatchLogReader& log, const std::string&
       for (const analysis::NodeStats& n : match.trees.nodes)
         if (n.team == team && n.role == role) stats.push_back(n);
       const std::string name = fmt::format("tree_{}_{}.png", to_string(team), role_file_name(role));
-      const std::string dot =
-          tree_stats_dot(*tree, stats,
-                         fmt::format("{} {} tree over the match ({})", to_string(team),
-                                     to_string(role), fs::path(tree->file).filename().string()));
-      const std::string png = (fs::path(out_dir) / name).string();
-      graphviz.render_png(dot, png);
-      graphviz.render_svg(dot, svg_beside(png));
+      write_png_and_svg(
+          tree_stats_figure(*tree, stats,
+                            fmt::format("{} {} tree over the match ({})", to_string(team),
+                                        to_string(role), fs::path(tree->file).filename().string()),
+                            graphviz)
+              .canvas,
+          (fs::path(out_dir) / name).string());
       summary.figures.push_back(
           {name,
            fmt::format("The {} {}'s behaviour tree: how often each node succeeded, failed and ran "

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "reports/html_index.h"
 #include "reports/palette.h"
 
 namespace vsss::reports {
@@ -28,19 +29,9 @@ std::string num4(double v) {
   return s;
 }
 
+// XML needs the same four characters escaped as HTML.
 std::string escape(const std::string& s) {
-  std::string out;
-  out.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
+  return html_escape(s);
 }
 
 std::string paint_attributes(const std::optional<Rgb>& fill, double alpha,

@@ -3,8 +3,9 @@
 # page of exactly the width (and height) asked, every font in it is embedded, and its text is
 # searchable (the tree's node names, the timeline's axis label); a PNG has the pixels --dpi
 # gives; an SVG keeps its text as <text>; a tree figure's node statuses are those of
-# `replay inspect --json` at that frame. Bad input is refused with a message and exit 2, and
-# leaves no file behind; an existing figure is replaced only with --force.
+# `replay inspect --json` at that frame; `replay render` writes SVG and PDF too. Bad input is
+# refused with a message and exit 2, and leaves no file behind; an existing figure is replaced
+# only with --force.
 set -u
 vsss=$1
 dir=$(mktemp -d)
@@ -83,6 +84,14 @@ awk '/^<g id="node-[0-9]+">$/ {
 [ -s "$dir/want" ] || fail "inspect gave no nodes"
 grep -q NOT_TICKED "$dir/want" || fail "the frame was meant to have a node not ticked"
 cmp -s "$dir/want" "$dir/got" || fail "statuses differ: want $(cat "$dir/want") got $(cat "$dir/got")"
+
+# replay render draws the same figures as SVG or PDF when the name says so.
+"$vsss" replay render "$log" --frame $frame --out "$dir/render.svg" >/dev/null || fail "render svg"
+grep -qF '<g id="ball">' "$dir/render.svg" || fail "render svg has no ball"
+"$vsss" replay render "$log" --frame $frame --tree 1 --out "$dir/render.pdf" >/dev/null ||
+  fail "render tree pdf"
+fonts "$dir/render.pdf"
+pdftotext "$dir/render.pdf" - | grep -qF "Position at the optimal place" || fail "render tree text"
 
 # Bad input: exit 2, a message naming the problem, no file left.
 expect_exit 2 "$vsss" figure "$log" --frame $frame --out "$dir/x.jpg"
