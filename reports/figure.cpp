@@ -123,6 +123,7 @@ Figure timeline_figure(const replay::MatchLogReader& log, const FigureRequest& r
   s.canvas = print_canvas(r.style);
   s.canvas.points_per_unit = pt_per_unit;
   s.width_px = points_of_cm(r.style.width_cm) / pt_per_unit;
+  if (r.style.height_cm) s.height_px = points_of_cm(*r.style.height_cm) / pt_per_unit;
   s.team = r.team;
   s.from_s = r.from_s;
   s.to_s = r.to_s;

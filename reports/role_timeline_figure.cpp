@@ -81,7 +81,14 @@ Canvas role_timeline_figure(const analysis::MatchAnalysis& match,
           ? draw_legend(scratch, {left, legend_top}, settings.width_px - left - 20.0, legend)
           : legend_top;
   const double top = std::max(legend_bottom + 18.0, settings.title ? 86.0 : 0.0);
-  Canvas canvas(settings.width_px, top + lanes * kLanePx + 60.0, {255, 255, 255}, settings.canvas);
+  // Under the lanes: the time axis' ticks and title.
+  constexpr double kAxisPx = 60.0;
+  const double lane_px = settings.height_px > 0.0
+                             ? std::max(4.0, (settings.height_px - top - kAxisPx) / lanes)
+                             : kLanePx;
+  Canvas canvas(settings.width_px,
+                settings.height_px > 0.0 ? settings.height_px : top + lanes * lane_px + kAxisPx,
+                {255, 255, 255}, settings.canvas);
   int switches = 0;
   for (const analysis::TeamSwitchRate& r : roles.rates)
     if (kept(r.team)) switches += r.switches;
@@ -94,7 +101,7 @@ Canvas role_timeline_figure(const analysis::MatchAnalysis& match,
   if (settings.legend)
     draw_legend(canvas, {left, legend_top}, canvas.width() - left - 20.0, legend);
 
-  const PlotArea area{left, top, canvas.width() - 20.0, top + lanes * kLanePx};
+  const PlotArea area{left, top, canvas.width() - 20.0, top + lanes * lane_px};
   Chart chart(canvas, area, Axis{from_s, to_s, false, "match time (s)"},
               Axis{0.0, static_cast<double>(lanes), false, ""});
   chart.draw_axes(false);
@@ -105,7 +112,7 @@ Canvas role_timeline_figure(const analysis::MatchAnalysis& match,
     labels.emplace_back(lane_y(static_cast<int>(k)), lane_names[k]);
   chart.draw_y_categories(labels);
 
-  const double half_lane = kLanePx * 0.32;
+  const double half_lane = lane_px * 0.32;
   for (const analysis::RoleInterval& i : roles.intervals) {
     if (!kept(i.team) || i.end_s < from_s || i.start_s > to_s) continue;
     const auto k =

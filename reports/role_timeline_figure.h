@@ -12,6 +12,7 @@ namespace vsss::reports {
 
 struct RoleTimelineSettings {
   double width_px = 1200.0;
+  double height_px = 0.0;  // 0: a lane of 34 px per robot, goals and fouls; else the lanes fit
   CanvasOptions canvas;
   std::optional<TeamColor> team;       // lanes of this team's robots only
   std::optional<double> from_s, to_s;  // the window of match time (default: the whole match)

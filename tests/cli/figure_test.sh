@@ -47,6 +47,10 @@ done
 "$vsss" figure "$log" --timeline --team yellow --from 0 --to 10 --out "$dir/timeline.pdf" \
   >/dev/null || fail "timeline pdf"
 fonts "$dir/timeline.pdf"
+"$vsss" figure "$log" --timeline --width-cm 17.8 --height-cm 5 --out "$dir/wide.pdf" >/dev/null ||
+  fail "timeline sized"
+pdfinfo "$dir/wide.pdf" | grep -qE '^Page size: +504\.567 x 141\.732 pts' ||
+  fail "timeline size: $(pdfinfo "$dir/wide.pdf" | grep 'Page size')"
 pdftotext "$dir/timeline.pdf" - | grep -qF "match time (s)" || fail "timeline axis label"
 
 # PNG at --dpi: 240.945 pt at 150 dpi is 502 pixels (the IHDR's big-endian width at byte 16).
