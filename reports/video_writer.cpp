@@ -2,6 +2,7 @@
 #include "reports/video_writer.h"
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 #include <stdexcept>
 
@@ -32,16 +33,9 @@ void VideoWriter::add(const Canvas& frame) {
   const RasterImage img = frame.raster(1.0);
   if (img.width != impl_->size.width || img.height != impl_->size.height)
     throw std::invalid_argument("video frame of another size than the video's");
-  // OpenCV's frames are BGR.
-  std::size_t k = 0;
-  for (int y = 0; y < img.height; ++y) {
-    auto* row = impl_->bgr.ptr<std::uint8_t>(y);
-    for (int x = 0; x < img.width; ++x, k += 3) {
-      row[3 * x] = img.rgb[k + 2];
-      row[3 * x + 1] = img.rgb[k + 1];
-      row[3 * x + 2] = img.rgb[k];
-    }
-  }
+  // OpenCV's frames are BGR: its converter is vectorised.
+  const cv::Mat rgb(img.height, img.width, CV_8UC3, const_cast<std::uint8_t*>(img.rgb.data()));
+  cv::cvtColor(rgb, impl_->bgr, cv::COLOR_RGB2BGR);
   impl_->writer.write(impl_->bgr);
   ++impl_->frames;
 }
