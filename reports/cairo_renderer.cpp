@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 
 namespace vsss::reports {
@@ -155,9 +156,15 @@ int device_size(double units, double scale) {
 SurfacePtr raster_surface(const DisplayList& list, double pixels_per_unit) {
   if (!(pixels_per_unit > 0.0) || !std::isfinite(pixels_per_unit))
     throw std::invalid_argument("the resolution must be a positive number");
-  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24,
-                                                device_size(list.width, pixels_per_unit),
-                                                device_size(list.height, pixels_per_unit)));
+  const int w = device_size(list.width, pixels_per_unit),
+            h = device_size(list.height, pixels_per_unit);
+  // 100 million pixels are 0.7 GB with the RGB copy: past that, a resolution typed by mistake.
+  constexpr double kMaxPixels = 1e8;
+  if (static_cast<double>(w) * static_cast<double>(h) > kMaxPixels)
+    throw std::invalid_argument(
+        "an image of " + std::to_string(w) + " x " + std::to_string(h) +
+        " pixels is too large (at most 100 million): lower the resolution (--dpi) or the size");
+  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h));
   if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS)
     throw std::runtime_error(std::string("cannot make an image: ") +
                              cairo_status_to_string(cairo_surface_status(surface.get())));

@@ -113,6 +113,8 @@ echo "$err" | grep -qF "robot 7 was not ticked" || fail "tree robot message: $er
 expect_exit 2 "$vsss" figure "$log" --out "$dir/x.pdf"
 echo "$err" | grep -qF -- "--frame N or --time S" || fail "no frame message: $err"
 expect_exit 2 "$vsss" figure "$dir/none.vsslog" --frame 1 --out "$dir/x.pdf"
+expect_exit 2 "$vsss" figure "$log" --frame $frame --width-cm 100 --dpi 800 --out "$dir/x.png"
+echo "$err" | grep -qF "too large (at most 100 million)" || fail "huge png message: $err"
 ls "$dir" | grep -qE '^x\.|partial' && fail "a refused figure left a file: $(ls "$dir")"
 
 # An existing figure survives without --force and is replaced with it.
