@@ -19,3 +19,9 @@ add_executable(vsss-report batch_merge_command.cpp figure_command.cpp option_val
 target_link_libraries(vsss-report PRIVATE vsss_batch_report vsss_reports vsss_platform CLI11::CLI11
                                           fmt::fmt)
 add_dependencies(vsss vsss-report)
+
+# `replay video`, the one command that needs OpenCV (its video encoder), in a program of its own
+# (cli/video_main.cpp); vsss hands it over too.
+add_executable(vsss-video video_command.cpp video_main.cpp option_values.cpp run_app.cpp)
+target_link_libraries(vsss-video PRIVATE vsss_reports_video vsss_platform CLI11::CLI11 fmt::fmt)
+add_dependencies(vsss vsss-video)

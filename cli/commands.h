@@ -19,8 +19,10 @@ void add_physics_command(CLI::App& app, Runner& run);
 CLI::App& add_replay_command(CLI::App& app, Runner& run);
 // cli/report_command.cpp: `report` (in vsss-report).
 void add_report_command(CLI::App& app, Runner& run);
-// cli/render_command.cpp: `replay render` and `replay video` (in vsss-report).
-void add_render_commands(CLI::App& replay, Runner& run);
+// cli/render_command.cpp: `replay render` (in vsss-report).
+void add_render_command(CLI::App& replay, Runner& run);
+// cli/video_command.cpp: `replay video` (in vsss-video).
+void add_video_command(CLI::App& replay, Runner& run);
 // vsss figure (vsss-report).
 void add_figure_command(CLI::App& app, Runner& run);
 // cli/drawing_commands.cpp: `vsss report`, `vsss replay render|video`, `vsss batch merge`,

@@ -1,4 +1,4 @@
-// `vsss replay render` and `vsss replay video`: frames of a match log as images (docs/reports.md).
+// `vsss replay render`: a frame of a match log as an image (docs/reports.md).
 #include <fmt/core.h>
 
 #include <limits>
@@ -26,13 +26,6 @@ TeamColor team_or_first_strategy_team(const MatchLogReader& log, const std::stri
   return teams.front();
 }
 
-// The file a drawing command writes: PATH.partial until drawn, removed when drawing fails.
-// OpenCV's video writer takes the container from the name: a video is NAME.partial.avi.
-StagedOutputFile staged_out(const std::string& path, bool force,
-                            PartialName name = PartialName::Suffix) {
-  return StagedOutputFile({"--out", path, force, {}}, StagedOutputFile::Unfinished::Remove, name);
-}
-
 struct RenderOptions {
   std::string log;
   std::int64_t frame = 0;
@@ -45,8 +38,11 @@ struct RenderOptions {
 int run_render(const RenderOptions& o) {
   // The same drawing as PNG, SVG or PDF, as the name says (docs/figures.md).
   const reports::ImageFormat format = reports::image_format_of(o.out);
-  StagedOutputFile out = staged_out(o.out, o.force);
-  const MatchLogReader log = MatchLogReader::open(o.log);
+  // PATH.partial until drawn, removed when drawing fails.
+  StagedOutputFile out({"--out", o.out, o.force, {}}, StagedOutputFile::Unfinished::Remove);
+  // The frame and the one before are all it draws from the log (as vsss figure; the RRT trees are
+  // regenerated from frames regenerate_at reads itself).
+  const MatchLogReader log = MatchLogReader::open(o.log, replay::ReadWindow{o.frame - 1, o.frame});
   if (o.tree_robot) {
     const TeamColor team = team_or_first_strategy_team(log, o.team);
     reports::GraphvizRenderer graphviz;
@@ -65,33 +61,9 @@ int run_render(const RenderOptions& o) {
   return 0;
 }
 
-struct VideoCommandOptions {
-  std::string log;
-  std::string out;
-  bool force = false;
-  double from_s = 0.0;
-  std::optional<double> to_s;
-  double fps = kCameraRateHz;
-};
-
-int run_video(const VideoCommandOptions& o) {
-  StagedOutputFile out = staged_out(o.out, o.force, PartialName::BeforeExtension);
-  const MatchLogReader log = MatchLogReader::open(o.log);
-  reports::VideoOptions options;
-  options.from_s = o.from_s;
-  options.to_s = o.to_s;
-  options.fps = o.fps;
-  const SteadyClock clock;
-  const reports::VideoSummary s = reports::write_match_video(log, out.path(), options, clock);
-  out.publish();
-  fmt::print("{} frames ({:.2f} s to {:.2f} s at {} fps) in {:.1f} s: {}\n", s.frames_written,
-             s.from_s, s.to_s, o.fps, s.wall_s, o.out);
-  return 0;
-}
-
 }  // namespace
 
-void add_render_commands(CLI::App& replay, Runner& run) {
+void add_render_command(CLI::App& replay, Runner& run) {
   auto ren = std::make_shared<RenderOptions>();
   CLI::App* c = replay.add_subcommand(
       "render",
@@ -109,20 +81,6 @@ void add_render_commands(CLI::App& replay, Runner& run) {
                 "yellow | blue: the team of --tree (default: the first "
                 "strategy team)");
   c->callback([ren, &run] { run = [ren] { return run_render(*ren); }; });
-
-  auto vid = std::make_shared<VideoCommandOptions>();
-  c = replay.add_subcommand("video",
-                            "The match as a Motion-JPEG AVI with the RRT trees, paths and targets");
-  c->add_option("log", vid->log, "Match log (.vsslog)")->required();
-  c->add_option("--out", vid->out, "AVI file to write")->required();
-  add_force_flag(*c, vid->force, "an existing --out file");
-  c->add_option("--from", vid->from_s, "Start, seconds of match time (default 0)")
-      ->check(finite_in(0.0, kMaxTimeOptionS, "s"));
-  c->add_option("--to", vid->to_s, "End, seconds of match time (default: the end of the log)")
-      ->check(finite_in(0.0, kMaxTimeOptionS, "s"));
-  c->add_option("--fps", vid->fps, "Frames per second, played in real time (default 60)")
-      ->check(finite_in(1.0, 240.0, ""));
-  c->callback([vid, &run] { run = [vid] { return run_video(*vid); }; });
 }
 
 }  // namespace vsss::cli

@@ -1,9 +1,8 @@
-// `vsss-report`: the commands that draw (`report`, `figure`, `replay render`, `replay video`, `batch merge`),
-// in a program of their own because OpenCV's image and video I/O bring about 250 shared libraries,
-// which the dynamic loader takes 0.24 s to map on every start: `vsss` would pay that for every
-// command.
-// `vsss` hands these commands over to this program (cli/drawing_commands.cpp), so users only ever
-// type `vsss`.
+// `vsss-report`: the commands that draw (`report`, `figure`, `replay render`, `batch merge`), in a
+// program of their own because cairo and Graphviz bring some 30 shared libraries that the other
+// commands do not need; `replay video` is in vsss-video (cli/video_main.cpp), which alone loads
+// OpenCV's 240-odd. `vsss` hands these commands over to this program (cli/drawing_commands.cpp),
+// so users only ever type `vsss`.
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
@@ -17,7 +16,7 @@ int main(int argc, char** argv) {
   vsss::cli::add_figure_command(app, run);
   CLI::App* replay = app.add_subcommand("replay", "Draw from a match log");
   replay->require_subcommand(1);
-  vsss::cli::add_render_commands(*replay, run);
+  vsss::cli::add_render_command(*replay, run);
   CLI::App* batch = app.add_subcommand("batch", "Many matches as one experiment");
   batch->require_subcommand(1);
   vsss::cli::add_batch_merge_command(*batch, run);

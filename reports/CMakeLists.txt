@@ -1,5 +1,5 @@
 # Figures, CSV tables and the per-match report (docs/reports.md). cairo's headers appear only in
-# cairo_renderer.cpp, OpenCV's only in video_writer.cpp and Graphviz's only in
+# cairo_renderer.cpp, OpenCV's only in video_writer.cpp (vsss_reports_video) and Graphviz's only in
 # graphviz_renderer.cpp; the rest of the module draws through their small interfaces.
 find_package(VsssOpenCV REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -21,7 +21,6 @@ add_library(vsss_reports STATIC
   graphviz_renderer.cpp
   html_index.cpp
   legend.cpp
-  match_video.cpp
   palette.cpp
   png_encoder.cpp
   quality_figure.cpp
@@ -33,9 +32,13 @@ add_library(vsss_reports STATIC
   trajectories_figure.cpp
   tree_at_frame_figure.cpp
   tree_drawing.cpp
-  tree_stats_figure.cpp
-  video_writer.cpp)
+  tree_stats_figure.cpp)
 target_link_libraries(vsss_reports
   PUBLIC vsss_analysis vsss_replay
-  PRIVATE fmt::fmt VsssOpenCV::OpenCV PkgConfig::GVC PkgConfig::CAIRO ZLIB::ZLIB)
+  PRIVATE fmt::fmt PkgConfig::GVC PkgConfig::CAIRO ZLIB::ZLIB)
 vsss_check_module_headers(vsss_reports)
+
+# The match video: the only user of OpenCV (its video encoder), a library of its own so that only
+# the program that writes videos loads OpenCV's 240-odd shared libraries (cli/video_main.cpp).
+add_library(vsss_reports_video STATIC match_video.cpp video_writer.cpp)
+target_link_libraries(vsss_reports_video PUBLIC vsss_reports PRIVATE fmt::fmt VsssOpenCV::OpenCV)

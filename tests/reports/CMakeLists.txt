@@ -10,4 +10,4 @@ vsss_add_test(test_reports
     report_test.cpp
     tree_figure_test.cpp
     video_test.cpp
-  LIBS vsss_reports vsss_sim_recording fmt::fmt VsssOpenCV::OpenCV pugixml::pugixml)
+  LIBS vsss_reports vsss_reports_video vsss_sim_recording fmt::fmt VsssOpenCV::OpenCV pugixml::pugixml)
