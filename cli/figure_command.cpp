@@ -27,7 +27,6 @@ struct FigureOptions {
   std::optional<int> tree_robot;
   bool timeline = false;
   std::string show = "robots,ball,prediction,targets,paths,rrt,triangulation,labels";
-  bool show_given = false;
   std::string team;
   std::optional<int> robot;
   std::string crop;
