@@ -66,8 +66,9 @@ add_subdirectory(core)
 add_subdirectory(platform)
 add_subdirectory(replay)
 if(VSSS_FUZZ)
-  # What the fuzz targets link (core, replay, live) and the targets: nothing else.
+  # What the fuzz targets link (core, replay, live, view) and the targets: nothing else.
   add_subdirectory(live)
+  add_subdirectory(view)
   add_subdirectory(fuzz)
   return()
 endif()

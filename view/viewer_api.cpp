@@ -77,11 +77,15 @@ class Query {
       throw Refusal{414, fmt::format("the query is longer than {} bytes", kMaxQueryBytes)};
   }
 
-  // A value quoted in a message: at most 40 bytes, control bytes as '?', so that an error never
-  // echoes a huge or binary query back.
+  // A value quoted in a message: at most 40 bytes, each outside printable ASCII as '?', so that an
+  // error never echoes a huge or binary query back, nor bytes that are not UTF-8 (which JSON
+  // cannot hold: the answer itself would fail).
   static std::string printable(const std::string& s) {
     std::string out;
-    for (char c : s.substr(0, 40)) out += static_cast<unsigned char>(c) < 0x20 ? '?' : c;
+    for (char c : s.substr(0, 40)) {
+      const auto b = static_cast<unsigned char>(c);
+      out += b < 0x20 || b >= 0x7f ? '?' : c;
+    }
     if (s.size() > 40) out += "...";
     return out;
   }
@@ -275,7 +279,11 @@ ApiResponse positioning(const LoadedLog& log, const Query& q) {
 }  // namespace
 
 ApiResponse error_response(int status, const std::string& message) {
-  return {status, "application/json", ordered_json{{"error", message}, {"status", status}}.dump()};
+  // A message may quote what a damaged log holds: bytes that are not UTF-8 are replaced, not
+  // thrown on (an error answer must not fail in turn).
+  return {status, "application/json",
+          ordered_json{{"error", message}, {"status", status}}.dump(
+              -1, ' ', false, ordered_json::error_handler_t::replace)};
 }
 
 ApiResponse ViewerApi::get(const std::string& path, const QueryParams& params) const {

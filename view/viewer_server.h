@@ -7,7 +7,13 @@
 
 #include "view/loaded_log.h"
 
+namespace httplib {
+class Server;
+}
+
 namespace vsss::view {
+
+class ViewerApi;
 
 struct ServerOptions {
   // Loopback unless the user says otherwise: the viewer is for this machine's browser.
@@ -17,6 +23,12 @@ struct ServerOptions {
   // long poll, so there are more than the cores.
   int threads = 16;
 };
+
+// Makes `server` answer every request as the viewer does, from `api` (which must outlive it): its
+// routes, error bodies and request limits, but no socket, thread or timeout setting. ViewerServer
+// calls it; fuzz/viewer_http_fuzzer.cpp calls it too, to feed httplib's request parsing and the
+// API the very way a connection does, without one.
+void serve_api(httplib::Server& server, const ViewerApi& api);
 
 class ViewerServer {
  public:

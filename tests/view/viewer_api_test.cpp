@@ -288,11 +288,43 @@ TEST_F(ViewerApiTest, NoPathReachesOutsideTheAssets) {
   }
 }
 
+// Found by fuzz/viewer_http_fuzzer: a path or a value of bytes that are not UTF-8 was quoted in
+// the error as it was, the JSON of the answer could not be written, and the request got a 500.
+TEST_F(ViewerApiTest, BytesThatAreNotUtf8AreQuotedAsQuestionMarks) {
+  expect_error("/ap%FF%FFi/timeline", 404, "no such page: /ap??i/timeline");
+  expect_error("/api/tim%C3%28ine", 404, "no such endpoint: /api/tim?(ine");
+  expect_error("/api/trees?team=%E2%82", 400, "team=?? is not");
+  // Cut at 40 bytes inside a two-byte letter: the half letter is a '?' too.
+  expect_error("/api/trees?team=" + std::string(39, 'a') + "%C3%A9", 400, "a?...");
+}
+
 TEST_F(ViewerApiTest, AHugeQueryIsRefused) {
   // Past what the API reads, and past what the server reads at all: both answer 414 in JSON.
   expect_error("/api/frame?frame=1&" + std::string(2000, 'x') + "=1", 414, "longer than");
   expect_error("/api/frame?frame=" + std::string(100000, '1'), 414, "too long");
   // The server still answers after.
+  EXPECT_EQ(get_json("/api/frame?frame=5")["inspection"]["frame"], 5);
+}
+
+// Found by fuzz/viewer_http_fuzzer: httplib asked the answer for the ranges of a Range header as
+// given, and the server read past the end of a short answer (the sanitizer build saw it). The
+// viewer answers whole, whatever range is asked for.
+TEST_F(ViewerApiTest, ARangeHeaderIsIgnoredAndTheAnswerIsWhole) {
+  for (const char* range : {"bytes=0-99,200-299", "bytes=5000-6000", "bytes=0-10,90000-"}) {
+    const auto error = client_->Get("/api/nothing", {{"Range", range}});
+    ASSERT_TRUE(error) << range;
+    EXPECT_EQ(error->status, 404) << range;
+    EXPECT_EQ(json::parse(error->body)["status"], 404) << range;
+    const auto page = client_->Get("/viewer.js", {{"Range", range}});
+    ASSERT_TRUE(page) << range;
+    EXPECT_EQ(page->status, 200) << range;
+    EXPECT_EQ(page->body, test::read_file("view/web/viewer.js")) << range;
+  }
+  // A Range header httplib cannot parse it refuses before the API sees the request: a whole 416.
+  const auto bad = client_->Get("/api/match", {{"Range", "bytes=0-99,610-299"}});
+  ASSERT_TRUE(bad);
+  EXPECT_EQ(bad->status, 416);
+  EXPECT_EQ(json::parse(bad->body)["status"], 416);
   EXPECT_EQ(get_json("/api/frame?frame=5")["inspection"]["frame"], 5);
 }
 
