@@ -291,8 +291,11 @@ ApiResponse ViewerApi::get(const std::string& path, const QueryParams& params) c
     if (path.rfind("/api/", 0) != 0) {
       // A page asset, by exact name: "/" is the page; no name holds a '/', so no path can
       // reach outside the assets, encoded or not.
-      const std::string name = path == "/" ? "index.html" : path.substr(1);
-      const PageAsset* asset = path.empty() || path[0] != '/' ? nullptr : page_asset(name);
+      const PageAsset* asset =
+          path.empty() || path[0] != '/'
+              ? nullptr  // no path at all: httplib gives "" for a target such as "#x"
+              : page_asset(path == "/" ? std::string_view("index.html")
+                                       : std::string_view(path).substr(1));
       if (!asset) throw Refusal{404, fmt::format("no such page: {}", Query::printable(path))};
       Query::check_size(params);
       return {200, std::string(asset->content_type), std::string(asset->body)};

@@ -306,6 +306,17 @@ TEST_F(ViewerApiTest, AHugeQueryIsRefused) {
   EXPECT_EQ(get_json("/api/frame?frame=5")["inspection"]["frame"], 5);
 }
 
+// Found by fuzz/viewer_http_fuzzer: a request target that is no path (httplib makes "" of
+// "#api/frame?frame=0") was cut as if it began with '/', which threw: a 500.
+TEST_F(ViewerApiTest, ATargetThatIsNoPathIsNoPage) {
+  const ViewerApi api(*source_);
+  for (const char* path : {"", "#", "api/frame", "index.html"}) {
+    const ApiResponse a = api.get(path, {});
+    EXPECT_EQ(a.status, 404) << path;
+    EXPECT_EQ(json::parse(a.body)["status"], 404) << path;
+  }
+}
+
 // Found by fuzz/viewer_http_fuzzer: httplib asked the answer for the ranges of a Range header as
 // given, and the server read past the end of a short answer (the sanitizer build saw it). The
 // viewer answers whole, whatever range is asked for.

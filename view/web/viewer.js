@@ -14,7 +14,7 @@
   const $ = (id) => document.getElementById(id);
   const state = {
     match: null, timeline: null, timing: null, trees: {}, positioning: {},
-    frame: -1, team: null, playing: false, speed: 1, playPos: 0, lastTick: 0,
+    frame: -1, team: null, playing: false, speed: 1, playPos: 0, playPull: 0, lastTick: 0,
     cache: new Map(), rrt: new Map(), pending: new Map(), seekToken: 0, wanted: null, overviewVersion: 0,
     drawn: { frame: -1, count: 0 }, lastSeekMs: null, zoom: null, follow: false, live: false,
   };
@@ -146,7 +146,8 @@
   function play() {
     if (state.frame >= state.match.last_frame && !state.follow) seek(state.match.first_frame);
     state.playing = true;
-    state.playPos = state.frame;
+    state.playPos = state.frame + 0.5;  // the middle of the frame shown (tick)
+    state.playPull = 0;
     state.lastTick = performance.now();
     $('play').innerHTML = '&#10074;&#10074;';
     requestAnimationFrame(tick);
@@ -168,6 +169,19 @@
       if (!state.follow) pause();
     }
     const target = Math.floor(state.playPos);
+    // At 1x and slower the match and the screen both tick at 60 Hz: an animation frame a little
+    // early or late would put two frames in one screen frame and none in the next (one skipped,
+    // one shown twice). The match time is pulled a little toward the middle of the frame it is
+    // in, so that jitter never crosses a frame's edge; the pull is kept within half a frame of
+    // the wall clock all told, so a screen that is really slower (or an animation frame really
+    // missed) still skips a frame rather than lag.
+    if (state.speed <= 1) {
+      const pull = 0.25 * (target + 0.5 - state.playPos);
+      if (Math.abs(state.playPull + pull) <= 0.5) {
+        state.playPos += pull;
+        state.playPull += pull;
+      }
+    }
     prefetch(target, Math.max(PREFETCH, Math.ceil(state.speed * 60)));
     if (target !== state.frame && state.cache.has(target)) {
       state.frame = target;
