@@ -173,6 +173,7 @@ struct MatchLogWriter::Impl {
   // Finalizes every prepared statement: they hold the schema, and must go before the database
   // closes or its journal mode changes.
   void release_statements();
+  void checkpoint_whole_wal();
   void run();
   void write(Item& item);
   void write_frame(const Frame& f);
@@ -237,6 +238,24 @@ MatchLogWriter::Impl::Impl(const std::string& p, const MatchMetadata& meta,
   }
   queue.reserve(kQueueReserve);
   thread = std::thread([this] { run(); });
+}
+
+void MatchLogWriter::Impl::checkpoint_whole_wal() {
+  // A reader holds the WAL only while it reads; the busy timeout (2 s) waits for it, and a viewer
+  // that polls the log every few milliseconds may have begun another read by then: tried again,
+  // five times. A WAL that still holds frames is an error: the log file alone would lack them.
+  constexpr int kAttempts = 5;
+  for (int attempt = 0;; ++attempt) {
+    detail::Statement s(db, "PRAGMA wal_checkpoint(TRUNCATE)");
+    // One row: busy (1 when a reader or writer kept it from finishing), WAL frames, frames
+    // copied into the file.
+    if (s.step() && s.int64(0) == 0) return;
+    if (attempt + 1 == kAttempts)
+      throw std::runtime_error(
+          "the WAL could not be folded into the log: another process kept "
+          "reading it");
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
 }
 
 void MatchLogWriter::Impl::open_database(const MatchMetadata& meta) {
@@ -648,11 +667,16 @@ void MatchLogWriter::Impl::finish() {
   attempt([this] { commit(); });
   // Statements hold the schema; they go before the journal mode changes.
   release_statements();
-  // Fold the WAL into the file and leave WAL mode, so that the finished log is one
-  // self-contained file that opens read-only anywhere. With a live reader still attached the
-  // WAL stays (busy): the data is safe either way.
-  attempt([this] { db.exec("PRAGMA wal_checkpoint(TRUNCATE)"); });
-  attempt([this] { detail::query_text(db, "PRAGMA journal_mode=DELETE"); });
+  // Fold the WAL into the file, so that everything recorded is in the log file itself, then
+  // leave WAL mode, so that the finished log is one self-contained file.
+  attempt([this] { checkpoint_whole_wal(); });
+  // Leaving WAL mode needs every other connection gone: a viewer following the log (`vsss view
+  // --follow`, another process) keeps it open, and then the log stays in WAL mode, with its WAL
+  // empty: complete and readable, so that is no error of the recording.
+  try {
+    detail::query_text(db, "PRAGMA journal_mode=DELETE");
+  } catch (const std::exception&) {
+  }
   db.close();
 }
 

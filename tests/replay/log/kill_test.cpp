@@ -12,6 +12,7 @@
 #include <chrono>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <thread>
 
 #include "tests/replay/log/log_test_util.h"
@@ -147,6 +148,49 @@ TEST(MatchLogLive, ReaderDuringRecordingSeesCommittedFrames) {
   writer.close();  // the reader has let the file go: the WAL folds back into it
   EXPECT_FALSE(std::filesystem::exists(path + "-wal"));
   EXPECT_TRUE(MatchLogReader::open(path).frame(100));
+}
+
+// `vsss view --follow` in another process keeps the live log open while the recording ends, and
+// polls it: closing the writer is no error (it was "database is locked", when leaving WAL mode),
+// and the log file holds every frame, its WAL folded in even though it stays in WAL mode.
+TEST(MatchLogLive, AReaderStillFollowingWhenTheRecordingEndsIsNoError) {
+  TempDir dir;
+  const std::string path = dir.file("followed.vsslog");
+  SyntheticMatch match({.seed = 9});
+  LogWriterOptions options;
+  options.readable_while_recording = true;
+  MatchLogWriter writer(path, match.metadata(), options);
+  for (int i = 0; i < 120; ++i) {
+    writer.add_frame(match.next_frame());
+    writer.add_trace(TeamColor::Yellow, match.trace(TeamColor::Yellow));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  std::optional<MatchLogReader> held = MatchLogReader::open(path);  // as the viewer's base
+  std::atomic<bool> done{false};
+  // Reading the log again and again, as a viewer polls it: almost always in a read.
+  std::thread poller([&] {
+    while (!done) {
+      try {
+        MatchLogReader::open(path);
+      } catch (const std::exception&) {
+      }
+    }
+  });
+  for (int i = 0; i < 30; ++i) {
+    writer.add_frame(match.next_frame());
+    writer.add_trace(TeamColor::Yellow, match.trace(TeamColor::Yellow));
+  }
+  EXPECT_NO_THROW(writer.close());
+  done = true;
+  poller.join();
+  // With the viewer still there, and after it has gone: the file alone has all 150 frames.
+  EXPECT_EQ(MatchLogReader::open(path).frame_count(), 150);
+  held.reset();
+  std::filesystem::remove(path + "-wal");
+  std::filesystem::remove(path + "-shm");
+  const auto reader = MatchLogReader::open(path);
+  EXPECT_EQ(reader.frame_count(), 150);
+  EXPECT_TRUE(reader.damage().empty());
 }
 
 // A chunk that fills at the camera's pace is committed as it grows, so that a reader sees a frame
