@@ -91,8 +91,14 @@ try {
       document.getElementById("speed").value = String(v);
       document.getElementById("speed").dispatchEvent(new Event("change"));
       const seen = new Set();
-      let on = true;
-      const look = () => { seen.add(w.state.drawn.frame); if (on) requestAnimationFrame(look); };
+      let on = true, late = 0, before = performance.now();
+      // late: animation frames more than 25 ms after the one before (a screen frame missed).
+      const look = (now) => {
+        seen.add(w.state.drawn.frame);
+        if (now !== undefined && now - before > 25) ++late;
+        if (now !== undefined) before = now;
+        if (on) requestAnimationFrame(look);
+      };
       look();
       const t = performance.now();
       w.play();
@@ -100,7 +106,7 @@ try {
       w.pause();
       on = false;
       const s = (performance.now() - t) / 1000;
-      return { frames_drawn: seen.size - 1, reached: w.state.drawn.frame - 10000, expected: Math.round(s * 60 * v) };
+      return { frames_drawn: seen.size - 1, reached: w.state.drawn.frame - 10000, expected: Math.round(s * 60 * v), late_animation_frames: late };
     }, speed);
   }
   await page.close();
@@ -128,6 +134,20 @@ try {
   while (handed.length === 0) await new Promise((r) => setTimeout(r, 10));
   const url = await startView([live, "--follow"]);
   const fp = await browser.newPage();
+  // When each /api/wait answer arrived and the newest frame it gave: the follow latency split
+  // into the server's part (frame handed over to answer arrived) and the page's (to drawn).
+  await fp.evaluateOnNewDocument(() => {
+    window.waits = [];
+    const plain = window.fetch;
+    window.fetch = async (url, options) => {
+      const r = await plain(url, options);
+      if (String(url).includes("/api/wait")) {
+        const at = performance.timeOrigin + performance.now();
+        r.clone().json().then((j) => window.waits.push([at, j.last_frame]));
+      }
+      return r;
+    };
+  });
   await fp.setViewport({ width: 1400, height: 900 });
   await fp.goto(url);
   await fp.evaluate(() => window.vsssViewer.ready);
@@ -141,13 +161,18 @@ try {
   await copied;
   await new Promise((r) => setTimeout(r, 500));
   const draws = await fp.evaluate(() => window.draws);
-  const lat = [];
+  const waits = await fp.evaluate(() => window.waits);
+  const lat = [], answered = [], drawnAfter = [];
   for (const [t, f] of handed) {
     if (t < watching) continue;
     const shown = draws.find(([at, frame]) => at >= t && frame >= f);
     if (shown) lat.push(shown[0] - t);
+    const w = waits.find(([at, last]) => at >= t && last >= f);
+    if (w) answered.push(w[0] - t);
+    if (w && shown) drawnAfter.push(shown[0] - w[0]);
   }
-  result.follow = { frames_watched: handed.filter(([t]) => t >= watching).length, ...stats(lat) };
+  result.follow = { frames_watched: handed.filter(([t]) => t >= watching).length, ...stats(lat),
+                    handed_to_answered: stats(answered), answered_to_drawn: stats(drawnAfter) };
   rmSync(dir, { recursive: true, force: true });
 } finally {
   await browser.close();

@@ -9,7 +9,7 @@
   const ROLE_LETTER = { goalkeeper: 'G', main: 'M', assistant: 'A' };
   const TRAIL_FRAMES = 120;       // 2 s of positions behind the robots and the ball
   const CACHE_LIMIT = 4000;       // frames kept in memory
-  const PREFETCH = 120;           // frames fetched at once while playing
+  const PREFETCH = 60;            // frames fetched at once while playing at 1x (0.8 MB of JSON)
 
   const $ = (id) => document.getElementById(id);
   const state = {
@@ -46,12 +46,16 @@
     return p;
   }
 
+  // Frames first .. first + count - 1 into the cache, in one request, from the first of them not
+  // there yet (so that a window asked for again is not fetched again).
   let prefetching = false;
   async function prefetch(first, count) {
     const m = state.match;
     first = Math.max(m.first_frame, first);
-    count = Math.min(count, m.last_frame - first + 1, 240);
-    if (prefetching || count < 1 || state.cache.has(first + count - 1) && state.cache.has(first)) return;
+    count = Math.min(count, m.last_frame - first + 1);
+    while (count > 0 && state.cache.has(first)) { ++first; --count; }
+    count = Math.min(count, 240);
+    if (prefetching || count < 1) return;
     prefetching = true;
     try {
       const d = await api(`/api/frames?first=${first}&count=${count}`);
@@ -168,6 +172,10 @@
       state.playPos = state.match.last_frame;
       if (!state.follow) pause();
     }
+    // At 1x and slower a frame not loaded yet is waited for, as a video player buffers (at the
+    // start, or behind a slow answer): the time holds at the frame shown instead of skipping.
+    if (state.speed <= 1 && !state.cache.has(Math.min(state.frame + 1, state.match.last_frame)))
+      state.playPos = Math.min(state.playPos, state.frame + 0.5);
     const target = Math.floor(state.playPos);
     // At 1x and slower the match and the screen both tick at 60 Hz: an animation frame a little
     // early or late would put two frames in one screen frame and none in the next (one skipped,
@@ -182,7 +190,11 @@
         state.playPull += pull;
       }
     }
-    prefetch(target, Math.max(PREFETCH, Math.ceil(state.speed * 60)));
+    // The next window is asked for once less than half of one is loaded ahead: a request every
+    // second or so at 1x, not one per frame played (each of them tens of frames to parse).
+    const batch = Math.max(PREFETCH, Math.ceil(state.speed * 60));
+    if (!state.cache.has(Math.min(target + Math.floor(batch / 2), state.match.last_frame)))
+      prefetch(target, batch);
     if (target !== state.frame && state.cache.has(target)) {
       state.frame = target;
       render(state.cache.get(target), null);
