@@ -45,6 +45,15 @@ void BM_OpenLog(benchmark::State& state) {
 }
 BENCHMARK(BM_OpenLog)->Unit(benchmark::kMillisecond);
 
+// What `vsss view --follow` does at every poll that finds new frames (view/followed_log.cpp):
+// the frames after its loaded base read again, here the last Arg frames of the minute.
+void BM_OpenTail(benchmark::State& state) {
+  const std::string& path = minute_log();
+  const ReadWindow window{kFrames - state.range(0)};
+  for (auto _ : state) benchmark::DoNotOptimize(MatchLogReader::open(path, window).last_frame());
+}
+BENCHMARK(BM_OpenTail)->Arg(1)->Arg(60)->Arg(600)->Unit(benchmark::kMillisecond);
+
 void BM_ReadEveryFrameAndTrace(benchmark::State& state) {
   const auto reader = MatchLogReader::open(minute_log());
   for (auto _ : state) {

@@ -97,6 +97,11 @@ struct InspectionRequest {
 class FrameInspector {
  public:
   explicit FrameInspector(const MatchLogReader& log);
+  // Of another reader of the same match (a window of the same log): the configurations that
+  // `same_match` rebuilt are shared, not rebuilt (a few milliseconds each time the viewer reads
+  // the newest frames of a log being written).
+  FrameInspector(const MatchLogReader& log, const FrameInspector& same_match)
+      : log_(log), configs_(same_match.configs_) {}
 
   // Throws std::runtime_error when the log holds no frame `frame`.
   FrameInspection inspect(std::int64_t frame, const InspectionRequest& request = {}) const;

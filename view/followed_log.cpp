@@ -103,7 +103,7 @@ std::shared_ptr<const LoadedLog> FollowedLog::tail_after(const LoadedLog& base) 
                                 : std::numeric_limits<std::int64_t>::min();
   auto reader = replay::MatchLogReader::open(path_, replay::ReadWindow{from});
   if (reader.frame_count() == 0) return nullptr;
-  return std::make_shared<const LoadedLog>(std::move(reader), budget_ns_);
+  return std::make_shared<const LoadedLog>(std::move(reader), base);
 }
 
 void FollowedLog::load_tail() {

@@ -23,6 +23,15 @@ LoadedLog::LoadedLog(replay::MatchLogReader reader, std::int64_t budget_ns)
              }).share();
 }
 
+LoadedLog::LoadedLog(replay::MatchLogReader reader, const LoadedLog& base)
+    : reader_(std::move(reader)),
+      inspector_(reader_, base.inspector_),
+      budget_ns_(base.budget_ns_) {
+  derived_ = std::async(std::launch::async, [this] {
+               timeline_ = build_timeline(reader_, budget_ns_);
+             }).share();
+}
+
 LoadedLog::~LoadedLog() {
   derived_.wait();
 }

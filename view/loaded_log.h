@@ -23,6 +23,10 @@ class LoadedLog {
   // Returns once the log is read; the timeline and the summary are built meanwhile on other
   // threads, and their accessors wait for them.
   explicit LoadedLog(replay::MatchLogReader reader, std::int64_t budget_ns = kTickBudgetNs);
+  // The frames of a followed log after `base` (a window of the same log): the team
+  // configurations are base's, and there is no summary of its own (summary() is empty): only
+  // the log loaded whole has one.
+  LoadedLog(replay::MatchLogReader reader, const LoadedLog& base);
   ~LoadedLog();
   LoadedLog(const LoadedLog&) = delete;
   LoadedLog& operator=(const LoadedLog&) = delete;

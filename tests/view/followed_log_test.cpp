@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "core/team/team_config.h"
+#include "replay/inspection_json.h"
 #include "replay/match_log_writer.h"
 #include "tests/support/observations.h"
 #include "tests/support/temp_dir.h"
@@ -163,10 +164,29 @@ TEST(FollowedLog, ServesFramesCommittedAfterItLoadedTheLog) {
   EXPECT_EQ(newest["last_frame"], 421);
   EXPECT_EQ(newest["newest"]["inspection"]["frame"], 421);
   EXPECT_FALSE(get("/api/wait?after=421&timeout_ms=0&frame=1").contains("newest"));
-  // Polling stops before the recording closes: a reader attached at that moment keeps the writer
-  // from folding its WAL into the file, and close() reports the log locked (docs/viewer.md).
+  // Polling stops before the recording closes, as `vsss live --view` does (a viewer in another
+  // process may go on: MatchLogLive.AReaderStillFollowingWhenTheRecordingEndsIsNoError).
   log.stop();
   rec.close();
+}
+
+// A followed log's newest frames are read again at every poll: their LoadedLog takes the team
+// configurations its base rebuilt (shared, not rebuilt: most of a poll's cost before) and
+// inspects every frame as the whole log does.
+TEST(LoadedLog, ATailSharesItsBasesTeamConfigurationsAndInspectsAlike) {
+  const std::string path = "tests/data/logs/format_2_0_30_frames.vsslog";
+  const auto base = LoadedLog::open(path);
+  const LoadedLog tail(replay::MatchLogReader::open(path, replay::ReadWindow{20}), *base);
+  EXPECT_EQ(tail.reader().first_frame(), 20);
+  for (TeamColor c : {TeamColor::Yellow, TeamColor::Blue}) {
+    ASSERT_NE(base->inspector().config(c), nullptr);
+    EXPECT_EQ(tail.inspector().config(c), base->inspector().config(c));
+  }
+  for (std::int64_t f : {20, 25, 29})
+    EXPECT_EQ(replay::inspection_json(tail.inspector().inspect(f), 0.0),
+              replay::inspection_json(base->inspector().inspect(f), 0.0))
+        << f;
+  EXPECT_EQ(tail.summary().frames, 0);  // only the log loaded whole has a summary
 }
 
 TEST(FollowedLog, AFixedLogsLongPollAnswersAtOnce) {
