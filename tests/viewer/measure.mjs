@@ -8,7 +8,8 @@
 // - follow: LOG recorded again through the match log's writer at the pace of live play
 //   (viewer_paced_record, built beside vsss in tests/viewer) while `vsss view --follow` shows
 //   it; for each frame handed to the writer, the time until the page draws it (or a later one).
-// Not a test (timings depend on the machine's load); prints JSON.
+// Not a test (timings depend on the machine's load); prints JSON. MEASURE_PARTS (below) picks
+// the parts.
 import { spawn } from "node:child_process";
 import { mkdtempSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
@@ -17,6 +18,9 @@ import puppeteer from "puppeteer-core";
 
 const [vsss, log] = process.argv.slice(2);
 if (!vsss || !log) throw new Error("usage: node measure.mjs VSSS LOG");
+// MEASURE_PARTS=view (start, seeks, playback) or follow, or both (the default): each part is
+// under a minute, short enough to pause other work on the machine for.
+const parts = (process.env.MEASURE_PARTS || "view,follow").split(",");
 const children = [];
 const startView = (args) => new Promise((resolve, reject) => {
   const child = spawn(vsss, ["view", ...args], { stdio: ["ignore", "pipe", "inherit"] });
@@ -35,145 +39,149 @@ const stats = (xs) => ({ n: xs.length, median_ms: +pct(xs, 50).toFixed(1), p99_m
 const browser = await puppeteer.launch({ executablePath: "/usr/bin/chromium", headless: true, args: ["--no-sandbox", "--disable-gpu"] });
 const result = {};
 try {
-  const page = await browser.newPage();
-  await page.setViewport({ width: 1400, height: 900 });
-  await page.goto("about:blank");
-  const startups = [];
-  for (let k = 0; k < 3; ++k) {
-    const t0 = Date.now();
-    const url = await startView([log]);
-    await page.goto(url);
-    await page.waitForFunction(() => window.vsssViewer && window.vsssViewer.state.drawn.frame === 0, { polling: 5, timeout: 20000 });
-    startups.push(await page.evaluate(() => window.vsssViewer.state.drawn.at) - t0);
-    if (k < 2) { children.pop().kill("SIGTERM"); await page.goto("about:blank"); }
-  }
-  result.startup_ms = startups.map((x) => Math.round(x));
-  const last = await page.evaluate(() => window.vsssViewer.state.match.last_frame);
-  const seekAll = async (label) => {
-    const times = [];
-    let x = 12345;
-    for (let k = 0; k < 100; ++k) {
-      x = (x * 1103515245 + 12345) % 2147483648;
-      const n = x % (last + 1);
-      times.push(await page.evaluate(async (f) => { const t = performance.now(); await window.vsssViewer.seek(f); return performance.now() - t; }, n));
-      if ((await page.evaluate(() => window.vsssViewer.state.drawn.frame)) !== n) throw new Error(`${label}: frame ${n} not drawn`);
+  if (parts.includes("view")) {
+    const page = await browser.newPage();
+    await page.setViewport({ width: 1400, height: 900 });
+    await page.goto("about:blank");
+    const startups = [];
+    for (let k = 0; k < 3; ++k) {
+      const t0 = Date.now();
+      const url = await startView([log]);
+      await page.goto(url);
+      await page.waitForFunction(() => window.vsssViewer && window.vsssViewer.state.drawn.frame === 0, { polling: 5, timeout: 20000 });
+      startups.push(await page.evaluate(() => window.vsssViewer.state.drawn.at) - t0);
+      if (k < 2) { children.pop().kill("SIGTERM"); await page.goto("about:blank"); }
     }
-    return stats(times);
-  };
-  // The server's share of a seek: the same frames asked by Node over one kept-alive connection.
-  {
-    const http = await import("node:http");
-    const agent = new http.Agent({ keepAlive: true, maxSockets: 1 });
-    const base = page.url().replace(/#.*/, "");
-    const get = (path) => new Promise((resolve, reject) => http.get(base + path.slice(1), { agent }, (res) => { res.resume(); res.on("end", resolve); }).on("error", reject));
-    const times = [];
-    let x = 12345;
-    for (let k = 0; k < 100; ++k) {
-      x = (x * 1103515245 + 12345) % 2147483648;
-      const t = performance.now();
-      await get(`/api/frame?frame=${x % (last + 1)}`);
-      times.push(performance.now() - t);
-    }
-    result.api_frame = stats(times);
-    agent.destroy();
-  }
-  result.seek = await seekAll("seek");
-  await page.click("#show-rrt");
-  result.seek_with_rrt = await seekAll("rrt");
-  await page.click("#show-rrt");
-  // Playback: 3 s of wall time from frame 10000 at 1x and 8x; frames drawn, and where it got to
-  // against where the match time says it should be.
-  result.playback = {};
-  for (const speed of [1, 8]) {
-    result.playback[`${speed}x`] = await page.evaluate(async (v) => {
-      const w = window.vsssViewer;
-      await w.seek(10000);
-      document.getElementById("speed").value = String(v);
-      document.getElementById("speed").dispatchEvent(new Event("change"));
-      const seen = new Set();
-      let on = true, late = 0, before = performance.now();
-      // late: animation frames more than 25 ms after the one before (a screen frame missed).
-      const look = (now) => {
-        seen.add(w.state.drawn.frame);
-        if (now !== undefined && now - before > 25) ++late;
-        if (now !== undefined) before = now;
-        if (on) requestAnimationFrame(look);
-      };
-      look();
-      const t = performance.now();
-      w.play();
-      await new Promise((r) => setTimeout(r, 3000));
-      w.pause();
-      on = false;
-      const s = (performance.now() - t) / 1000;
-      return { frames_drawn: seen.size - 1, reached: w.state.drawn.frame - 10000, expected: Math.round(s * 60 * v), late_animation_frames: late };
-    }, speed);
-  }
-  await page.close();
-  children.pop().kill("SIGTERM");
-
-  // Follow: LOG recorded again at the pace of live play while the page shows it live; for each
-  // frame handed to the writer, the time until the page draws it (or a later one).
-  const dir = mkdtempSync(join(tmpdir(), "vsss-measure-"));
-  const live = join(dir, "live.vsslog");
-  const recorder = join(dirname(vsss), "..", "tests", "viewer", "viewer_paced_record");
-  const copier = spawn(recorder, [log, live, "20"], { stdio: ["ignore", "pipe", "inherit"] });
-  children.push(copier);
-  const handed = [];
-  let buffered = "";
-  copier.stdout.on("data", (d) => {
-    buffered += d;
-    let k;
-    while ((k = buffered.indexOf("\n")) >= 0) {
-      const [t, f] = buffered.slice(0, k).split(" ").map(Number);
-      handed.push([t, f]);
-      buffered = buffered.slice(k + 1);
-    }
-  });
-  const copied = new Promise((resolve) => copier.on("exit", resolve));
-  while (handed.length === 0) await new Promise((r) => setTimeout(r, 10));
-  const url = await startView([live, "--follow"]);
-  const fp = await browser.newPage();
-  // When each /api/wait answer arrived and the newest frame it gave: the follow latency split
-  // into the server's part (frame handed over to answer arrived) and the page's (to drawn).
-  await fp.evaluateOnNewDocument(() => {
-    window.waits = [];
-    const plain = window.fetch;
-    window.fetch = async (url, options) => {
-      const r = await plain(url, options);
-      if (String(url).includes("/api/wait")) {
-        const at = performance.timeOrigin + performance.now();
-        r.clone().json().then((j) => window.waits.push([at, j.last_frame]));
+    result.startup_ms = startups.map((x) => Math.round(x));
+    const last = await page.evaluate(() => window.vsssViewer.state.match.last_frame);
+    const seekAll = async (label) => {
+      const times = [];
+      let x = 12345;
+      for (let k = 0; k < 100; ++k) {
+        x = (x * 1103515245 + 12345) % 2147483648;
+        const n = x % (last + 1);
+        times.push(await page.evaluate(async (f) => { const t = performance.now(); await window.vsssViewer.seek(f); return performance.now() - t; }, n));
+        if ((await page.evaluate(() => window.vsssViewer.state.drawn.frame)) !== n) throw new Error(`${label}: frame ${n} not drawn`);
       }
-      return r;
+      return stats(times);
     };
-  });
-  await fp.setViewport({ width: 1400, height: 900 });
-  await fp.goto(url);
-  await fp.evaluate(() => window.vsssViewer.ready);
-  await fp.evaluate(() => {
-    window.draws = [];
-    let seen = -1;
-    const look = () => { const d = window.vsssViewer.state.drawn; if (d.frame !== seen) { seen = d.frame; window.draws.push([d.at, d.frame]); } requestAnimationFrame(look); };
-    look();
-  });
-  const watching = Date.now();
-  await copied;
-  await new Promise((r) => setTimeout(r, 500));
-  const draws = await fp.evaluate(() => window.draws);
-  const waits = await fp.evaluate(() => window.waits);
-  const lat = [], answered = [], drawnAfter = [];
-  for (const [t, f] of handed) {
-    if (t < watching) continue;
-    const shown = draws.find(([at, frame]) => at >= t && frame >= f);
-    if (shown) lat.push(shown[0] - t);
-    const w = waits.find(([at, last]) => at >= t && last >= f);
-    if (w) answered.push(w[0] - t);
-    if (w && shown) drawnAfter.push(shown[0] - w[0]);
+    // The server's share of a seek: the same frames asked by Node over one kept-alive connection.
+    {
+      const http = await import("node:http");
+      const agent = new http.Agent({ keepAlive: true, maxSockets: 1 });
+      const base = page.url().replace(/#.*/, "");
+      const get = (path) => new Promise((resolve, reject) => http.get(base + path.slice(1), { agent }, (res) => { res.resume(); res.on("end", resolve); }).on("error", reject));
+      const times = [];
+      let x = 12345;
+      for (let k = 0; k < 100; ++k) {
+        x = (x * 1103515245 + 12345) % 2147483648;
+        const t = performance.now();
+        await get(`/api/frame?frame=${x % (last + 1)}`);
+        times.push(performance.now() - t);
+      }
+      result.api_frame = stats(times);
+      agent.destroy();
+    }
+    result.seek = await seekAll("seek");
+    await page.click("#show-rrt");
+    result.seek_with_rrt = await seekAll("rrt");
+    await page.click("#show-rrt");
+    // Playback: 3 s of wall time from frame 10000 at 1x and 8x; frames drawn, and where it got to
+    // against where the match time says it should be.
+    result.playback = {};
+    for (const speed of [1, 8]) {
+      result.playback[`${speed}x`] = await page.evaluate(async (v) => {
+        const w = window.vsssViewer;
+        await w.seek(10000);
+        document.getElementById("speed").value = String(v);
+        document.getElementById("speed").dispatchEvent(new Event("change"));
+        const seen = new Set();
+        let on = true, late = 0, before = performance.now();
+        // late: animation frames more than 25 ms after the one before (a screen frame missed).
+        const look = (now) => {
+          seen.add(w.state.drawn.frame);
+          if (now !== undefined && now - before > 25) ++late;
+          if (now !== undefined) before = now;
+          if (on) requestAnimationFrame(look);
+        };
+        look();
+        const t = performance.now();
+        w.play();
+        await new Promise((r) => setTimeout(r, 3000));
+        w.pause();
+        on = false;
+        const s = (performance.now() - t) / 1000;
+        return { frames_drawn: seen.size - 1, reached: w.state.drawn.frame - 10000, expected: Math.round(s * 60 * v), late_animation_frames: late };
+      }, speed);
+    }
+    await page.close();
+    children.pop().kill("SIGTERM");
+
   }
-  result.follow = { frames_watched: handed.filter(([t]) => t >= watching).length, ...stats(lat),
-                    handed_to_answered: stats(answered), answered_to_drawn: stats(drawnAfter) };
-  rmSync(dir, { recursive: true, force: true });
+  if (parts.includes("follow")) {
+    // Follow: LOG recorded again at the pace of live play while the page shows it live; for each
+    // frame handed to the writer, the time until the page draws it (or a later one).
+    const dir = mkdtempSync(join(tmpdir(), "vsss-measure-"));
+    const live = join(dir, "live.vsslog");
+    const recorder = join(dirname(vsss), "..", "tests", "viewer", "viewer_paced_record");
+    const copier = spawn(recorder, [log, live, "20"], { stdio: ["ignore", "pipe", "inherit"] });
+    children.push(copier);
+    const handed = [];
+    let buffered = "";
+    copier.stdout.on("data", (d) => {
+      buffered += d;
+      let k;
+      while ((k = buffered.indexOf("\n")) >= 0) {
+        const [t, f] = buffered.slice(0, k).split(" ").map(Number);
+        handed.push([t, f]);
+        buffered = buffered.slice(k + 1);
+      }
+    });
+    const copied = new Promise((resolve) => copier.on("exit", resolve));
+    while (handed.length === 0) await new Promise((r) => setTimeout(r, 10));
+    const url = await startView([live, "--follow"]);
+    const fp = await browser.newPage();
+    // When each /api/wait answer arrived and the newest frame it gave: the follow latency split
+    // into the server's part (frame handed over to answer arrived) and the page's (to drawn).
+    await fp.evaluateOnNewDocument(() => {
+      window.waits = [];
+      const plain = window.fetch;
+      window.fetch = async (url, options) => {
+        const r = await plain(url, options);
+        if (String(url).includes("/api/wait")) {
+          const at = performance.timeOrigin + performance.now();
+          r.clone().json().then((j) => window.waits.push([at, j.last_frame]));
+        }
+        return r;
+      };
+    });
+    await fp.setViewport({ width: 1400, height: 900 });
+    await fp.goto(url);
+    await fp.evaluate(() => window.vsssViewer.ready);
+    await fp.evaluate(() => {
+      window.draws = [];
+      let seen = -1;
+      const look = () => { const d = window.vsssViewer.state.drawn; if (d.frame !== seen) { seen = d.frame; window.draws.push([d.at, d.frame]); } requestAnimationFrame(look); };
+      look();
+    });
+    const watching = Date.now();
+    await copied;
+    await new Promise((r) => setTimeout(r, 500));
+    const draws = await fp.evaluate(() => window.draws);
+    const waits = await fp.evaluate(() => window.waits);
+    const lat = [], answered = [], drawnAfter = [];
+    for (const [t, f] of handed) {
+      if (t < watching) continue;
+      const shown = draws.find(([at, frame]) => at >= t && frame >= f);
+      if (shown) lat.push(shown[0] - t);
+      const w = waits.find(([at, last]) => at >= t && last >= f);
+      if (w) answered.push(w[0] - t);
+      if (w && shown) drawnAfter.push(shown[0] - w[0]);
+    }
+    result.follow = { frames_watched: handed.filter(([t]) => t >= watching).length, ...stats(lat),
+                      handed_to_answered: stats(answered), answered_to_drawn: stats(drawnAfter) };
+    rmSync(dir, { recursive: true, force: true });
+  }
 } finally {
   await browser.close();
   for (const c of children) c.kill("SIGTERM");
