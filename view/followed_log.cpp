@@ -5,6 +5,7 @@
 #include <chrono>
 #include <limits>
 #include <utility>
+#include <vector>
 
 namespace vsss::view {
 
@@ -38,7 +39,9 @@ constexpr auto kForcedReload = std::chrono::milliseconds(500);
 
 FollowedLog::FollowedLog(std::string path, std::int64_t budget_ns, FollowOptions options)
     : path_(std::move(path)), budget_ns_(budget_ns), options_(options) {
-  publish(LoadedLog::open(path_, budget_ns_), nullptr, true);
+  auto s = std::make_shared<LogSnapshot>();
+  s->base = LoadedLog::open(path_, budget_ns_);
+  publish(std::move(s), true);
   poller_ = std::thread([this] { poll(); });
 }
 
@@ -71,25 +74,32 @@ std::shared_ptr<const LogSnapshot> FollowedLog::wait_for_frame_after(std::int64_
   return snapshot_;
 }
 
-bool FollowedLog::publish(const std::shared_ptr<const LoadedLog>& base,
-                          std::shared_ptr<const LoadedLog> tail, bool new_base) {
-  auto s = std::make_shared<LogSnapshot>();
+bool FollowedLog::publish(std::shared_ptr<LogSnapshot> s, bool new_base) {
   s->follows = true;
-  const auto& b = base->reader();
-  s->first_frame =
-      b.frame_count() > 0 ? b.first_frame() : (tail ? tail->reader().first_frame() : 0);
-  s->last_frame = tail ? tail->reader().last_frame() : b.last_frame();
-  s->frame_count = b.frame_count() + (tail ? tail->reader().frame_count() : 0);
-  if (tail)
-    s->merged_timeline =
-        std::make_shared<const MatchTimeline>(append_timeline(base->timeline(), tail->timeline()));
-  s->base = base;
-  s->tail = std::move(tail);
+  const auto frames = [](const LoadedLog& l) { return l.reader().frame_count(); };
+  std::vector<const LoadedLog*> parts{s->base.get()};
+  for (const auto& seg : s->segments) parts.push_back(seg.get());
+  if (s->tail) parts.push_back(s->tail.get());
+  s->frame_count = 0;
+  s->first_frame = 0;
+  bool first = true;
+  for (const LoadedLog* p : parts) {
+    if (frames(*p) == 0) continue;
+    if (first) s->first_frame = p->reader().first_frame();
+    first = false;
+    s->frame_count += frames(*p);
+  }
+  s->last_frame = parts.back()->reader().last_frame();
+  if (s->tail)
+    s->merged_timeline = std::make_shared<const MatchTimeline>(
+        append_timeline(s->settled_timeline_or_base(), s->tail->timeline()));
+  else
+    s->merged_timeline = s->settled_timeline;
   {
     const std::lock_guard<std::mutex> lock(mutex_);
-    // A tail of a base that a reload has replaced meanwhile, or a snapshot older than the one
+    // A snapshot over a base that a reload has replaced meanwhile, or older than the one
     // published: the page never sees the log go back.
-    if (snapshot_ && (new_base ? false : base != snapshot_->base)) return false;
+    if (snapshot_ && !new_base && s->base != snapshot_->base) return false;
     if (snapshot_ && s->last_frame < snapshot_->last_frame) return false;
     snapshot_ = std::move(s);
   }
@@ -97,9 +107,10 @@ bool FollowedLog::publish(const std::shared_ptr<const LoadedLog>& base,
   return true;
 }
 
-std::shared_ptr<const LoadedLog> FollowedLog::tail_after(const LoadedLog& base) const {
-  const std::int64_t from = base.reader().frame_count() > 0
-                                ? base.reader().last_frame() + 1
+std::shared_ptr<const LoadedLog> FollowedLog::tail_after(const LoadedLog& after,
+                                                         const LoadedLog& base) const {
+  const std::int64_t from = after.reader().frame_count() > 0
+                                ? after.reader().last_frame() + 1
                                 : std::numeric_limits<std::int64_t>::min();
   auto reader = replay::MatchLogReader::open(path_, replay::ReadWindow{from});
   if (reader.frame_count() == 0) return nullptr;
@@ -107,11 +118,23 @@ std::shared_ptr<const LoadedLog> FollowedLog::tail_after(const LoadedLog& base) 
 }
 
 void FollowedLog::load_tail() {
-  const auto base = snapshot()->base;
-  auto tail = tail_after(*base);
-  const bool long_tail = tail && tail->reader().frame_count() >= options_.reload_after_frames;
-  publish(base, std::move(tail), false);
-  if (!long_tail || reloading_) return;
+  const auto now = snapshot();
+  auto s = std::make_shared<LogSnapshot>();
+  s->base = now->base;
+  s->segments = now->segments;
+  s->settled_timeline = now->settled_timeline;
+  s->tail = tail_after(now->settled(), *now->base);
+  // A tail grown to a segment's length is kept as it is: the next tail begins after it.
+  if (s->tail && s->tail->reader().frame_count() >= options_.segment_frames) {
+    s->settled_timeline = std::make_shared<const MatchTimeline>(
+        append_timeline(now->settled_timeline_or_base(), s->tail->timeline()));
+    s->segments.push_back(std::move(s->tail));
+    s->tail = nullptr;
+  }
+  std::int64_t after_base = s->tail ? s->tail->reader().frame_count() : 0;
+  for (const auto& seg : s->segments) after_base += seg->reader().frame_count();
+  publish(std::move(s), false);
+  if (after_base < options_.reload_after_frames || reloading_) return;
   if (reload_.joinable()) reload_.join();
   reloading_ = true;
   // The whole log again, on a thread of its own: the polls go on meanwhile with the old base.
@@ -119,8 +142,12 @@ void FollowedLog::load_tail() {
     try {
       const auto whole = LoadedLog::open(path_, budget_ns_);
       // With what was committed while it loaded; again if the polls got further meanwhile.
-      for (int attempt = 0; attempt < 5; ++attempt)
-        if (publish(whole, tail_after(*whole), true)) break;
+      for (int attempt = 0; attempt < 5; ++attempt) {
+        auto s = std::make_shared<LogSnapshot>();
+        s->base = whole;
+        s->tail = tail_after(*whole, *whole);
+        if (publish(std::move(s), true)) break;
+      }
     } catch (const std::exception&) {
       // The file went (a simulation renames LOG.partial when done): keep what was loaded.
     }

@@ -7,6 +7,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "core/clock/match_timing.h"
 #include "replay/replay.h"
@@ -47,22 +48,38 @@ class LoadedLog {
 };
 
 // What the API answers from at one moment: the loaded log and, when following a log still being
-// written, a second one over the frames recorded after it (the tail), with the timeline of both.
-// Immutable: a newer moment is a new snapshot.
+// written, the frames recorded after it: settled segments (each read once, when it had grown to
+// a second or so, and kept) and the tail after them (read again at each poll, so kept short),
+// with the timeline of all. Immutable: a newer moment is a new snapshot.
 struct LogSnapshot {
   std::shared_ptr<const LoadedLog> base;
-  std::shared_ptr<const LoadedLog> tail;  // null, or the frames after base's last frame
-  // Of base and tail together; null for the base's own (built while frames are already served).
+  // Oldest first, each over the frames after the one before (after base's for the first).
+  std::vector<std::shared_ptr<const LoadedLog>> segments;
+  std::shared_ptr<const LoadedLog> tail;  // null, or the frames after the last segment's
+  // Of base and segments; null when there are none.
+  std::shared_ptr<const MatchTimeline> settled_timeline;
+  // Of base, segments and tail; null for the base's own (built while frames are already served).
   std::shared_ptr<const MatchTimeline> merged_timeline;
   std::int64_t first_frame = 0, last_frame = -1, frame_count = 0;
   bool follows = false;
 
+  // The last of base and segments: what a new tail follows.
+  const LoadedLog& settled() const { return segments.empty() ? *base : *segments.back(); }
   // The loaded log that holds `frame`.
   const LoadedLog& holding(std::int64_t frame) const {
-    return tail && frame > base->reader().last_frame() ? *tail : *base;
+    if (tail && frame > settled().reader().last_frame()) return *tail;
+    for (std::size_t i = segments.size(); i-- > 0;) {
+      const LoadedLog& before = i == 0 ? *base : *segments[i - 1];
+      if (frame > before.reader().last_frame()) return *segments[i];
+    }
+    return *base;
   }
   const MatchTimeline& timeline() const {
     return merged_timeline ? *merged_timeline : base->timeline();
+  }
+  // The timeline of base and segments.
+  const MatchTimeline& settled_timeline_or_base() const {
+    return settled_timeline ? *settled_timeline : base->timeline();
   }
   // One log, whole.
   static std::shared_ptr<const LogSnapshot> of(std::shared_ptr<const LoadedLog> log);

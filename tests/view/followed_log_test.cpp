@@ -90,6 +90,7 @@ TEST(FollowedLog, ServesFramesCommittedAfterItLoadedTheLog) {
 
   FollowOptions options;
   options.poll_ms = 10;
+  options.segment_frames = 60;
   options.reload_after_frames = 150;
   FollowedLog log(path, kTickBudgetNs, options);
   EXPECT_EQ(log.snapshot()->last_frame, 99);
@@ -125,6 +126,15 @@ TEST(FollowedLog, ServesFramesCommittedAfterItLoadedTheLog) {
     rec.record_to(last);
     const auto s = log.wait_for_frame_after(last - 1, 5000);
     ASSERT_EQ(s->last_frame, last);
+    // The 100 frames after the loaded 100 are kept as a settled segment (60 frames or more),
+    // maybe with a tail after it; the whole log is not read again before 150.
+    if (last == 199) {
+      ASSERT_FALSE(s->segments.empty());
+      EXPECT_EQ(s->segments.front()->reader().first_frame(), 100);
+      EXPECT_GE(s->segments.front()->reader().frame_count(), 60);
+      EXPECT_EQ(&s->holding(199), s->tail ? s->tail.get() : s->segments.back().get());
+      EXPECT_EQ(&s->holding(99), s->base.get());
+    }
     const json m = get("/api/match");
     EXPECT_EQ(m["last_frame"], last);
     EXPECT_EQ(m["frames"], last + 1);
