@@ -9,6 +9,8 @@
 #include <map>
 #include <memory>
 #include <stdexcept>
+#include <string>
+#include <tuple>
 
 #include "core/clock/clock.h"
 #include "core/trace/trace_diff.h"
@@ -90,23 +92,30 @@ struct Triangulation {
             TeamFrame::defending_positive_x(positive_x).to_field(p.ball_m));
   }
 
-  TriangulationMarker marker(Half half, const std::optional<Vec2>& ball_m) const {
-    const bool positive_x = sides.defends_positive_x(half);
-    const TeamFrame side = TeamFrame::defending_positive_x(positive_x);
-    TriangulationMarker m;
-    m.team = team;
-    m.vertex_m = vertex_m[positive_x];
-    m.triangles = triangles;
-    if (!ball_m) return m;
+  // The triangle holding the ball on the side defended in `half` (an index into triangles), or
+  // -1 when there is no ball or it is outside the samples' hull.
+  int ball_triangle(Half half, const std::optional<Vec2>& ball_m) const {
+    if (!ball_m) return -1;
+    const TeamFrame side = TeamFrame::defending_positive_x(sides.defends_positive_x(half));
     const auto where = samples->locate(side.to_team(*ball_m));
-    if (!where.inside_hull) return m;
+    if (!where.inside_hull) return -1;
     std::array<int, 3> corners = where.sample;
     std::sort(corners.begin(), corners.end());
+    int found = -1;
     for (std::size_t k = 0; k < triangles.size(); ++k) {
       std::array<int, 3> t = triangles[k];
       std::sort(t.begin(), t.end());
-      if (t == corners) m.ball_triangle = static_cast<int>(k);
+      if (t == corners) found = static_cast<int>(k);
     }
+    return found;
+  }
+
+  TriangulationMarker marker(Half half, const std::optional<Vec2>& ball_m) const {
+    TriangulationMarker m;
+    m.team = team;
+    m.vertex_m = vertex_m[sides.defends_positive_x(half)];
+    m.triangles = triangles;
+    m.ball_triangle = ball_triangle(half, ball_m);
     return m;
   }
 };
@@ -202,6 +211,8 @@ ExportSummary export_mcap(const std::string& log_path, const std::string& out_pa
   // The messages that change only in their time stamps, built once (scene_messages.h).
   const TimedText field_text([&](std::uint64_t t) { return field_scene(meta.field, t); });
   std::map<std::vector<bool>, TimedText> triangulation_texts;
+  // Of (triangulation, defending +x, triangle): the ball's triangle entity.
+  std::map<std::tuple<std::size_t, bool, int>, TimedText> ball_triangle_texts;
 
   std::uint64_t last_static_ns = 0;
   std::vector<bool> last_sides;
@@ -266,9 +277,24 @@ ExportSummary export_mcap(const std::string& log_path, const std::string& out_pa
     // within a second; on a seek, Foxglove also shows the last message before), and at a change.
     std::vector<bool> sides;
     std::vector<std::string> ball_triangles;
-    for (const Triangulation& t : triangulations) {
+    for (std::size_t i = 0; i < triangulations.size(); ++i) {
+      const Triangulation& t = triangulations[i];
       sides.push_back(t.sides.defends_positive_x(command.half));
-      ball_triangles.push_back(ball_triangle_entity(t.marker(command.half, ball), ns));
+      const int k = t.ball_triangle(command.half, ball);
+      if (k < 0) continue;
+      // A team's triangle on one side is the same entity whenever the ball is in it: built once
+      // (it was a fifth of the export's time built anew every frame).
+      auto text = ball_triangle_texts.find({i, sides.back(), k});
+      if (text == ball_triangle_texts.end()) {
+        TriangulationMarker m = t.marker(command.half, {});
+        m.ball_triangle = k;
+        text =
+            ball_triangle_texts
+                .emplace(std::make_tuple(i, sides.back(), k),
+                         TimedText([&](std::uint64_t at) { return ball_triangle_entity(m, at); }))
+                .first;
+      }
+      ball_triangles.push_back(text->second.at(ns));
     }
     const bool static_due =
         summary.frames == 1 || ns >= last_static_ns + kStaticPeriodNs || sides != last_sides;

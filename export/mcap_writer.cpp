@@ -176,27 +176,53 @@ void McapWriter::write_message(std::uint16_t channel_id, std::uint64_t log_time_
 
 void McapWriter::flush_chunk() {
   if (chunk_.empty()) return;
-  compressed_.resize(ZSTD_compressBound(chunk_.size()));
-  const std::size_t n = ZSTD_compress(compressed_.data(), compressed_.size(), chunk_.data(),
-                                      chunk_.size(), options_.zstd_level);
-  if (ZSTD_isError(n)) throw std::runtime_error(std::string("zstd: ") + ZSTD_getErrorName(n));
-  compressed_.resize(n);
+  write_pending_chunk();
+  PendingChunk p;
+  p.start_ns = chunk_has_messages_ ? chunk_start_ns_ : 0;
+  p.end_ns = chunk_has_messages_ ? chunk_end_ns_ : 0;
+  p.records_size = chunk_.size();
+  p.index = std::move(chunk_index_);
+  p.compressed =
+      std::async(std::launch::async, [records = std::move(chunk_), level = options_.zstd_level] {
+        Compressed c;
+        c.bytes.resize(ZSTD_compressBound(records.size()));
+        const std::size_t n =
+            ZSTD_compress(c.bytes.data(), c.bytes.size(), records.data(), records.size(), level);
+        if (ZSTD_isError(n)) throw std::runtime_error(std::string("zstd: ") + ZSTD_getErrorName(n));
+        c.bytes.resize(n);
+        c.records_crc = crc32_of(records);
+        return c;
+      });
+  pending_ = std::move(p);
+  chunk_.clear();
+  // The records went with the compression: room for the next chunk at once, not grown by
+  // doubling (a copy of everything at each step).
+  chunk_.reserve(options_.chunk_bytes_max);
+  chunk_index_.clear();
+  chunk_has_messages_ = false;
+}
+
+void McapWriter::write_pending_chunk() {
+  if (!pending_) return;
+  PendingChunk p = std::move(*pending_);
+  pending_.reset();
+  const Compressed compressed = p.compressed.get();
 
   ChunkIndexEntry entry;
-  entry.start_ns = chunk_has_messages_ ? chunk_start_ns_ : 0;
-  entry.end_ns = chunk_has_messages_ ? chunk_end_ns_ : 0;
+  entry.start_ns = p.start_ns;
+  entry.end_ns = p.end_ns;
   entry.chunk_offset = offset_;
-  entry.compressed_size = n;
-  entry.uncompressed_size = chunk_.size();
+  entry.compressed_size = compressed.bytes.size();
+  entry.uncompressed_size = p.records_size;
 
   std::string c;
   put_u64(c, entry.start_ns);
   put_u64(c, entry.end_ns);
-  put_u64(c, chunk_.size());
-  put_u32(c, crc32_of(chunk_));
+  put_u64(c, p.records_size);
+  put_u32(c, compressed.records_crc);
   put_str(c, "zstd");
-  put_u64(c, n);
-  c += compressed_;
+  put_u64(c, compressed.bytes.size());
+  c += compressed.bytes;
   std::string record;
   put_record(record, Opcode::Chunk, c);
   put(record);
@@ -204,7 +230,7 @@ void McapWriter::flush_chunk() {
 
   // One message index per channel with messages in the chunk, right after it.
   const std::uint64_t indexes_start = offset_;
-  for (const auto& [channel, entries] : chunk_index_) {
+  for (const auto& [channel, entries] : p.index) {
     std::string ic;
     put_u16(ic, channel);
     put_u32(ic, checked_u32(entries.size() * 16, "a message index"));
@@ -219,19 +245,18 @@ void McapWriter::flush_chunk() {
   }
   entry.message_index_length = offset_ - indexes_start;
 
-  stats_.uncompressed_bytes += chunk_.size();
-  stats_.largest_chunk_bytes = std::max(stats_.largest_chunk_bytes, chunk_.size());
+  stats_.uncompressed_bytes += p.records_size;
+  stats_.largest_chunk_bytes =
+      std::max(stats_.largest_chunk_bytes, static_cast<std::size_t>(p.records_size));
   ++stats_.chunk_count;
   chunk_indexes_.push_back(std::move(entry));
-  chunk_.clear();
-  chunk_index_.clear();
-  chunk_has_messages_ = false;
 }
 
 const McapStatistics& McapWriter::finish() {
   if (finished_) throw std::logic_error("MCAP: finish() twice");
   finished_ = true;
   flush_chunk();
+  write_pending_chunk();
 
   std::string data_end;
   {

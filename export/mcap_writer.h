@@ -10,7 +10,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <fstream>
+#include <future>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -105,7 +107,11 @@ class McapWriter {
   };
 
   void put(std::string_view bytes);  // to the file, counted into the data section's CRC
+  // Closes the open chunk: its records are compressed on a thread of their own while the next
+  // chunk fills (zstd and the CRC were a sixth of the export's time), and written, with its
+  // message indexes, at the next flush or at finish(): the file's order is the chunks' order.
   void flush_chunk();
+  void write_pending_chunk();
   void add_to_chunk(const std::string& record);  // a schema or channel record
 
   McapWriterOptions options_;
@@ -123,7 +129,17 @@ class McapWriter {
   std::map<std::uint16_t, std::vector<std::pair<std::uint64_t, std::uint64_t>>> chunk_index_;
   std::uint64_t chunk_start_ns_ = 0, chunk_end_ns_ = 0;
   bool chunk_has_messages_ = false;
-  std::string compressed_;  // reused between chunks
+  // A closed chunk being compressed: what it needs to be written once that is done.
+  struct Compressed {
+    std::string bytes;
+    std::uint32_t records_crc = 0;  // of the uncompressed records, as the chunk record holds
+  };
+  struct PendingChunk {
+    std::future<Compressed> compressed;
+    std::uint64_t start_ns = 0, end_ns = 0, records_size = 0;
+    std::map<std::uint16_t, std::vector<std::pair<std::uint64_t, std::uint64_t>>> index;
+  };
+  std::optional<PendingChunk> pending_;
 
   std::uint64_t last_log_time_ns_ = 0;
   std::vector<ChunkIndexEntry> chunk_indexes_;
