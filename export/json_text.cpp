@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <iterator>
 
 namespace vsss::mcap {
@@ -59,6 +60,48 @@ void append_number(std::string& out, T v) {
   out.append(buf, r.ptr);
 }
 
+// The text std::to_chars gives a double (the shortest that reads back the same), made faster for
+// what the messages hold: numbers rounded to at most six decimals, between 0.001 and 100000 in
+// size, which it prints in fixed notation. Such a value is the nearest double to k / 10^6 for a
+// whole k, and its shortest text is k / 10^6 written out, trailing zeros dropped (no shorter
+// decimal lies as near: doubles there are far closer together than 10^-6). Anything else, and
+// any value not exactly of that form, goes to std::to_chars. (JsonText.FastDoublesAreToCharsText
+// checks the two agree.)
+void append_double(std::string& out, double v) {
+  const double a = std::fabs(v);
+  if (a >= 1e-3 && a < 1e5) {
+    const double k = std::round(a * 1e6);
+    if (k / 1e6 == a) {
+      auto whole = static_cast<std::uint64_t>(k);
+      char buf[32];
+      char* end = buf + sizeof buf;
+      char* p = end;
+      std::uint64_t frac = whole % 1'000'000;
+      whole /= 1'000'000;
+      if (frac != 0) {
+        int digits = 6;
+        while (frac % 10 == 0) {
+          frac /= 10;
+          --digits;
+        }
+        for (int i = 0; i < digits; ++i) {
+          *--p = static_cast<char>('0' + frac % 10);
+          frac /= 10;
+        }
+        *--p = '.';
+      }
+      do {
+        *--p = static_cast<char>('0' + whole % 10);
+        whole /= 10;
+      } while (whole != 0);
+      if (v < 0) *--p = '-';
+      out.append(p, end);
+      return;
+    }
+  }
+  append_number(out, v);
+}
+
 bool needs_escape(char c) {
   return c == '"' || c == '\\' || static_cast<unsigned char>(c) < 0x20;
 }
@@ -70,7 +113,7 @@ JsonText& JsonText::value(double v) {
   if (!std::isfinite(v)) {
     out_ += "null";
   } else {
-    append_number(out_, v);
+    append_double(out_, v);
   }
   return *this;
 }

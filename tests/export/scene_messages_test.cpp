@@ -2,9 +2,13 @@
 // is there, with the type it names, all the way down; and the values are where they belong.
 #include <gtest/gtest.h>
 
+#include <charconv>
+#include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <string>
+#include <vector>
 
 #include "export/json_schemas.h"
 #include "export/json_text.h"
@@ -161,6 +165,31 @@ TEST(JsonText, WritesWhatNlohmannReadsBack) {
   EXPECT_EQ(r["u"].get<std::uint64_t>(), 18446744073709551615u);
   EXPECT_EQ(r["a"].size(), 2u);
   EXPECT_NE(j.text().find("\"d\":0.1,"), std::string::npos);
+}
+
+// JsonText writes the doubles the messages hold (rounded to at most six decimals) by a fast path
+// of its own: its text must be std::to_chars's, byte for byte, and read back the same double.
+TEST(JsonText, FastDoublesAreToCharsText) {
+  std::mt19937_64 rng(7);
+  std::vector<double> values{0.001,   -0.001,  0.0015,       0.005,    0.01,   0.1,      0.5,
+                             1.0,     -1.0,    1.5,          2.0,      10.0,   100.0,    1000.0,
+                             10000.0, 12000.0, 99999.999999, 0.000999, 0.0001, 100000.0, 1e-7,
+                             123.456, 0.075,   0.0375,       0.999999};
+  std::uniform_real_distribution<double> magnitude(-4.0, 5.5);
+  for (int i = 0; i < 200000; ++i) {
+    const double v = std::pow(10.0, magnitude(rng)) * (rng() % 2 ? 1.0 : -1.0);
+    const double step = std::pow(10.0, -static_cast<int>(rng() % 8));  // 1 .. 1e-7
+    values.push_back(v);
+    values.push_back(std::round(v / step) * step);  // as the messages round
+    values.push_back(std::round(v / step) / (1.0 / step));
+  }
+  for (const double v : values) {
+    JsonText j;
+    j.value(v);
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    ASSERT_EQ(j.text(), std::string(buf, r.ptr)) << v;
+  }
 }
 
 }  // namespace
