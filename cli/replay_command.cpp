@@ -126,8 +126,7 @@ int run_verify(const VerifyOptions& o) {
   if (replay::strategy_teams(log.metadata()).empty())
     throw std::runtime_error(o.log + ": no strategy team to verify");
   const auto inputs = replay::RecordedInputs::load(log);
-  SteppingClock clock;  // durations are not decisions: the cheapest clock will do
-  const replay::VerifyResult r = replay::verify(log, inputs, clock);
+  const replay::VerifyResult r = replay::verify(log, inputs);
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double match_s = static_cast<double>(r.frames_replayed) / kCameraRateHz;

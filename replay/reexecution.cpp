@@ -5,8 +5,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <limits>
+#include <memory>
 #include <stdexcept>
+#include <vector>
 
 namespace vsss::replay {
 
@@ -167,29 +170,52 @@ void announced_without_traces(const MatchLogReader& log, std::vector<std::string
 
 }  // namespace
 
-VerifyResult verify(const MatchLogReader& log, const RecordedInputs& inputs, const Clock& clock) {
+VerifyResult verify(const MatchLogReader& log, const RecordedInputs& inputs) {
   VerifyResult r;
   const auto t0 = std::chrono::steady_clock::now();
   r.teams = strategy_teams(log.metadata());
   announced_without_traces(log, r.unverified);
-  for (TeamColor team : r.teams) {
-    const std::int64_t checked_before = r.frames_checked;
-    Reexecution rx(log.metadata(), team, nullptr, false, clock);
-    const std::int64_t ticked =
-        run_against_recorded(log, inputs, team, rx, r.traces_missing,
+  // What one team's re-execution found; the teams run side by side, each on a thread, with a
+  // clock and a Reexecution of its own (the reader and the inputs are only read), and their
+  // findings are merged in team order: the answer is the one a team-after-team run gave.
+  struct TeamRun {
+    std::int64_t checked = 0, replayed = 0, missing = 0;
+    std::optional<Divergence> first;
+  };
+  const std::size_t n = r.teams.size();
+  std::vector<SteppingClock> clocks(n);  // durations are not decisions
+  std::vector<std::unique_ptr<Reexecution>> runs;
+  // Built here, one after the other: building a team sets OMPL's (global) log level.
+  for (std::size_t i = 0; i < n; ++i)
+    runs.push_back(
+        std::make_unique<Reexecution>(log.metadata(), r.teams[i], nullptr, false, clocks[i]));
+  std::vector<TeamRun> found(n);
+  const auto run = [&](std::size_t i) {
+    TeamRun& out = found[i];
+    out.replayed =
+        run_against_recorded(log, inputs, r.teams[i], *runs[i], out.missing,
                              [&](const TickTrace& recorded, const TickTrace& actual) {
-                               ++r.frames_checked;
+                               ++out.checked;
                                auto d = first_difference(recorded, actual);
                                if (!d) return true;
-                               if (!r.first || recorded.frame_number < r.first->frame)
-                                 r.first = Divergence{recorded.frame_number, team, *d};
+                               out.first = Divergence{recorded.frame_number, r.teams[i], *d};
                                return false;
                              });
-    r.frames_replayed = std::max(r.frames_replayed, ticked);
+  };
+  std::vector<std::future<void>> others;
+  for (std::size_t i = 1; i < n; ++i) others.push_back(std::async(std::launch::async, run, i));
+  if (n > 0) run(0);
+  for (auto& f : others) f.get();
+  for (std::size_t i = 0; i < n; ++i) {
+    const TeamColor team = r.teams[i];
+    const TeamRun& t = found[i];
+    r.frames_checked += t.checked;
+    r.traces_missing += t.missing;
+    r.frames_replayed = std::max(r.frames_replayed, t.replayed);
+    if (t.first && (!r.first || t.first->frame < r.first->frame)) r.first = t.first;
     // A team announced without traces has its sentence already.
     const bool announced_without = log.traced(team) && log.trace_count(team) == 0;
-    if (r.frames_checked == checked_before && !announced_without)
-      r.unverified.push_back(nothing_compared(log, team));
+    if (t.checked == 0 && !announced_without) r.unverified.push_back(nothing_compared(log, team));
   }
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

@@ -91,7 +91,9 @@ struct VerifyResult {
   bool ok() const { return !first && unverified.empty() && frames_checked > 0; }
 };
 
-VerifyResult verify(const MatchLogReader& log, const RecordedInputs& inputs, const Clock& clock);
+// The strategy teams re-execute side by side, each on a thread of its own with a SteppingClock
+// of its own (durations are not decisions).
+VerifyResult verify(const MatchLogReader& log, const RecordedInputs& inputs);
 
 // diff: a team re-executed with another configuration over the same frames. The world is the
 // recorded one whatever the team decides, so each frame's difference stands on its own.

@@ -113,7 +113,7 @@ TEST_F(ReexecutionTest, RefereeAtIsTheLastCommandSentAtOrBefore) {
 
 TEST_F(ReexecutionTest, VerifyPassesOnTheLogAsWritten) {
   const auto log = MatchLogReader::open(path());
-  const auto r = verify(log, RecordedInputs::load(log), clock_);
+  const auto r = verify(log, RecordedInputs::load(log));
   EXPECT_FALSE(r.first) << "frame " << r.first->frame << ": " << r.first->difference.what;
   EXPECT_EQ(r.frames_checked, 2 * frames_);
   EXPECT_EQ(r.frames_replayed, frames_);
@@ -128,7 +128,7 @@ TEST_F(ReexecutionTest, VerifyOfALogWithoutFramesIsNotOk) {
   const std::string file = copy("no_frames.vsslog");
   sql_rows(file, "DELETE FROM frames");
   const auto log = MatchLogReader::open(file);
-  const auto r = verify(log, RecordedInputs::load(log), clock_);
+  const auto r = verify(log, RecordedInputs::load(log));
   EXPECT_FALSE(r.first);
   EXPECT_EQ(r.frames_checked, 0);
   EXPECT_FALSE(r.ok());
@@ -148,7 +148,7 @@ TEST_F(ReexecutionTest, VerifyOfATeamAnnouncedWithoutTracesIsNotOk) {
   const auto log = MatchLogReader::open(file);
   EXPECT_TRUE(log.traced(TeamColor::Blue));
   EXPECT_EQ(log.trace_count(TeamColor::Blue), 0);
-  const auto r = verify(log, RecordedInputs::load(log), clock_);
+  const auto r = verify(log, RecordedInputs::load(log));
   EXPECT_FALSE(r.ok());
   EXPECT_EQ(r.frames_checked, 0);
   EXPECT_THAT(r.unverified,
@@ -166,7 +166,7 @@ TEST_F(ReexecutionTest, VerifyOfAStrategyTeamWithoutTracesIsNotOk) {
                "; DELETE FROM meta WHERE key = 'traced.blue'");
   const auto log = MatchLogReader::open(file);
   EXPECT_FALSE(log.traced(TeamColor::Blue));
-  const auto r = verify(log, RecordedInputs::load(log), clock_);
+  const auto r = verify(log, RecordedInputs::load(log));
   EXPECT_FALSE(r.first);
   EXPECT_EQ(r.frames_checked, frames_);  // yellow's
   EXPECT_FALSE(r.ok());
@@ -191,7 +191,7 @@ TEST_F(ReexecutionTest, VerifyNamesTheFrameOfAChangedRefereeCommand) {
   const auto log = MatchLogReader::open(file);
   EXPECT_TRUE(log.damage().empty());
   EXPECT_EQ(log.referee_at(frame).foul, Foul::Halt);
-  const auto r = verify(log, RecordedInputs::load(log), clock_);
+  const auto r = verify(log, RecordedInputs::load(log));
   ASSERT_TRUE(r.first);
   EXPECT_EQ(r.first->frame, frame);
   EXPECT_FALSE(r.first->difference.what.empty());
@@ -211,7 +211,7 @@ TEST_F(ReexecutionTest, VerifyNamesTheFrameAndRobotOfAChangedRole) {
   sql(file, "UPDATE ticks SET role0 = (role0 + 1) % 3 WHERE id = " + std::to_string(id));
   const auto log = MatchLogReader::open(file);
   EXPECT_TRUE(log.damage().empty());
-  const auto r = verify(log, RecordedInputs::load(log), clock_);
+  const auto r = verify(log, RecordedInputs::load(log));
   ASSERT_TRUE(r.first);
   EXPECT_EQ(r.first->frame, frame);
   EXPECT_EQ(r.first->team, TeamColor::Blue);
