@@ -11,6 +11,7 @@
 #include "cli/commands.h"
 #include "cli/option_values.h"
 #include "platform/staged_output_file.h"
+#include "reports/cairo_renderer.h"
 #include "reports/figure.h"
 
 namespace vsss::cli {
@@ -85,6 +86,8 @@ int run_figure(const FigureOptions& o) {
   r.style.height_cm = o.height_cm;
   r.style.font_size_pt = o.font_size_pt;
   r.style.font = o.font;
+  if (const std::string why = reports::unavailable_font_family(o.font); !why.empty())
+    throw std::invalid_argument("--font: " + why);
   r.style.palette = reports::parse_palette_kind(o.palette);
   r.style.legend = !o.no_legend;
 
@@ -158,7 +161,9 @@ void add_figure_command(CLI::App& app, Runner& run) {
       ->check(finite_in(0.5, 200.0, "cm"));
   c->add_option("--font-size-pt", o->font_size_pt, "Text size (default 8)")
       ->check(finite_in(2.0, 72.0, "pt"));
-  c->add_option("--font", o->font, "Font family (fontconfig name; default DejaVu Sans)");
+  c->add_option("--font", o->font,
+                "Font family, installed (fontconfig name or sans-serif, serif, monospace; default "
+                "DejaVu Sans)");
   c->add_option("--palette", o->palette, "default | greyscale | colourblind");
   c->add_flag("--no-legend", o->no_legend, "No legend");
   c->add_option("--dpi", o->dpi, "Resolution of a PNG (default 300)")

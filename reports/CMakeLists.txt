@@ -1,11 +1,12 @@
-# Figures, CSV tables and the per-match report (docs/reports.md). cairo's headers appear only in
-# cairo_renderer.cpp, OpenCV's only in video_writer.cpp (vsss_reports_video) and Graphviz's only in
+# Figures, CSV tables and the per-match report (docs/reports.md). cairo's and fontconfig's headers
+# appear only in cairo_renderer.cpp, OpenCV's only in video_writer.cpp (vsss_reports_video) and Graphviz's only in
 # graphviz_renderer.cpp; the rest of the module draws through their small interfaces.
 find_package(VsssOpenCV REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(ZLIB REQUIRED)
 pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf)
+pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
 
 add_library(vsss_reports STATIC
   ball_heat_map_figure.cpp
@@ -35,7 +36,7 @@ add_library(vsss_reports STATIC
   tree_stats_figure.cpp)
 target_link_libraries(vsss_reports
   PUBLIC vsss_analysis vsss_replay
-  PRIVATE fmt::fmt PkgConfig::GVC PkgConfig::CAIRO ZLIB::ZLIB)
+  PRIVATE fmt::fmt PkgConfig::GVC PkgConfig::CAIRO PkgConfig::FONTCONFIG ZLIB::ZLIB)
 vsss_check_module_headers(vsss_reports)
 
 # The match video: the only user of OpenCV (its video encoder), a library of its own so that only

@@ -3,7 +3,11 @@
 
 #include <cairo-pdf.h>
 #include <cairo.h>
+#include <fontconfig/fontconfig.h>
 
+#include <algorithm>
+#include <array>
+#include <cctype>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -193,6 +197,50 @@ TextMeasurer::TextMeasurer(const std::string& family) {
   if (e.height > 0.0) impl_->cap_ratio = e.height / 100.0;
 }
 TextMeasurer::~TextMeasurer() = default;
+
+namespace {
+
+struct PatternDeleter {
+  void operator()(FcPattern* p) const { FcPatternDestroy(p); }
+};
+using PatternPtr = std::unique_ptr<FcPattern, PatternDeleter>;
+
+PatternPtr family_pattern(const std::string& family) {
+  PatternPtr p(FcPatternCreate());
+  FcPatternAddString(p.get(), FC_FAMILY, reinterpret_cast<const FcChar8*>(family.c_str()));
+  return p;
+}
+
+}  // namespace
+
+std::string unavailable_font_family(const std::string& family) {
+  std::string lower = family;
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  for (const char* generic :
+       {"sans-serif", "sans", "serif", "monospace", "mono", "cursive", "fantasy", "system-ui"})
+    if (lower == generic) return "";
+  // Fonts of that family (fontconfig compares family names ignoring case and spaces).
+  const PatternPtr wanted = family_pattern(family);
+  std::unique_ptr<FcObjectSet, decltype(&FcObjectSetDestroy)> fields(
+      FcObjectSetBuild(FC_FAMILY, nullptr), &FcObjectSetDestroy);
+  std::unique_ptr<FcFontSet, decltype(&FcFontSetDestroy)> fonts(
+      FcFontList(nullptr, wanted.get(), fields.get()), &FcFontSetDestroy);
+  if (fonts && fonts->nfont > 0) return "";
+  // What fontconfig would set the text in instead.
+  const PatternPtr asked = family_pattern(family);
+  FcConfigSubstitute(nullptr, asked.get(), FcMatchPattern);
+  FcDefaultSubstitute(asked.get());
+  FcResult result = FcResultNoMatch;
+  const PatternPtr match(FcFontMatch(nullptr, asked.get(), &result));
+  FcChar8* used = nullptr;
+  const std::string instead =
+      match && FcPatternGetString(match.get(), FC_FAMILY, 0, &used) == FcResultMatch
+          ? std::string(reinterpret_cast<const char*>(used))
+          : std::string("another family");
+  return "'" + family + "' is not a font family installed here (fontconfig would set the text in " +
+         instead + "; `fc-list : family` lists the installed ones)";
+}
 
 TextMetrics TextMeasurer::measure(const std::string& text, double font_size, bool bold) const {
   cairo_t* cr = impl_->cr.get();

@@ -33,6 +33,11 @@ class TextMeasurer {
   std::unique_ptr<Impl> impl_;
 };
 
+// Why text cannot be set in `family`: it is neither a family installed here nor one of
+// fontconfig's generic names (sans-serif, serif, monospace, ...), so fontconfig would set it in
+// another family without a word; the message names the family it would use. Empty when it can.
+std::string unavailable_font_family(const std::string& family);
+
 RasterImage rasterise(const DisplayList& list, double pixels_per_unit);
 // One page of the canvas's size (list.points_per_unit points a unit).
 // Throws std::runtime_error naming the path when the file cannot be written.

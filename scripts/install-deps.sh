@@ -28,9 +28,10 @@ packages=(
   # libopencv-dev would add every other module and 114 packages more (88 MB: Qt, VTK, Open MPI).
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
   libgraphviz-dev graphviz
-  # Every figure is drawn with cairo (PNG, PDF; docs/figures.md) in DejaVu Sans; the figure
-  # tests read the PDFs back with Poppler's pdfinfo, pdffonts and pdftotext.
-  libcairo2-dev fonts-dejavu-core poppler-utils
+  # Every figure is drawn with cairo (PNG, PDF; docs/figures.md) in DejaVu Sans, the family found
+  # through fontconfig (also asked whether a --font is installed); the figure tests read the
+  # PDFs back with Poppler's pdfinfo, pdffonts and pdftotext.
+  libcairo2-dev libfontconfig-dev fonts-dejavu-core poppler-utils
   libprotobuf-dev protobuf-compiler
   # vsss view (docs/viewer.md): its HTTP server; and the browser its page is tested in.
   libcpp-httplib-dev chromium

@@ -134,6 +134,15 @@ echo "$err" | grep -qF -- "--frame N or --time S" || fail "no frame message: $er
 expect_exit 2 "$vsss" figure "$dir/none.vsslog" --frame 1 --out "$dir/x.pdf"
 expect_exit 2 "$vsss" figure "$log" --frame $frame --width-cm 100 --dpi 800 --out "$dir/x.png"
 echo "$err" | grep -qF "too large (at most 100 million)" || fail "huge png message: $err"
+# A font that is not installed would be replaced by fontconfig without a word: refused, naming
+# the family it would use; a generic name and a family in other letter case are not.
+expect_exit 2 "$vsss" figure "$log" --frame $frame --font "No Such Font 12" --out "$dir/x.pdf"
+echo "$err" | grep -qF "'No Such Font 12' is not a font family installed here" || fail "font message: $err"
+echo "$err" | grep -qF "DejaVu Sans" || fail "font message lacks the fallback: $err"
+for font in sans-serif "dejavu sans"; do
+  "$vsss" figure "$log" --frame $frame --font "$font" --out "$dir/font.svg" --force >/dev/null ||
+    fail "--font $font"
+done
 ls "$dir" | grep -qE '^x\.|partial' && fail "a refused figure left a file: $(ls "$dir")"
 
 # An existing figure survives without --force and is replaced with it.
