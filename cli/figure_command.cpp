@@ -92,13 +92,10 @@ int run_figure(const FigureOptions& o) {
   r.style.legend = !o.no_legend;
 
   StagedOutputFile out({"--out", o.out, o.force, {}}, StagedOutputFile::Unfinished::Remove);
-  // A field without trails and a tree need only their frame and the one before (whose ball gives
-  // the field's its motion); the RRT trees are regenerated from frames that regenerate_at reads
-  // itself. Reading those two alone, as `replay inspect` does, spares a full match's open
-  // (0.3 to 0.5 s of a figure's 0.5 to 0.8 s).
+  // A timeline, and a field with trails, read the whole log.
   replay::ReadWindow window;
   if (o.frame && r.kind != reports::FigureRequest::Kind::Timeline && !r.show.trails)
-    window = {*o.frame - 1, *o.frame};
+    window = reports::frame_drawing_window(*o.frame);
   const auto log = replay::MatchLogReader::open(o.log, window);
   if (o.frame) r.frame = *o.frame;
   if (o.time_s) r.frame = reports::frame_at_time(log, *o.time_s);

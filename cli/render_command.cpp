@@ -11,6 +11,7 @@
 #include "core/clock/match_timing.h"
 #include "platform/staged_output_file.h"
 #include "replay/reexecution.h"
+#include "reports/figure.h"
 #include "reports/reports.h"
 
 namespace vsss::cli {
@@ -40,9 +41,7 @@ int run_render(const RenderOptions& o) {
   const reports::ImageFormat format = reports::image_format_of(o.out);
   // PATH.partial until drawn, removed when drawing fails.
   StagedOutputFile out({"--out", o.out, o.force, {}}, StagedOutputFile::Unfinished::Remove);
-  // The frame and the one before are all it draws from the log (as vsss figure; the RRT trees are
-  // regenerated from frames regenerate_at reads itself).
-  const MatchLogReader log = MatchLogReader::open(o.log, replay::ReadWindow{o.frame - 1, o.frame});
+  const MatchLogReader log = MatchLogReader::open(o.log, reports::frame_drawing_window(o.frame));
   if (o.tree_robot) {
     const TeamColor team = team_or_first_strategy_team(log, o.team);
     reports::GraphvizRenderer graphviz;

@@ -62,4 +62,12 @@ FieldRenderSettings field_figure_settings(const FigureRequest& request);
 // before it.
 std::int64_t frame_at_time(const replay::MatchLogReader& log, double time_s);
 
+// What drawing frame `frame` (its field without trails, or a robot's tree) reads of a log: the
+// frame and the one before, whose ball gives the field's its motion; the RRT trees are
+// regenerated from frames that regenerate_at reads itself. Opening only those, as `replay
+// inspect` does, spares a full match's open (0.3 to 0.5 s of a figure's 0.5 to 0.8 s).
+inline replay::ReadWindow frame_drawing_window(std::int64_t frame) {
+  return {frame - 1, frame};
+}
+
 }  // namespace vsss::reports
