@@ -19,6 +19,8 @@ struct IndexContent {
   // Each table and the name of its CSV file.
   std::vector<std::pair<const analysis::Table*, std::string>> tables;
   std::size_t max_inline_rows = 12;  // longer tables are cut, the CSV holds all
+  // Every X.png figure has the same drawing as X.svg beside it (the match report's do): linked.
+  bool svg_beside_png = false;
 };
 
 std::string index_html(const IndexContent& content);

@@ -260,6 +260,7 @@ ReportSummary write_report(const replay::MatchLogReader& log, const std::string&
   index.summary = tables.front();
   index.summary_file = summary.tables.front().name;
   index.figures = summary.figures;
+  index.svg_beside_png = true;  // write_png_and_svg
   for (std::size_t i = 1; i < tables.size(); ++i)
     index.tables.emplace_back(&tables[i], summary.tables[i].name);
   summary.index_html = (fs::path(out_dir) / "index.html").string();

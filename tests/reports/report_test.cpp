@@ -119,7 +119,8 @@ TEST_F(ReportTest, IndexReferencesEveryFileThatExistsAndOnlyThose) {
   std::set<std::string> files;
   for (const auto& e : fs::directory_iterator(*dir_)) {
     const std::string ext = e.path().extension().string();
-    if (ext == ".png" || ext == ".csv") files.insert(e.path().filename().string());
+    // The SVG of each figure too: the page links it beside the PNG.
+    if (ext == ".png" || ext == ".svg" || ext == ".csv") files.insert(e.path().filename().string());
   }
   EXPECT_EQ(referenced, files);
   EXPECT_NE(html.find("<h2 id=\"summary\">"), std::string::npos);
