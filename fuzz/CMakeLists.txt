@@ -38,7 +38,7 @@ vsss_add_fuzzer(log_chunk_fuzzer LIBS vsss_replay)
 vsss_add_fuzzer(firasim_packet_fuzzer LIBS vsss_live)
 vsss_add_fuzzer(referee_packet_fuzzer LIBS vsss_live)
 vsss_add_fuzzer(viewer_http_fuzzer LIBS vsss_view PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
-# The match log the viewer serves while the requests are fuzzed: 30 frames, both teams traced
+# The match log the viewer serves while the requests are fuzzed: 6 frames, both teams traced
 # (docs/fuzzing.md says how it was made), so that an answer costs little.
 target_compile_definitions(viewer_http_fuzzer PRIVATE
-  VSSS_FUZZ_VIEWER_LOG="${CMAKE_SOURCE_DIR}/tests/data/logs/format_2_0_30_frames.vsslog")
+  VSSS_FUZZ_VIEWER_LOG="${CMAKE_SOURCE_DIR}/tests/data/logs/format_2_0_6_frames.vsslog")

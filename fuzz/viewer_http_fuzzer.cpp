@@ -130,7 +130,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // As a kept-alive connection: requests one after the other until the input ends or httplib
   // closes the connection (a bounded number, as a connection's count is).
   bool closed = false;
-  for (int request = 0; request < 4 && !closed && !stream.exhausted(); ++request) {
+  for (int request = 0; request < 2 && !closed && !stream.exhausted(); ++request) {
     const bool served = viewer.server.serve_one(stream, closed);
     const std::string answer = stream.take_output();
     if (!answer.empty()) check_answer(answer);

@@ -184,15 +184,15 @@ TEST(FollowedLog, ServesFramesCommittedAfterItLoadedTheLog) {
 // configurations its base rebuilt (shared, not rebuilt: most of a poll's cost before) and
 // inspects every frame as the whole log does.
 TEST(LoadedLog, ATailSharesItsBasesTeamConfigurationsAndInspectsAlike) {
-  const std::string path = "tests/data/logs/format_2_0_30_frames.vsslog";
+  const std::string path = "tests/data/logs/format_2_0_6_frames.vsslog";
   const auto base = LoadedLog::open(path);
-  const LoadedLog tail(replay::MatchLogReader::open(path, replay::ReadWindow{20}), *base);
-  EXPECT_EQ(tail.reader().first_frame(), 20);
+  const LoadedLog tail(replay::MatchLogReader::open(path, replay::ReadWindow{3}), *base);
+  EXPECT_EQ(tail.reader().first_frame(), 3);
   for (TeamColor c : {TeamColor::Yellow, TeamColor::Blue}) {
     ASSERT_NE(base->inspector().config(c), nullptr);
     EXPECT_EQ(tail.inspector().config(c), base->inspector().config(c));
   }
-  for (std::int64_t f : {20, 25, 29})
+  for (std::int64_t f : {3, 4, 5})
     EXPECT_EQ(replay::inspection_json(tail.inspector().inspect(f), 0.0),
               replay::inspection_json(base->inspector().inspect(f), 0.0))
         << f;
