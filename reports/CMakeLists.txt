@@ -1,6 +1,7 @@
 # Figures, CSV tables and the per-match report (docs/reports.md). cairo's and fontconfig's headers
-# appear only in cairo_renderer.cpp, OpenCV's only in video_writer.cpp (vsss_reports_video) and Graphviz's only in
-# graphviz_renderer.cpp; the rest of the module draws through their small interfaces.
+# appear only in cairo_renderer.cpp, OpenCV's only in video_writer.cpp (vsss_reports_video) and
+# Graphviz's only in graphviz_renderer.cpp; the rest of the module draws through their small
+# interfaces.
 find_package(VsssOpenCV REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(ZLIB REQUIRED)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 
 namespace vsss::reports {
 
@@ -87,11 +88,11 @@ std::string index_html(const IndexContent& content) {
     out += fmt::format("<h2 id=\"{}\">{}</h2>\n", anchor_of(s), html_escape(s));
     for (const ReportFile& f : content.figures) {
       if (f.section != s) continue;
-      const bool png = f.name.size() > 4 && f.name.compare(f.name.size() - 4, 4, ".png") == 0;
-      const std::string svg = content.svg_beside_png && png
-                                  ? fmt::format(" (<a href=\"{}.svg\">SVG</a>)",
-                                                html_escape(f.name.substr(0, f.name.size() - 4)))
-                                  : std::string();
+      const bool png = std::filesystem::path(f.name).extension() == ".png";
+      const std::string svg =
+          content.svg_beside_png && png
+              ? fmt::format(" (<a href=\"{}\">SVG</a>)", html_escape(svg_beside(f.name)))
+              : std::string();
       out += fmt::format(
           "<figure><a href=\"{0}\"><img src=\"{0}\" alt=\"{1}\"></a><figcaption>{1} "
           "<code>{0}</code>{2}</figcaption></figure>\n",

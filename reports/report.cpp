@@ -93,11 +93,6 @@ std::vector<Snapshot> plan_snapshots(const analysis::MatchAnalysis& match,
   return out;
 }
 
-// X.svg beside X.png.
-std::string svg_beside(const std::string& png) {
-  return fs::path(png).replace_extension(".svg").string();
-}
-
 // Every figure of the report is a PNG for the page and an SVG of the same drawing beside it.
 void write_png_and_svg(const Canvas& canvas, const std::string& png) {
   canvas.write_png(png);
