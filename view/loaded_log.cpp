@@ -26,10 +26,12 @@ LoadedLog::LoadedLog(replay::MatchLogReader reader, std::int64_t budget_ns)
 LoadedLog::LoadedLog(replay::MatchLogReader reader, const LoadedLog& base)
     : reader_(std::move(reader)),
       inspector_(reader_, base.inspector_),
-      budget_ns_(base.budget_ns_) {
-  derived_ = std::async(std::launch::async, [this] {
-               timeline_ = build_timeline(reader_, budget_ns_);
-             }).share();
+      budget_ns_(base.budget_ns_),
+      // Built here, on the poll's thread, which merges it into the snapshot's at once.
+      timeline_(build_timeline(reader_, budget_ns_)) {
+  std::promise<void> built;
+  built.set_value();
+  derived_ = built.get_future().share();
 }
 
 LoadedLog::~LoadedLog() {

@@ -42,7 +42,7 @@ class LoadedLog {
   replay::MatchLogReader reader_;
   replay::FrameInspector inspector_;  // refers to reader_
   std::int64_t budget_ns_;
-  MatchTimeline timeline_;      // set by derived_'s task
+  MatchTimeline timeline_;      // set by derived_'s task (a tail's: when constructed)
   replay::LogSummary summary_;  // likewise
   std::shared_future<void> derived_;
 };
