@@ -44,6 +44,8 @@ if(VSSS_FUZZ)
   add_link_options(${vsss_fuzz_sanitizers})
 endif()
 
+include(cmake/unity_build.cmake)
+
 find_package(Threads REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(CLI11 REQUIRED)

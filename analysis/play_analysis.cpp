@@ -8,6 +8,7 @@
 
 #include "analysis/play_analysis_builder.h"
 #include "analysis/table_cells.h"
+#include "analysis/threshold_slack.h"
 
 namespace vsss::analysis {
 
@@ -23,8 +24,6 @@ const char* to_string(Possession p) {
 }
 
 namespace {
-
-constexpr double kEps = 1e-9;
 
 // The cell (0 to cells - 1) of the heat map's row or column that holds coordinate v, the edge
 // cells taking everything beyond them. Clamped before the conversion to int: a coordinate read
@@ -66,8 +65,9 @@ PlayAnalysisBuilder::PlayAnalysisBuilder(const AnalysisOptions& options,
   const double cell = heat_cell_m_;
   heat_x_min_ = -(field_.half_length_m() + field_.goal_depth_m);
   heat_y_min_ = -field_.half_width_m();
-  heat_columns_ = std::max(1, static_cast<int>(std::ceil(-2 * heat_x_min_ / cell - kEps)));
-  heat_rows_ = std::max(1, static_cast<int>(std::ceil(-2 * heat_y_min_ / cell - kEps)));
+  heat_columns_ =
+      std::max(1, static_cast<int>(std::ceil(-2 * heat_x_min_ / cell - kThresholdSlack)));
+  heat_rows_ = std::max(1, static_cast<int>(std::ceil(-2 * heat_y_min_ / cell - kThresholdSlack)));
   heat_frames_.assign(static_cast<std::size_t>(heat_columns_ * heat_rows_), 0);
 }
 
@@ -94,7 +94,7 @@ void PlayAnalysisBuilder::add(const Frame& f) {
 void PlayAnalysisBuilder::track_touches(const Frame& f) {
   if (!f.ball.seen) return;
   for (TeamColor c : {TeamColor::Yellow, TeamColor::Blue}) {
-    double best = options_.touch_distance_m + kEps;
+    double best = options_.touch_distance_m + kThresholdSlack;
     int who = -1;
     for (const RobotObservation& r : f.team(c)) {
       if (!r.seen) continue;
@@ -113,7 +113,8 @@ void PlayAnalysisBuilder::resolve_goals(std::int64_t up_to_frame) {
     Goal& g = goals_[next_goal_];
     if (g.robot_id >= 0 || (g.team != TeamColor::Yellow && g.team != TeamColor::Blue)) continue;
     const int o = team_order(g.team);
-    if (touched_[o] && last_touch_[o].time_s >= g.time_s - options_.scorer_window_s - kEps) {
+    if (touched_[o] &&
+        last_touch_[o].time_s >= g.time_s - options_.scorer_window_s - kThresholdSlack) {
       g.robot_id = last_touch_[o].robot_id;
       g.robot_source = "last_touch";
     }
@@ -129,12 +130,12 @@ void PlayAnalysisBuilder::count_possession(const Frame& f) {
       for (const RobotObservation& r : f.team(o == 0 ? TeamColor::Yellow : TeamColor::Blue))
         if (r.seen)
           nearest[o] = std::min(nearest[o], (r.pose.position_m - f.ball.position_m).norm());
-    const double control = options_.control_distance_m + kEps;
+    const double control = options_.control_distance_m + kThresholdSlack;
     const bool yellow_in = nearest[0] <= control, blue_in = nearest[1] <= control;
     if (!yellow_in && !blue_in)
       state = Possession::Free;
     else if (yellow_in && blue_in &&
-             std::abs(nearest[0] - nearest[1]) <= options_.contested_margin_m + kEps)
+             std::abs(nearest[0] - nearest[1]) <= options_.contested_margin_m + kThresholdSlack)
       state = Possession::Contested;
     else
       state = nearest[0] < nearest[1] ? Possession::Yellow : Possession::Blue;
@@ -174,12 +175,12 @@ void PlayAnalysisBuilder::detect_shots(const Frame& f) {
     // Toward that goal and still in front of its line.
     if (v->x == 0.0 || (dx > 0) != (v->x > 0) || dx == 0.0) continue;
     const double t = dx / v->x;
-    if (t < 0 || t > options_.shot_horizon_s + kEps) continue;
+    if (t < 0 || t > options_.shot_horizon_s + kThresholdSlack) continue;
     const double y = p.y + v->y * t;
-    if (std::abs(y) > field_.goal_width_m / 2.0 + kEps) continue;
+    if (std::abs(y) > field_.goal_width_m / 2.0 + kThresholdSlack) continue;
 
     auto& open = open_attempts_[side];
-    if (open && f.time_s - open->last_s <= options_.shot_gap_s + kEps) {
+    if (open && f.time_s - open->last_s <= options_.shot_gap_s + kThresholdSlack) {
       open->shot.last_frame = f.number;
       open->last_s = f.time_s;
       continue;
@@ -193,7 +194,8 @@ void PlayAnalysisBuilder::detect_shots(const Frame& f) {
     a.shot.team = attacker;
     a.shot.defender = defender;
     const int o = team_order(attacker);
-    if (touched_[o] && last_touch_[o].time_s >= f.time_s - options_.scorer_window_s - kEps)
+    if (touched_[o] &&
+        last_touch_[o].time_s >= f.time_s - options_.scorer_window_s - kThresholdSlack)
       a.shot.robot_id = last_touch_[o].robot_id;
     a.shot.first_frame = a.shot.last_frame = f.number;
     a.shot.start_s = a.last_s = f.time_s;
@@ -244,7 +246,7 @@ void PlayAnalysisBuilder::track_robots(const Frame& f) {
       if (s.has_last && s.last_frame + 1 == f.number) {
         const double step = (r.pose.position_m - s.last_m).norm();
         const double dt = f.time_s > s.last_s ? f.time_s - s.last_s : period_s_;
-        if (step <= options_.max_robot_speed_mps * dt + kEps) {
+        if (step <= options_.max_robot_speed_mps * dt + kThresholdSlack) {
           s.distance.distance_m += step;
           ++s.distance.steps;
           new_segment = false;
@@ -314,8 +316,8 @@ PlayAnalysis PlayAnalysisBuilder::finish(std::optional<std::pair<int, int>> fina
   });
   for (Attempt& a : attempts_) {
     for (const Goal& g : goals_)
-      if (g.team == a.shot.team && g.time_s >= a.shot.start_s - kEps &&
-          g.time_s <= a.last_s + options_.shot_scored_window_s + kEps)
+      if (g.team == a.shot.team && g.time_s >= a.shot.start_s - kThresholdSlack &&
+          g.time_s <= a.last_s + options_.shot_scored_window_s + kThresholdSlack)
         a.shot.scored = true;
     out.shots.push_back(a.shot);
   }

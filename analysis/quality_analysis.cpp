@@ -11,22 +11,19 @@
 
 #include "analysis/quality_analysis_builder.h"
 #include "analysis/table_cells.h"
+#include "analysis/team_order.h"
+#include "analysis/threshold_slack.h"
 
 namespace vsss::analysis {
 
 namespace {
 
-constexpr double kEps = 1e-9;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Jams follow robots in a 64-bit mask; a match has 6 to 10 (ids 0 to 15 a team at most).
 constexpr std::size_t kMaxJamRobots = 64;
 // Rows reserved per robot at first sight: a minute of frames (a log's traces come after all its
 // frames, and get as many rows as there are frames).
 constexpr std::size_t kReserveFrames = 3600;
-
-TeamColor team_of_order(int order) {
-  return order == 0 ? TeamColor::Yellow : TeamColor::Blue;
-}
 
 // A span of `seconds` in frames (at least one).
 int frames_in(double seconds, double period_s) {
@@ -244,14 +241,15 @@ QualityAnalysis QualityAnalysisBuilder::finish() const {
   const int h_still = std::max(1, frames_in(o.still_window_s, period_s_) / 2);
   const int h_smooth = frames_in(o.stuck_smoothing_s, period_s_) / 2;
   const int w_stuck = frames_in(o.stuck_window_s, period_s_);
-  const double stuck_moving_needed = o.stuck_command_fraction * (w_stuck + 1) - kEps;
+  const double stuck_moving_needed = o.stuck_command_fraction * (w_stuck + 1) - kThresholdSlack;
   const double stuck_seen_needed = (w_stuck + 1) / 2.0;
   // Distances and speeds compared squared; a turn through the cosine of the angle between the
   // headings (their unit vectors' dot product).
-  const double near_ball_sq = squared(o.near_ball_m + kEps);
+  const double near_ball_sq = squared(o.near_ball_m + kThresholdSlack);
   const double still_sq = squared(o.still_speed_mps), jam_still_sq = squared(o.jam_speed_mps);
-  const double travel_sq = squared(o.stuck_max_travel_m + kEps);
-  const double turn_cos = std::cos(std::min(o.stuck_max_turn_rad + kEps, std::numbers::pi));
+  const double travel_sq = squared(o.stuck_max_travel_m + kThresholdSlack);
+  const double turn_cos =
+      std::cos(std::min(o.stuck_max_turn_rad + kThresholdSlack, std::numbers::pi));
 
   std::vector<const RowsOf<RobotRow>*> robots;
   for (const auto& r : robots_) robots.push_back(&r);
@@ -288,7 +286,7 @@ QualityAnalysis QualityAnalysisBuilder::finish() const {
           const double limit =
               o.max_robot_speed_mps * period_s_ *
                   static_cast<double>(at(frames_, i).number - at(frames_, previous).number) +
-              kEps;
+              kThresholdSlack;
           const Vec2 step = r.position_m - at(t.position_m, previous);
           fresh = step.dot(step) > limit * limit;
         }
@@ -342,7 +340,7 @@ QualityAnalysis QualityAnalysisBuilder::finish() const {
       if (f.ball_seen && (p - f.ball_m).dot(p - f.ball_m) <= near_ball_sq &&
           at(speed_sq, i) < still_sq)
         ++near_ball;
-      if (wall_gap_m(field_, p, at(forward, i)) <= o.wall_margin_m + kEps) ++wall;
+      if (wall_gap_m(field_, p, at(forward, i)) <= o.wall_margin_m + kThresholdSlack) ++wall;
       at(smooth, i) = sums.mean(std::max(i - h_smooth, at(seg_first, s)),
                                 std::min(i + h_smooth, at(seg_last, s)));
     }
@@ -461,7 +459,7 @@ QualityAnalysis QualityAnalysisBuilder::finish() const {
   std::vector<OpenJam> open;
   const auto close = [&](const OpenJam& j) {
     const double duration = seconds(at(frames_, j.last).number - at(frames_, j.first).number + 1);
-    if (duration < o.jam_min_duration_s - kEps) return;
+    if (duration < o.jam_min_duration_s - kThresholdSlack) return;
     JamEpisode e;
     e.first_frame = at(frames_, j.first).number;
     e.last_frame = at(frames_, j.last).number;
@@ -472,7 +470,7 @@ QualityAnalysis QualityAnalysisBuilder::finish() const {
     e.place_m = j.place_sum / static_cast<double>(j.samples);
     out.jams.push_back(std::move(e));
   };
-  const double jam_sq = squared(o.jam_distance_m + kEps);
+  const double jam_sq = squared(o.jam_distance_m + kThresholdSlack);
   std::vector<int> still, parent;
   for (int i = 0; i < n; ++i) {
     const bool continues = i > 0 && at(stretch, i) >= 0 && at(stretch, i - 1) == at(stretch, i);

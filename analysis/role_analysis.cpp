@@ -6,16 +6,9 @@
 
 #include "analysis/role_analysis_builder.h"
 #include "analysis/table_cells.h"
+#include "analysis/team_order.h"
 
 namespace vsss::analysis {
-
-namespace {
-
-TeamColor team_of_order(int order) {
-  return order == 0 ? TeamColor::Yellow : TeamColor::Blue;
-}
-
-}  // namespace
 
 RoleAnalysisBuilder::RoleAnalysisBuilder(const AnalysisOptions& options, double frame_period_s)
     : options_(options), period_s_(frame_period_s) {}

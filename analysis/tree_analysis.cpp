@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "analysis/table_cells.h"
+#include "analysis/team_order.h"
 #include "analysis/tree_analysis_builder.h"
 #include "core/bt/executing_leaf.h"
 
@@ -12,10 +13,6 @@ namespace {
 
 bool is_leaf(bt::NodeKind k) {
   return k == bt::NodeKind::Action || k == bt::NodeKind::Condition;
-}
-
-TeamColor team_of_order(int order) {
-  return order == 0 ? TeamColor::Yellow : TeamColor::Blue;
 }
 
 }  // namespace

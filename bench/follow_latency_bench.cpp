@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench/percentile.h"
 #include "replay/match_log_synthetic.h"
 #include "replay/match_log_writer.h"
 #include "view/followed_log.h"
@@ -25,13 +26,6 @@ using Clock = std::chrono::steady_clock;
 constexpr int kWarmFrames = 60;  // handed over at once, before the viewer opens the log
 constexpr int kPacedFrames = 300;
 constexpr double kFrameRateHz = 60.0;
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  return v[k];
-}
 
 void BM_FollowLatency(benchmark::State& state) {
   const std::string path = (std::filesystem::temp_directory_path() /
@@ -79,8 +73,8 @@ void BM_FollowLatency(benchmark::State& state) {
   }
   std::filesystem::remove(path);
   state.counters["frames_seen"] = static_cast<double>(ms.size());
-  state.counters["p50_ms"] = percentile(ms, 0.5);
-  state.counters["p99_ms"] = percentile(ms, 0.99);
+  state.counters["p50_ms"] = vsss::bench::percentile(ms, 0.5);
+  state.counters["p99_ms"] = vsss::bench::percentile(ms, 0.99);
   state.counters["max_ms"] = ms.empty() ? 0.0 : *std::max_element(ms.begin(), ms.end());
 }
 BENCHMARK(BM_FollowLatency)->Iterations(1)->Unit(benchmark::kSecond);

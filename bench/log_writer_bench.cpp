@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench/percentile.h"
 #include "replay/log_codec.h"
 #include "replay/match_log_synthetic.h"
 #include "replay/match_log_writer.h"
@@ -40,13 +41,6 @@ const Pool& pool() {
     return out;
   }();
   return p;
-}
-
-double percentile(std::vector<double>& v, double q) {
-  if (v.empty()) return 0.0;
-  const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  return v[k];
 }
 
 // The time of add_trace alone: the trace is copied from the pool before the clock starts (the
@@ -86,9 +80,9 @@ void BM_AddTrace(benchmark::State& state) {
     writer.close();
   }
   std::filesystem::remove(path);
-  state.counters["p50_us"] = percentile(us, 0.50);
-  state.counters["p99_us"] = percentile(us, 0.99);
-  state.counters["p99.9_us"] = percentile(us, 0.999);
+  state.counters["p50_us"] = vsss::bench::percentile(us, 0.50);
+  state.counters["p99_us"] = vsss::bench::percentile(us, 0.99);
+  state.counters["p99.9_us"] = vsss::bench::percentile(us, 0.999);
   state.counters["max_us"] = *std::max_element(us.begin(), us.end());
 }
 BENCHMARK(BM_AddTrace)->UseManualTime()->Iterations(200000)->Unit(benchmark::kMicrosecond);

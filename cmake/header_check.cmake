@@ -101,6 +101,8 @@ function(vsss_check_headers target)
   endif()
   if(sources)
     add_library(${target}_header_check OBJECT ${sources})
+    # Each unit must stay one header alone: never batched with others.
+    set_target_properties(${target}_header_check PROPERTIES UNITY_BUILD OFF)
     target_include_directories(${target}_header_check BEFORE PRIVATE ${poison_dir})
     target_link_libraries(${target}_header_check PRIVATE ${target})
   endif()

@@ -17,6 +17,8 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/proto)
 protobuf_generate(TARGET vsss_live_proto LANGUAGE cpp APPEND_PATH
   PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/proto)
 target_include_directories(vsss_live_proto PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/proto)
+# protoc gives every generated file the same file-local names: one file per unit.
+set_target_properties(vsss_live_proto PROPERTIES UNITY_BUILD OFF)
 target_link_libraries(vsss_live_proto PUBLIC protobuf::libprotobuf)
 # Generated code is not ours to fix.
 target_compile_options(vsss_live_proto PRIVATE -w)
@@ -41,3 +43,5 @@ target_link_libraries(vsss_live
   PUBLIC vsss_core vsss_replay
   PRIVATE vsss_live_proto fmt::fmt vsss_version)
 vsss_check_module_headers(vsss_live)
+# Heavy third-party headers: a unit of their own (cmake/unity_build.cmake).
+vsss_own_unit(protocol_codec.cpp)

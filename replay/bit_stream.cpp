@@ -21,14 +21,6 @@ bool same_bits(Vec2 a, Vec2 b) {
   return bits_of(a.x) == bits_of(b.x) && bits_of(a.y) == bits_of(b.y);
 }
 
-u64 zigzag(i64 v) {
-  return (static_cast<u64>(v) << 1) ^ static_cast<u64>(v >> 63);
-}
-
-i64 unzigzag(u64 v) {
-  return static_cast<i64>(v >> 1) ^ -static_cast<i64>(v & 1);
-}
-
 // Double codes: a prefix for the exponent, '1' = typical, '01' = typical + 1, '001' = typical - 1,
 // each followed by sign and mantissa; '000' then an exp-Golomb (order 1) code: 0 = signed zero,
 // 1 = a float32 divided by a scale (what Box2D in decimetres, float metres or float millimetres

@@ -2,15 +2,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/clock/clock.h"
+
 namespace vsss::replay {
 
 namespace {
 
 using nlohmann::ordered_json;
-
-double ms(std::int64_t ns) {
-  return static_cast<double>(ns) / 1e6;
-}
 
 ordered_json vec(Vec2 v) {
   return ordered_json::array({v.x, v.y});
@@ -49,7 +47,7 @@ ordered_json rrt_json(const RrtInspection& r) {
                  {"tree_vertices", c.tree_vertices},
                  {"tree_edges", c.tree_edges},
                  {"path_m", ordered_json::array()},
-                 {"duration_ms", ms(c.duration_ns)}};
+                 {"duration_ms", ns_to_ms(c.duration_ns)}};
   for (Vec2 p : c.path_m) j["path_m"].push_back(vec(p));
   j["regenerated_tree"] = tree_json(r);
   return j;
@@ -66,7 +64,7 @@ ordered_json robot_json(const RobotInspection& ri) {
       {"halted", r.halted},
       {"target_m", vec(r.target_m)},
       {"command", {{"left_radps", r.command.left_radps}, {"right_radps", r.command.right_radps}}},
-      {"timing_ms", {{"tree", ms(r.tree_ns)}, {"control", ms(r.control_ns)}}}};
+      {"timing_ms", {{"tree", ns_to_ms(r.tree_ns)}, {"control", ns_to_ms(r.control_ns)}}}};
   for (const NodeInspection& n : ri.nodes) {
     ordered_json nj{{"id", n.tick.node_id},
                     {"status", std::string(bt::to_string(n.tick.status))},
@@ -101,9 +99,9 @@ ordered_json team_json(const TeamInspection& t, std::int64_t budget_ns) {
   ordered_json j;
   j["color"] = to_string(t.color);
   j["kind"] = t.kind;
-  j["timing_ms"] = {{"world", ms(tr.world_ns)},
-                    {"coach", ms(tr.coach_ns)},
-                    {"total", ms(tr.total_ns)},
+  j["timing_ms"] = {{"world", ns_to_ms(tr.world_ns)},
+                    {"coach", ns_to_ms(tr.coach_ns)},
+                    {"total", ns_to_ms(tr.total_ns)},
                     {"over_budget", t.over_budget(budget_ns)}};
   j["roles"] = ordered_json::array();
   for (const RobotTrace& r : tr.robots)
@@ -126,7 +124,7 @@ std::string inspection_json(const FrameInspection& f, double wall_s) {
   j["frame"] = f.frame;
   j["time_s"] = f.time_s;
   j["referee"] = referee_json(f.referee);
-  j["budget_ms"] = ms(f.budget_ns);
+  j["budget_ms"] = ns_to_ms(f.budget_ns);
   // The frame as the camera gave it: the ball (null when not seen) and the events recorded at it.
   j["ball"] = f.ball.seen
                   ? ordered_json{{"position_m", vec(f.ball.position_m)},

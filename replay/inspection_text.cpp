@@ -3,14 +3,11 @@
 #include <fmt/core.h>
 
 #include "core/bt/tree_printer.h"
+#include "core/clock/clock.h"
 
 namespace vsss::replay {
 
 namespace {
-
-double ms(std::int64_t ns) {
-  return static_cast<double>(ns) / 1e6;
-}
 
 std::string fmt_vec(Vec2 v) {
   return fmt::format("({:.3f}, {:.3f})", v.x, v.y);
@@ -19,7 +16,7 @@ std::string fmt_vec(Vec2 v) {
 std::string timing_line(const TickTrace& t, std::int64_t budget_ns) {
   return fmt::format(
       "timing: world {:.3f} ms, coach {:.3f} ms, total {:.3f} ms of {:.0f} ms ({:.0f}%){}\n",
-      ms(t.world_ns), ms(t.coach_ns), ms(t.total_ns), ms(budget_ns),
+      ns_to_ms(t.world_ns), ns_to_ms(t.coach_ns), ns_to_ms(t.total_ns), ns_to_ms(budget_ns),
       100.0 * static_cast<double>(t.total_ns) / static_cast<double>(budget_ns),
       t.total_ns > budget_ns ? "  OVER BUDGET" : "");
 }
@@ -44,7 +41,7 @@ std::string rrt_text(std::size_t index, const RrtInspection& r, bool strategy) {
       "{:.3f} ms\n",
       index, call.purpose, fmt_vec(call.start_m), fmt_vec(call.goal_m), call.iterations,
       call.max_iterations, call.solved ? "solved" : "NOT solved", call.tree_vertices,
-      call.tree_edges, call.path_m.size(), ms(call.duration_ns));
+      call.tree_edges, call.path_m.size(), ns_to_ms(call.duration_ns));
   if (!call.path_m.empty()) {
     text += "    path:";
     for (Vec2 p : call.path_m) text += fmt::format(" {}", fmt_vec(p));
@@ -62,9 +59,9 @@ std::string rrt_text(std::size_t index, const RrtInspection& r, bool strategy) {
 
 std::string robot_text(const RobotInspection& ri, bool strategy) {
   const RobotTrace& r = ri.trace;
-  std::string text =
-      fmt::format("\n-- robot {}: {}, root {}, tree {:.3f} ms, control {:.3f} ms --\n", r.robot_id,
-                  to_string(r.role), bt::to_string(r.root_status), ms(r.tree_ns), ms(r.control_ns));
+  std::string text = fmt::format(
+      "\n-- robot {}: {}, root {}, tree {:.3f} ms, control {:.3f} ms --\n", r.robot_id,
+      to_string(r.role), bt::to_string(r.root_status), ns_to_ms(r.tree_ns), ns_to_ms(r.control_ns));
   if (!r.present) text += "not seen: nothing ticked\n";
   if (ri.tree) text += bt::to_text(*ri.tree, &r.nodes);
   if (!r.halted.empty()) {
@@ -131,7 +128,7 @@ std::string inspection_summary_text(const FrameInspection& f) {
       out += fmt::format("  {}: no trace\n", to_string(t.color));
       continue;
     }
-    out += fmt::format("  {}: tick {:.3f} ms{}\n", to_string(t.color), ms(t.trace.total_ns),
+    out += fmt::format("  {}: tick {:.3f} ms{}\n", to_string(t.color), ns_to_ms(t.trace.total_ns),
                        t.over_budget(f.budget_ns) ? "  OVER BUDGET" : "");
     for (const RoleSwitch& s : t.trace.switches)
       out += fmt::format("    switch: robot {} {} -> {}: {}\n", s.robot_id, to_string(s.from),

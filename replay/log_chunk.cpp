@@ -30,13 +30,6 @@ std::uint64_t get_varint(std::string_view data, std::size_t& pos) {
   throw DecodeError("chunk item has a bad number");
 }
 
-std::uint64_t zigzag(std::int64_t v) {
-  return (static_cast<std::uint64_t>(v) << 1) ^ static_cast<std::uint64_t>(v >> 63);
-}
-std::int64_t unzigzag(std::uint64_t z) {
-  return static_cast<std::int64_t>(z >> 1) ^ -static_cast<std::int64_t>(z & 1);
-}
-
 }  // namespace
 
 void ChunkBuilder::add(ChunkItemKind kind, std::int64_t frame, std::string_view blob) {

@@ -32,7 +32,7 @@ namespace vsss::replay {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using WallClock = std::chrono::steady_clock;
 
 struct RefereeItem {
   std::int64_t frame;
@@ -144,12 +144,12 @@ struct MatchLogWriter::Impl {
   std::vector<TraceItem> pending_ticks;
   std::int64_t last_tick_frame[3] = {kNoFrame, kNoFrame, kNoFrame};
   bool in_txn = false;
-  Clock::time_point txn_begin;
+  WallClock::time_point txn_begin;
   detail::ChunkBuilder chunk;
   std::int64_t chunk_number = 0;
   int frames_in_chunk = 0;
   std::optional<double> chunk_first_time_s;
-  Clock::time_point chunk_started, last_commit;
+  WallClock::time_point chunk_started, last_commit;
   std::int64_t newest_frame = kNoFrame;
   double newest_time_s = 0.0;
   detail::SummaryRecorder summary;
@@ -377,7 +377,7 @@ void MatchLogWriter::Impl::run() {
     // back for ordering included.
     if ((in_txn || !pending_ticks.empty()) && error.empty()) {
       try {
-        if (Clock::now() - txn_begin >= kCommitWallTime) {
+        if (WallClock::now() - txn_begin >= kCommitWallTime) {
           flush_ticks();
           finish_chunk();
         } else {
@@ -425,14 +425,14 @@ void MatchLogWriter::Impl::begin() {
   if (in_txn) return;
   db.exec("BEGIN");
   in_txn = true;
-  txn_begin = Clock::now();
+  txn_begin = WallClock::now();
 }
 
 void MatchLogWriter::Impl::commit() {
   if (!in_txn) return;
   in_txn = false;
   db.exec("COMMIT");
-  last_commit = Clock::now();
+  last_commit = WallClock::now();
 }
 
 void MatchLogWriter::Impl::flush_ticks() {
@@ -460,7 +460,7 @@ void MatchLogWriter::Impl::write_frame(const Frame& f) {
   begin();
   if (!chunk_first_time_s) {
     chunk_first_time_s = f.time_s;
-    chunk_started = Clock::now();
+    chunk_started = WallClock::now();
   }
   ++frames_in_chunk;
   if (f.number >= newest_frame) newest_time_s = f.time_s;
@@ -493,7 +493,7 @@ bool MatchLogWriter::Impl::newest_frame_whole() const {
 }
 
 void MatchLogWriter::Impl::commit_open_chunk() {
-  const auto now = Clock::now();
+  const auto now = WallClock::now();
   if (!in_txn || chunk.empty() || now - chunk_started < kOpenChunkCommit ||
       now - last_commit < kOpenChunkCommit || !newest_frame_whole())
     return;

@@ -44,3 +44,5 @@ vsss_check_module_headers(vsss_reports)
 # the program that writes videos loads OpenCV's 240-odd shared libraries (cli/video_main.cpp).
 add_library(vsss_reports_video STATIC match_video.cpp video_writer.cpp)
 target_link_libraries(vsss_reports_video PUBLIC vsss_reports PRIVATE fmt::fmt VsssOpenCV::OpenCV)
+# Heavy third-party headers: a unit of their own (cmake/unity_build.cmake).
+vsss_own_unit(graphviz_renderer.cpp cairo_renderer.cpp video_writer.cpp)

@@ -14,7 +14,7 @@ namespace vsss::reports {
 
 namespace {
 
-constexpr double kRowPx = 44.0;
+constexpr double kQualityRowPx = 44.0;
 constexpr double kBarPx = 8.0;        // the thickness of a bar; a row holds up to three
 constexpr double kBarStepPx = 13.0;   // from one bar of a row to the next
 constexpr double kLabelTextPx = 8.0;  // a bar's value, within its step
@@ -87,8 +87,8 @@ Canvas quality_figure(const analysis::QualityAnalysis& q, const analysis::Analys
     shares.push_back({r.stuck_pct, r.wall_pct, r.stationary_near_ball_pct});
   }
   const double top = 86.0;
-  Canvas canvas(1200,
-                static_cast<int>(top + std::max<std::size_t>(names.size(), 1) * kRowPx + 60.0));
+  Canvas canvas(
+      1200, static_cast<int>(top + std::max<std::size_t>(names.size(), 1) * kQualityRowPx + 60.0));
   double left = 0.0;
   for (const std::string& name : names)
     left = std::max(left, canvas.text_size(name, kLabelPx).width_px);
@@ -110,7 +110,7 @@ Canvas quality_figure(const analysis::QualityAnalysis& q, const analysis::Analys
 
   const double n = std::max(static_cast<double>(names.size()), 1.0);
   const double gap = 40.0, width = (canvas.width() - left - 20.0 - gap) / 2.0;
-  const double bottom = top + n * kRowPx;
+  const double bottom = top + n * kQualityRowPx;
   const Axis rows_axis{0.0, n, false, ""};
   Chart left_chart(canvas, {left, top, left + width, bottom},
                    Axis{0.0, axis_max(reversals, o.reversals_limit_per_min, 1e9), false,

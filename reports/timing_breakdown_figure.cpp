@@ -12,7 +12,7 @@ namespace vsss::reports {
 
 namespace {
 
-constexpr double kRowPx = 26.0;
+constexpr double kBreakdownRowPx = 26.0;
 
 // What a part's name means, as the row says it.
 std::string part_label(const std::string& part) {
@@ -47,7 +47,8 @@ Canvas timing_breakdown_figure(const analysis::TimingAnalysis& timing) {
   const bool several_teams =
       std::any_of(rows.begin(), rows.end(), [&](auto* p) { return p->team != rows.front()->team; });
   const double top = 86.0;
-  Canvas canvas(900, static_cast<int>(top + std::max<std::size_t>(rows.size(), 1) * kRowPx + 60.0));
+  Canvas canvas(
+      900, static_cast<int>(top + std::max<std::size_t>(rows.size(), 1) * kBreakdownRowPx + 60.0));
   std::vector<std::string> names;
   for (const auto* p : rows)
     names.push_back(several_teams ? fmt::format("{} {}", to_string(p->team), part_label(p->part))
@@ -76,7 +77,7 @@ Canvas timing_breakdown_figure(const analysis::TimingAnalysis& timing) {
       {fmt::format("budget {:g} ms", budget_ms), palette::kBudget, LegendItem::Symbol::ThickLine});
   draw_legend(canvas, {left, 52.0}, canvas.width() - left - 20.0, legend);
 
-  const PlotArea area{left, top, canvas.width() - 20.0, top + rows.size() * kRowPx};
+  const PlotArea area{left, top, canvas.width() - 20.0, top + rows.size() * kBreakdownRowPx};
   const double n = static_cast<double>(rows.size());
   Chart chart(canvas, area, x, Axis{0.0, std::max(n, 1.0), false, ""});
   chart.draw_axes(false);

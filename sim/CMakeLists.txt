@@ -31,3 +31,5 @@ vsss_check_headers(vsss_sim ${CMAKE_CURRENT_SOURCE_DIR}/match_runner.h
                    ${CMAKE_CURRENT_SOURCE_DIR}/referee.h ${CMAKE_CURRENT_SOURCE_DIR}/team_controller.h
                    ${CMAKE_CURRENT_SOURCE_DIR}/univector_team.h)
 vsss_check_headers(vsss_sim_recording ${CMAKE_CURRENT_SOURCE_DIR}/match_recording.h)
+# Heavy third-party headers: a unit of their own (cmake/unity_build.cmake).
+vsss_own_unit(physics_world.cpp)

@@ -20,8 +20,6 @@ constexpr double kWallClearance_m = 0.002;
 constexpr double kNudgeStep_m = 0.01;
 constexpr int kNudgeDirections = 16;
 
-constexpr double kPi = std::numbers::pi;
-
 Half half_of(int index) {
   switch (index) {
     case 1: return Half::First;
@@ -46,7 +44,7 @@ std::string score_text(const Score& s) {
 
 // Heading that faces along +x (side > 0) or -x.
 double facing(double side) {
-  return side > 0 ? 0.0 : kPi;
+  return side > 0 ? 0.0 : std::numbers::pi;
 }
 
 // The robot that takes the ball in a default placement, and the goalkeeper: FIRASim's kick-off
@@ -262,7 +260,7 @@ std::vector<std::pair<int, Pose>> Referee::default_placement(TeamColor team,
       }
     }
   };
-  const Pose own_keeper{{s * (hl - 0.05), 0.0}, kPi / 2};
+  const Pose own_keeper{{s * (hl - 0.05), 0.0}, std::numbers::pi / 2};
 
   switch (set_piece_.foul) {
     case Foul::FreeBall: {
@@ -270,7 +268,7 @@ std::vector<std::pair<int, Pose>> Referee::default_placement(TeamColor team,
       // goal, along x), the others outside that quadrant: here the other half along y.
       const double qy = ball.y >= 0.0 ? 1.0 : -1.0;
       const Pose at_ball{{ball.x + s * field_.free_ball_robot_distance_m, ball.y}, facing(-s)};
-      const Pose keeper_pose{{s * (hl - 0.05), -qy * 0.10}, kPi / 2};
+      const Pose keeper_pose{{s * (hl - 0.05), -qy * 0.10}, std::numbers::pi / 2};
       fill(at_ball, keeper_pose,
            {{s * (hl - 0.45), -qy * 0.30},
             {s * (hl - 0.25), -qy * 0.45},
@@ -287,7 +285,7 @@ std::vector<std::pair<int, Pose>> Referee::default_placement(TeamColor team,
              {{s * 0.15, 0.30}, {s * 0.15, -0.30}, {s * 0.15, 0.0}, {s * 0.30, 0.45}});
       } else {
         const double line_x = s * (hl - field_.robot_size_m / 2.0 - 0.005);
-        fill(std::nullopt, Pose{{line_x, 0.0}, kPi / 2},
+        fill(std::nullopt, Pose{{line_x, 0.0}, std::numbers::pi / 2},
              {{-s * 0.40, 0.30}, {-s * 0.40, -0.30}, {-s * 0.55, 0.0}, {-s * 0.30, 0.50}});
       }
       break;
@@ -389,7 +387,8 @@ void Referee::place(PhysicsWorld& world, const std::vector<std::pair<int, Pose>>
       for (double r = kNudgeStep_m; r < max_radius && !found; r += kNudgeStep_m) {
         for (int k = 0; k < kNudgeDirections && !found; ++k) {
           const Vec2 c =
-              clamp(p + Vec2::from_polar(r, 2.0 * kPi * k / kNudgeDirections), t.pose.heading_rad);
+              clamp(p + Vec2::from_polar(r, 2.0 * std::numbers::pi * k / kNudgeDirections),
+                    t.pose.heading_rad);
           if (free(c)) {
             p = c;
             found = true;

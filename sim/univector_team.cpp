@@ -12,7 +12,6 @@ namespace vsss::sim {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 // The ball's rolling deceleration (docs/physics.md), for where a rolling ball will be.
 constexpr double kBallDecelMps2 = 0.0756;
 // Below this a tracked velocity counts as none: camera noise differentiated over a few frames.
@@ -30,7 +29,7 @@ constexpr double kPlaceWallMarginM = 0.06;
 // A robot going to its place slows down near it, but to no less than this share of its speed.
 constexpr double kArriveMinShare = 0.3;
 // The keeper leans back onto its line by at most this.
-constexpr double kMaxLeanRad = kPi / 4;
+constexpr double kMaxLeanRad = std::numbers::pi / 4;
 
 double sign_of(double v) {
   return v < 0.0 ? -1.0 : 1.0;
@@ -40,7 +39,7 @@ double sign_of(double v) {
 // keeping `current` unless the other way is better by the hysteresis.
 std::pair<double, double> heading_error(double heading_rad, double direction_rad, double current) {
   const double forward = angle_difference_rad(direction_rad, heading_rad);
-  const double backward = wrap_angle_rad(forward + kPi);
+  const double backward = wrap_angle_rad(forward + std::numbers::pi);
   const double kept = current > 0 ? forward : backward;
   const double other = current > 0 ? backward : forward;
   if (std::abs(other) + kReverseHysteresisRad < std::abs(kept)) return {other, -current};
@@ -114,7 +113,7 @@ void UnivectorTeam::observe(const Frame& f) {
 
 Pose UnivectorTeam::own_pose(int id) const {
   const Track& t = ours_.at(id);
-  return {own(t.position_m), wrap_angle_rad(t.heading_rad + (sign_ < 0 ? kPi : 0.0))};
+  return {own(t.position_m), wrap_angle_rad(t.heading_rad + (sign_ < 0 ? std::numbers::pi : 0.0))};
 }
 
 Vec2 UnivectorTeam::ball_ahead_m(double t_s) const {
@@ -293,15 +292,15 @@ WheelCommand UnivectorTeam::goalkeeper(int id) {
   // few centimetres out and the end wall).
   if (std::abs(dy) < s_.keeper_step_m && std::abs(dx) > s_.keeper_off_line_m) {
     MotionRequest m = MotionRequest::go_to({line_x, y}, s_.keeper_speed_mps);
-    m.final_heading_rad = kPi / 2;
+    m.final_heading_rad = std::numbers::pi / 2;
     return follow(pose, m, s_.drive);
   }
   // Moving along it: across the field, driving forwards or backwards, leaning back onto it
   // rather than turning toward the place, which would take it off the goal.
-  if (std::abs(dy) < s_.drive.arrive_radius_m) return steer(id, kPi / 2, 0.0);
+  if (std::abs(dy) < s_.drive.arrive_radius_m) return steer(id, std::numbers::pi / 2, 0.0);
   const double lean = std::clamp(s_.keeper_lean_radpm * dx, -kMaxLeanRad, kMaxLeanRad);
   const double speed = std::min(s_.keeper_speed_mps, s_.keeper_gain_1ps * std::abs(dy));
-  return steer(id, sign_of(dy) * (kPi / 2 - lean), speed);
+  return steer(id, sign_of(dy) * (std::numbers::pi / 2 - lean), speed);
 }
 
 WheelCommand UnivectorTeam::defender(int id) {
@@ -340,7 +339,8 @@ WheelCommand UnivectorTeam::go_to(int id, Vec2 place_m, double speed_mps) {
                         Avoid::RobotsAndBall);
   }
   MotionRequest m = MotionRequest::go_to(place_m, speed_mps);
-  m.final_heading_rad = kPi / 2;  // across the field, ready to drive either way along y
+  m.final_heading_rad =
+      std::numbers::pi / 2;  // across the field, ready to drive either way along y
   return follow(pose, m, s_.drive);
 }
 

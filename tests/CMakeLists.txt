@@ -12,9 +12,9 @@ add_compile_options(-O0)
 function(vsss_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  # One translation unit for a few test files: GoogleTest's headers and the project's are parsed
-  # once for them, not once each.
-  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
+  # A few test files per translation unit, as the modules' sources (CMakeLists.txt, unity build):
+  # GoogleTest's headers and the project's are parsed once for them, not once each.
+  set_target_properties(${name} PROPERTIES UNITY_BUILD_BATCH_SIZE 4)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gmock GTest::gtest_main)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
   vsss_sanitize_discovered_tests(${name})

@@ -8,6 +8,11 @@
 
 namespace vsss {
 
+// Durations are kept in integer nanoseconds; people read them in milliseconds.
+constexpr double ns_to_ms(std::int64_t ns) {
+  return static_cast<double>(ns) / 1e6;
+}
+
 class Clock {
  public:
   virtual ~Clock() = default;

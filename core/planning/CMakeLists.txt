@@ -13,3 +13,5 @@ target_include_directories(vsss_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIR})
 target_link_libraries(vsss_planning PUBLIC vsss_geometry vsss_trace vsss_clock
                                     PRIVATE ompl Eigen3::Eigen)
 vsss_check_module_headers(vsss_planning)
+# Heavy third-party headers: a unit of their own (cmake/unity_build.cmake).
+vsss_own_unit(rrt_planner.cpp)

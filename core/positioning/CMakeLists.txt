@@ -5,3 +5,5 @@ find_package(CGAL REQUIRED)
 add_library(vsss_positioning STATIC delaunay_positioning.cpp positioning_file.cpp)
 target_link_libraries(vsss_positioning PUBLIC vsss_geometry PRIVATE CGAL::CGAL)
 vsss_check_module_headers(vsss_positioning)
+# Heavy third-party headers: a unit of their own (cmake/unity_build.cmake).
+vsss_own_unit(delaunay_positioning.cpp)

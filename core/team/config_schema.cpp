@@ -57,8 +57,6 @@ ConfigKey file_name(std::string_view section, std::string_view key, std::string_
   return make_key<std::string>(section, key, Type::FileName, "", 0, 0, false, meaning, a);
 }
 
-constexpr double kPi = std::numbers::pi;
-
 std::vector<ConfigKey> make_schema() {
   // Ranges: what can make sense on a VSSS field (1.5 x 1.3 m, robots 7.5 cm, camera 60 Hz),
   // generous enough for any experiment, tight enough that nonsense (a zero wheel, a 10 m
@@ -156,7 +154,7 @@ std::vector<ConfigKey> make_schema() {
           "slow down inside this distance of the final target",
           [](auto& v) -> auto& { return v.control.slow_radius_m; }),
       positive(
-          "control", "align_tolerance_rad", "rad", kPi,
+          "control", "align_tolerance_rad", "rad", std::numbers::pi,
           "a final heading is reached within this (either end of the robot)",
           [](auto& v) -> auto& { return v.control.align_tolerance_rad; }),
       // The univector field of approaches (core/control/univector_field.h, Lim et al. 2008).
@@ -197,7 +195,7 @@ std::vector<ConfigKey> make_schema() {
           "an approaching robot moving faster than this one way (forwards or backwards) ...",
           [](auto& v) -> auto& { return v.control.moving_mps; }),
       number(
-          "control", "reverse_hysteresis_rad", "rad", 0, kPi / 2,
+          "control", "reverse_hysteresis_rad", "rad", 0, std::numbers::pi / 2,
           "... keeps that way until the field points this far past its side",
           [](auto& v) -> auto& { return v.control.reverse_hysteresis_rad; }),
   };
@@ -288,7 +286,7 @@ std::vector<ConfigKey> make_schema() {
           "... to this share of its speed when beside or ahead of the ball",
           [](auto& v) -> auto& { return v.behaviour.approach_min_share; }),
       number(
-          "behaviour", "ball_avoid_angle_rad", "rad", 0, kPi,
+          "behaviour", "ball_avoid_angle_rad", "rad", 0, std::numbers::pi,
           "an approach further than this off the line behind the ball keeps off it (0: never)",
           [](auto& v) -> auto& { return v.behaviour.ball_avoid_angle_rad; }),
       positive(
@@ -375,7 +373,7 @@ std::vector<ConfigKey> make_schema() {
           "world", "robot_position_sigma_m", "m", 1, "measurement noise of a robot's position",
           [](auto& v) -> auto& { return v.world.robot_position_sigma_m; }),
       positive(
-          "world", "robot_heading_sigma_rad", "rad", kPi, "... of its heading",
+          "world", "robot_heading_sigma_rad", "rad", std::numbers::pi, "... of its heading",
           [](auto& v) -> auto& { return v.world.robot_heading_sigma_rad; }),
       positive(
           "world", "robot_velocity_sigma_mps", "m/s", 10, "... of a reported velocity",
