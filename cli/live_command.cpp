@@ -127,9 +127,9 @@ nlohmann::ordered_json to_json(const live::LiveSummary& m, const std::string& lo
   j["batches_sent"] = m.batches_sent;
   j["batches_failed"] = m.batches_failed;
   j["score"] = {{"yellow", m.score_yellow}, {"blue", m.score_blue}};
-  j["latency_ms"] = {{"p50", static_cast<double>(m.latency_p50_ns) / 1e6},
-                     {"p99", static_cast<double>(m.latency_p99_ns) / 1e6},
-                     {"max", static_cast<double>(m.latency_max_ns) / 1e6}};
+  j["latency_ms"] = {{"p50", ns_to_ms(m.latency_p50_ns)},
+                     {"p99", ns_to_ms(m.latency_p99_ns)},
+                     {"max", ns_to_ms(m.latency_max_ns)}};
   j["output"] = nlohmann::ordered_json::object();
   for (const auto& [k, v] : m.output_counters) j["output"][k] = v;
   j["scheduling"] = scheduling;
@@ -260,9 +260,7 @@ int run_live_command(const LiveOptions& o) {
       m.stop_reason, m.frames_ticked, m.frames_skipped, m.frames_stale, m.garbage_total,
       m.dropped_total);
   fmt::print("latency arrival to command written: p50 {:.3f} ms, p99 {:.3f} ms, max {:.3f} ms\n",
-             static_cast<double>(m.latency_p50_ns) / 1e6,
-             static_cast<double>(m.latency_p99_ns) / 1e6,
-             static_cast<double>(m.latency_max_ns) / 1e6);
+             ns_to_ms(m.latency_p50_ns), ns_to_ms(m.latency_p99_ns), ns_to_ms(m.latency_max_ns));
   fmt::print("score (from the referee): yellow {} - {} blue\n", m.score_yellow, m.score_blue);
   fmt::print("scheduling: {}\n", scheduling);
   if (log) fmt::print("match log: {}\n", log_path);

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 
+#include "core/clock/clock.h"
+
 namespace vsss::live {
 
 namespace {
@@ -35,9 +37,8 @@ void StatusLine::update(std::int64_t now_ns, std::string_view referee, int score
       "{:5.1f} fps | tick {:6.3f} ms | latency {:6.3f} ms (max {:6.3f}) | {} | yellow {} - {} "
       "blue | skipped {} | garbage {}",
       static_cast<double>(ticks_) * 1e9 / static_cast<double>(elapsed_ns),
-      static_cast<double>(tick_sum_ns_) / n / 1e6, static_cast<double>(latency_sum_ns_) / n / 1e6,
-      static_cast<double>(latency_max_ns_) / 1e6, referee, score_yellow, score_blue, skipped,
-      garbage);
+      ns_to_ms(tick_sum_ns_) / n, ns_to_ms(latency_sum_ns_) / n, ns_to_ms(latency_max_ns_), referee,
+      score_yellow, score_blue, skipped, garbage);
   if (!output_error.empty())
     line += fmt::format(" | COMMANDS NOT WRITTEN ({} lost): {}", batches_lost, output_error);
   else if (batches_lost > 0)

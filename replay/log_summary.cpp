@@ -5,6 +5,7 @@
 #include <charconv>
 #include <nlohmann/json.hpp>
 
+#include "core/clock/clock.h"
 #include "replay/summary_recorder.h"
 
 namespace vsss::replay {
@@ -105,7 +106,7 @@ std::string log_summary_text(const LogSummary& s) {
         "          {} traces: {} ({} role switches, {} RRT calls of which {} grew a tree, "
         "last at frame {}; {} ticks over the {:.0f} ms budget)\n",
         to_string(color), c.traces, c.switches, c.rrt_calls, c.rrt_trees, c.last_tree_frame,
-        c.over_budget, static_cast<double>(s.budget_ns) / 1e6);
+        c.over_budget, ns_to_ms(s.budget_ns));
   for (const auto& [kind, n] : s.events_by_kind)
     out += fmt::format("          events {}: {}\n", kind, n);
   if (s.damage.empty()) out += "damage:   none\n";

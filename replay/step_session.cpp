@@ -11,6 +11,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "core/clock/clock.h"
 #include "core/saturating.h"
 #include "replay/inspection_text.h"
 #include "replay/reexecution.h"
@@ -81,7 +82,7 @@ int StepSession::run(std::istream& in, std::ostream& out, const std::string& pro
       "{} frames ({} to {}), {} role switches, {} goals and fouls, {} ticks over "
       "the {:.0f} ms budget; h for help\n",
       frames_.size(), log_.first_frame(), log_.last_frame(), switches_.size(), events_.size(),
-      over_.size(), static_cast<double>(budget_ns_) / 1e6);
+      over_.size(), ns_to_ms(budget_ns_));
   if (frame_ >= 0) show(out);
   std::string line;
   for (;;) {

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include "core/clock/clock.h"
+
 namespace vsss::view {
 
 using nlohmann::ordered_json;
@@ -72,7 +74,7 @@ std::string timeline_json(const MatchTimeline& t) {
   ordered_json j;
   j["first_frame"] = t.first_frame;
   j["last_frame"] = t.last_frame;
-  j["budget_ms"] = static_cast<double>(t.budget_ns) / 1e6;
+  j["budget_ms"] = ns_to_ms(t.budget_ns);
   j["events"] = ordered_json::array();
   for (const replay::MatchEvent& e : t.events)
     j["events"].push_back({{"frame", e.frame},

@@ -8,6 +8,7 @@
 #include <optional>
 #include <set>
 
+#include "core/clock/clock.h"
 #include "core/planning/ball_prediction.h"
 #include "view/page_assets.h"
 
@@ -167,7 +168,7 @@ ApiResponse match(const LogSnapshot& s, const Query&) {
   j["follow"] = s.follows;
   j.update(extent_json(s));
   j["frame_rate_hz"] = kCameraRateHz;
-  j["budget_ms"] = static_cast<double>(log.budget_ns()) / 1e6;
+  j["budget_ms"] = ns_to_ms(log.budget_ns());
   j["field"] = ordered_json::parse(field_geometry_to_json(m.field));
   j["teams"] = ordered_json::array();
   for (const replay::TeamInfo& t : m.teams)

@@ -4,13 +4,15 @@
 #pragma once
 #include <cstdint>
 
+#include "core/clock/clock.h"
+
 namespace vsss {
 
 inline constexpr double kCameraRateHz = 60.0;
 inline constexpr double kCameraPeriodS = 1.0 / kCameraRateHz;
 
 inline constexpr std::int64_t kTickBudgetNs = 10'000'000;
-inline constexpr double kTickBudgetMs = static_cast<double>(kTickBudgetNs) / 1e6;
+inline constexpr double kTickBudgetMs = ns_to_ms(kTickBudgetNs);
 inline constexpr double kTickBudgetUs = static_cast<double>(kTickBudgetNs) / 1e3;
 
 }  // namespace vsss
