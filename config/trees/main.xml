@@ -4,9 +4,17 @@
 <root BTCPP_format="4" main_tree_to_execute="Main">
   <BehaviorTree ID="Main">
     <Fallback name="Main">
-      <!-- Not in the source design: a robot that makes no progress backs off and tries again. -->
+      <!-- Not in the source design: a robot that makes no progress backs off and tries again,
+           also from a spin at the ball that a scrum of opponents holds still (against a single
+           opponent the spin keeps contesting the ball). -->
       <Sequence name="Recover">
-        <Stuck/>
+        <Fallback name="Blocked">
+          <Stuck/>
+          <Sequence name="Spin held by a scrum">
+            <OpponentNearBall count="2"/>
+            <Stuck held_spins="true"/>
+          </Sequence>
+        </Fallback>
         <BackOff/>
       </Sequence>
       <Sequence name="Wait for Ball to leave Ally Goalie Area">

@@ -164,13 +164,22 @@ void register_conditions(bt::Factory<RobotContext>& f) {
                    p.get_double("distance_m") + held_margin(p, "hysteresis_m", held);
       });
   add(f, "OpponentNearBall",
-      {bt::number_param("distance_m", "an opponent closer than this to the ball"), hyst_m("0.03")},
-      "an opponent is near the ball", [](const RobotContext& c, const bt::Params& p, bool held) {
+      {bt::number_param("distance_m", "an opponent closer than this to the ball"),
+       hyst_m("0.03"),
+       {.name = "count",
+        .type = bt::ParamType::Int,
+        .description = "at least this many opponents (2: a scrum at the ball)",
+        .fallback = "1",
+        .min = 1,
+        .max = 11}},
+      "at least `count` opponents are near the ball",
+      [](const RobotContext& c, const bt::Params& p, bool held) {
         if (!c.ball().present) return false;
         const double d = p.get_double("distance_m") + held_margin(p, "hysteresis_m", held);
+        std::int64_t near = 0;
         for (const RobotState& o : c.world->opponents)
-          if (o.present && distance(o.pose.position_m, c.ball().position_m) < d) return true;
-        return false;
+          near += o.present && distance(o.pose.position_m, c.ball().position_m) < d;
+        return near >= p.get_int("count");
       });
   add(f, "BallInAllyGoalArea", {bt::number_param("margin_m", "grows the area"), hyst_m("0.03")},
       "the ball is inside the own goal area (a second defender there is a penalty)",

@@ -8,24 +8,28 @@ namespace vsss {
 
 namespace {
 
-// Stuck: the robot's ProgressMonitor says it was told to drive and did not move (or a back-off is
-// running, so that the tree keeps to it until it ends).
+// Stuck: the robot's ProgressMonitor says it was told to drive and did not move, or with
+// `held_spins` told to spin and did not turn (or a back-off is running, so that the tree keeps to
+// it until it ends).
 class Stuck final : public bt::ConditionNode {
  public:
-  Stuck(const bt::Params&, RobotContext& ctx) : ctx_(ctx) {}
+  Stuck(const bt::Params& p, RobotContext& ctx)
+      : ctx_(ctx), held_spins_(p.get_bool("held_spins")) {}
 
  protected:
   bool check() override {
     const ProgressSettings& s = ctx_.settings->progress;
-    return ctx_.progress->recovering(ctx_.world->time_s) || ctx_.progress->stuck(s);
+    return ctx_.progress->recovering(ctx_.world->time_s) || ctx_.progress->stuck(s, held_spins_);
   }
 
  private:
   RobotContext& ctx_;
+  bool held_spins_;
 };
 
-// BackOff: drive back the way the robot came, against the direction it was blocked in, for the
-// configured time, turning toward the open field (away from the walls, where most jams are).
+// BackOff: drive back the way the robot came, against the direction it was blocked in (away from
+// the ball after a blocked spin), for the configured time, turning toward the open field (away
+// from the walls, where most jams are).
 class BackOff final : public StrategyAction {
  public:
   using StrategyAction::StrategyAction;
@@ -35,7 +39,10 @@ class BackOff final : public StrategyAction {
     RobotContext& c = ctx();
     c.progress->start_recovery(c.world->time_s, c.settings->progress);
     const Pose& me = c.self().pose;
-    const Vec2 blocked = c.progress->recovery_direction();
+    Vec2 blocked = c.progress->recovery_direction();
+    // A spin that the robots around it hold still commands no travel: it was at the ball, so
+    // the robot backs away from the ball.
+    if (blocked == Vec2{}) blocked = (c.ball().position_m - me.position_m).normalized();
     // Backwards relative to the blocked travel: the robot is symmetric, either end may lead.
     const double forward = blocked == Vec2{} ? 0.0 : blocked.dot(me.forward()) > 0 ? 1.0 : -1.0;
     const Vec2 to_centre = Vec2{0.0, 0.0} - me.position_m;
@@ -54,8 +61,12 @@ void register_recovery_behaviours(bt::Factory<RobotContext>& f) {
   f.register_builder(
       {"Stuck",
        bt::NodeKind::Condition,
-       {},
-       "told to drive for about a second and hardly moved (or backing off)"},
+       {{.name = "held_spins",
+         .type = bt::ParamType::Bool,
+         .description = "a spin that did not turn counts too (a ball held by a jam of robots)",
+         .fallback = "false"}},
+       "told to drive for about a second and hardly moved, or with held_spins spun and hardly "
+       "turned (or backing off)"},
       [](const bt::Params& p, RobotContext& ctx) { return std::make_unique<Stuck>(p, ctx); });
   register_action<BackOff>(
       f, "BackOff",

@@ -102,11 +102,11 @@ ParamSpec number_param(std::string name, std::string what, std::string fallback)
 }
 
 std::string ParamSpec::rule() const {
-  if (type != ParamType::Double && type != ParamType::Int)
-    return std::string("a ") + to_string(type);
+  const std::string noun = to_string(type);
+  std::string r = (noun.front() == 'i' ? "an " : "a ") + noun;  // "an integer"
+  if (type != ParamType::Double && type != ParamType::Int) return r;
   const double lowest = -std::numeric_limits<double>::max();
   const double highest = std::numeric_limits<double>::max();
-  std::string r = std::string("a ") + to_string(type);
   if (min > lowest && max < highest)
     r += " from " + param_to_string(min) + " to " + param_to_string(max);
   else if (min > lowest)

@@ -298,8 +298,12 @@ std::vector<ConfigKey> make_schema() {
           "... the robot stayed within this of where it was ...",
           [](auto& v) -> auto& { return v.behaviour.progress.max_travel_m; }),
       number(
+          "behaviour", "stuck_turn_rad", "rad", 0, std::numbers::pi,
+          "... (a held spin, which the main's tree asks for: and its heading within this) ...",
+          [](auto& v) -> auto& { return v.behaviour.progress.max_turn_rad; }),
+      number(
           "behaviour", "stuck_drive_radps", "rad/s", 0, 1000,
-          "... while its mean wheel speed was above this ...",
+          "... while its mean wheel speed (a held spin: its faster wheel's) was above this ...",
           [](auto& v) -> auto& { return v.behaviour.progress.min_drive_radps; }),
       number(
           "behaviour", "stuck_driving_share", "", 0, 1, "... in this share of the window's frames",

@@ -1,13 +1,15 @@
 // The recovery behaviours (not in the source design; docs/tree-format.md): a robot of any role
 // told to drive that makes no progress for about a second (against a wall, in a jam, pushing the
 // ball into an opponent) backs off toward the open field and then plays again; a ball pinned
-// against a side wall away from the corners is spun off it, as one in a corner is.
+// against a side wall away from the corners is spun off it, as one in a corner is; a spin at the
+// ball that a scrum of opponents holds still is backed off from too.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 #include <string>
 
+#include "core/behaviours/progress_monitor.h"
 #include "tests/core/team/scenario.h"
 
 namespace vsss::testing {
@@ -155,6 +157,74 @@ TEST(Recovery, ABallPinnedAgainstASideWallIsSpunOffIt) {
   s.tick();
   EXPECT_TRUE(ticked_with(s.team(), s.robot(1), "BallAgainstSideWall", Status::Failure));
   EXPECT_NE(running_action(s.team(), s.robot(1)), "SpinPrincipal");
+}
+
+// The monitor itself: a second of frames at one pose with a given command.
+ProgressMonitor held_for_a_second(WheelCommand command, double turn_per_frame_rad = 0.0) {
+  const ProgressSettings s;
+  ProgressMonitor m;
+  for (int i = 0; i <= 61; ++i)
+    m.record(i * kFrameDt, {{0.10, 0.20}, 0.3 + i * turn_per_frame_rad}, command, true, s);
+  return m;
+}
+
+TEST(ProgressMonitor, ADriveHeldStillIsStuckWhateverTheTreeAsks) {
+  const ProgressMonitor m = held_for_a_second({20.0, 20.0});
+  EXPECT_TRUE(m.stuck({}, false));
+  EXPECT_TRUE(m.stuck({}, true));
+}
+
+TEST(ProgressMonitor, ASpinHeldStillIsStuckOnlyWhereTheTreeAsks) {
+  const ProgressMonitor m = held_for_a_second({25.0, -25.0});
+  EXPECT_FALSE(m.stuck({}, false));
+  EXPECT_TRUE(m.stuck({}, true));
+  EXPECT_EQ(m.blocked_direction(), Vec2{}) << "a spin commands no travel";
+}
+
+TEST(ProgressMonitor, ASpinThatTurnsIsProgress) {
+  EXPECT_FALSE(held_for_a_second({25.0, -25.0}, 0.05).stuck({}, true));
+  // Turning less than stuck_turn_rad over the window is not.
+  EXPECT_TRUE(held_for_a_second({25.0, -25.0}, 0.002).stuck({}, true));
+  // Nor is a command too slow to count as trying.
+  EXPECT_FALSE(held_for_a_second({5.0, -5.0}).stuck({}, true));
+}
+
+// The main spinning at a ball against the side wall, held still (the scenario never moves it):
+// with two opponents at the ball it backs off, away from the ball, once the stuck window has
+// passed; against a single one it keeps spinning, contesting the ball.
+TEST(Recovery, ASpinHeldByAScrumBacksOffAndOneHeldByASingleOpponentDoesNot) {
+  const Vec2 ball{0.10, 0.625};
+  const Vec2 me{0.10, 0.555};
+  for (const int opponents_at_ball : {2, 1}) {
+    SCOPED_TRACE(std::to_string(opponents_at_ball) + " opponents at the ball");
+    Scenario s =
+        team_scenario({{-0.70, 0.0}, std::numbers::pi / 2}, {me, 1.0}, {{-0.40, -0.30}, 0.0});
+    s.opponent(0, {0.19, 0.60}, std::numbers::pi);
+    if (opponents_at_ball == 2) s.opponent(1, {0.01, 0.60}, 0.0);
+    s.ball(ball);
+    s.tick();
+    ASSERT_EQ(s.role(1), Role::Main);
+    ASSERT_EQ(running_action(s.team(), s.robot(1)), "SpinPrincipal");
+    const WheelCommand& w = s.robot(1).command;
+    ASSERT_TRUE(w.left_radps == -w.right_radps && std::abs(w.left_radps) > 8.0) << "not spinning";
+    int frames = 0;
+    while (running_action(s.team(), s.robot(1)) != "BackOff" && frames < 120) {
+      s.tick();
+      ++frames;
+    }
+    if (opponents_at_ball == 1) {
+      EXPECT_EQ(running_action(s.team(), s.robot(1)), "SpinPrincipal") << "after 2 s";
+      continue;
+    }
+    ASSERT_EQ(running_action(s.team(), s.robot(1)), "BackOff") << "never backed off";
+    const double window_s = s.config().behaviour.progress.window_s;
+    EXPECT_GE(frames * kFrameDt, window_s - 2 * kFrameDt) << "backed off before the window";
+    EXPECT_TRUE(ticked_with(s.team(), s.robot(1), "OpponentNearBall", Status::Success));
+    // The wheels ramp from the spin to the back-off (the controller's acceleration limit).
+    s.run(10);
+    ASSERT_EQ(running_action(s.team(), s.robot(1)), "BackOff");
+    EXPECT_LT(s.motion(1).velocity_mps.dot(ball - me), 0.0) << "backs into the ball";
+  }
 }
 
 }  // namespace
