@@ -21,6 +21,11 @@
         <BallInAllyGoalArea/>
         <WaitForBallToLeaveAllyGoalieArea/>
       </Sequence>
+      <!-- Not in the source design: our penalty kick, from a run-up at the side of the goal. -->
+      <Sequence name="Penalty Kick">
+        <PenaltyRestart/>
+        <PenaltyShot/>
+      </Sequence>
       <Sequence name="Attack">
         <Inverter><FreeBallRestart/></Inverter>
         <Inverter><BallInCornerQuadrant/></Inverter>

@@ -271,6 +271,14 @@ void register_conditions(bt::Factory<RobotContext>& f) {
         return g.foul == Foul::GameOn && g.last_set_piece == Foul::FreeBall &&
                g.since_command_s < p.get_double("window_s");
       });
+  add(f, "PenaltyRestart",
+      {bt::number_param("window_s", "how long after GAME_ON the kick lasts", "0.8")},
+      "play has just resumed after a PENALTY_KICK of ours",
+      [](const RobotContext& c, const bt::Params& p, bool) {
+        const GameState& g = c.world->game;
+        return g.foul == Foul::GameOn && g.last_set_piece == Foul::PenaltyKick &&
+               g.last_set_piece_ours && g.since_command_s < p.get_double("window_s");
+      });
 }
 
 }  // namespace vsss

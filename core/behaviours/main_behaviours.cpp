@@ -193,6 +193,26 @@ class FreeBallFoulFollowLine final : public StrategyAction {
   }
 };
 
+// Penalty Shot: our penalty kick has just started. The kicker was placed behind the ball on the
+// line to one side of the goal (the placement chooses the side); it drives through the ball at
+// the goal point on that side, inside the post, at full speed: from a run-up the ball leaves
+// faster than a keeper standing at the centre can cross to it (a push from the ball's side, the
+// usual attack, is saved).
+class PenaltyShot final : public StrategyAction {
+ public:
+  using StrategyAction::StrategyAction;
+
+ protected:
+  bt::Status tick(bt::TickRecorder*) override {
+    const FieldGeometry& f = ctx().field();
+    const Vec2 ball = ctx().ball().position_m;
+    const Vec2 me = ctx().self().pose.position_m;
+    const double side = ball.y >= me.y ? 1.0 : -1.0;
+    const double y = side * std::max(0.0, f.goal_width_m / 2.0 - param("post_margin_m"));
+    return run(MotionRequest::go_to({f.half_length_m(), y}, param("speed_mps")));
+  }
+};
+
 // Spin Principal: the ball is in a corner. Come to it, then spin: in a defensive corner the spin
 // throws the ball forward; in an attacking corner, toward the centre of the field.
 class SpinPrincipal final : public StrategyAction {
@@ -259,6 +279,11 @@ void register_main_behaviours(bt::Factory<RobotContext>& f) {
                          "clear away from the own goal", Aim::FarFromAllyGoal);
   register_action<FreeBallFoulFollowLine>(f, "FreeBallFoulFollowLine", {speed, through},
                                           "race for the ball at a free-ball restart");
+  register_action<PenaltyShot>(
+      f, "PenaltyShot",
+      {number_param("speed_mps", "shot speed", "1.1"),
+       number_param("post_margin_m", "aim this far inside the post", "0.05")},
+      "take our penalty kick: through the ball at the side of the goal the kicker lines up with");
   register_action<SpinPrincipal>(
       f, "SpinPrincipal",
       {number_param("spin_distance_m", "spin when this close to the ball"),

@@ -331,6 +331,59 @@ TEST(Main, FreeBallInTheOwnHalfAlsoRaces) {
   expect_moves_toward(s, 1, mark, 0.5, 0.9);
 }
 
+// --- Penalty Kick ---------------------------------------------------------------------------
+
+// Our penalty: the kicker, placed a run-up behind the mark on the line into one side of the goal
+// (the shipped placement), drives through the ball at that side, inside the post, at full speed,
+// for the kick only; on the opponent's penalty the usual attack plays.
+TEST(Main, OurPenaltyKickDrivesFromTheRunUpThroughTheBallAtTheSideOfTheGoal) {
+  const FieldGeometry field;
+  const Vec2 mark{field.penalty_mark_x_m, 0.0};
+  for (const double side : {1.0, -1.0}) {
+    for (const bool ours : {true, false}) {
+      SCOPED_TRACE(std::string(ours ? "ours" : "theirs") + ", side " + std::to_string(side));
+      const Vec2 runup = mark + Vec2{-0.325, -0.13 * side};
+      ScenarioOptions o;
+      o.drive_allies = true;
+      Scenario s = main_scenario(runup, (mark - runup).angle_rad(), {-0.15, 0.35}, o);
+      s.opponent(0, {field.half_length_m() - 0.04, 0.0}, std::numbers::pi / 2);  // on its line
+      s.ball(mark);
+      s.referee(Foul::PenaltyKick, ours).run(30);
+      s.referee(Foul::Stop).run(30);
+      s.referee(Foul::GameOn).tick();
+      const RobotTrace& r = s.robot(1);
+      ASSERT_EQ(r.role, Role::Main);
+      if (!ours) {
+        EXPECT_TRUE(ticked_with(s.team(), r, "PenaltyRestart", Status::Failure));
+        EXPECT_NE(running_action(s.team(), r), "PenaltyShot");
+        continue;
+      }
+      ASSERT_EQ(running_action(s.team(), r), "PenaltyShot");
+      const double margin = leaf_param(s.team(), Role::Main, "PenaltyShot", "post_margin_m");
+      const Vec2 aim{field.half_length_m(), side * (field.goal_width_m / 2 - margin)};
+      EXPECT_NEAR(s.target(1).x, aim.x, 1e-9);
+      EXPECT_NEAR(s.target(1).y, aim.y, 1e-9);
+      // Along the run-up line: at the ball, and through it at the side of the goal.
+      EXPECT_LT(std::abs((aim - runup).normalized().cross(mark - runup)), 0.01);
+      s.run(12);
+      ASSERT_EQ(running_action(s.team(), s.robot(1)), "PenaltyShot");
+      expect_moves_toward(s, 1, mark, 0.4, 0.99);
+      // The kick only: after its window the attack is back (the scenario's ball stays where it
+      // was, so the kicker, driven on past it, may have handed the main role on).
+      const double window_s = leaf_param(s.team(), Role::Main, "PenaltyRestart", "window_s");
+      s.run(static_cast<int>(window_s / kFrameDt) + 2 - 12);
+      bool main_seen = false;
+      for (const RobotTrace& t : s.last().robots) {
+        EXPECT_NE(running_action(s.team(), t), "PenaltyShot") << "robot " << t.robot_id;
+        if (t.role != Role::Main) continue;
+        main_seen = true;
+        EXPECT_TRUE(ticked_with(s.team(), t, "PenaltyRestart", Status::Failure));
+      }
+      EXPECT_TRUE(main_seen);
+    }
+  }
+}
+
 // --- Spin Principal -------------------------------------------------------------------------
 
 TEST(Main, SpinPrincipalComesToACornerBall) {

@@ -239,11 +239,18 @@ TEST(Placement, PenaltyForKickerBehindTheMarkOthersInTheOwnHalf) {
         std::min_element(p.robots.begin(), p.robots.end(), [&](const auto& a, const auto& b) {
           return distance(a.pose.position_m, mark) < distance(b.pose.position_m, mark);
         });
-    // Behind the ball, on the line to the goal, facing it (either end: the robot is symmetric).
-    EXPECT_LT(distance(kicker->pose.position_m, mark), 0.12) << what;
-    EXPECT_GT((kicker->pose.position_m.x - mark.x) * p.own, 0.0) << what;
-    EXPECT_NEAR(kicker->pose.position_m.y, 0.0, 0.01) << what;
-    EXPECT_GT(std::abs(std::cos(kicker->pose.heading_rad)), 0.99) << what;
+    // Behind the ball, a run-up away (PenaltyShot), on a line through the mark into the goal
+    // mouth, facing along it (either end: the robot is symmetric); in the enemy half.
+    const Vec2 from_mark = kicker->pose.position_m - mark;
+    EXPECT_GT(from_mark.x * p.own, 0.0) << what;
+    EXPECT_LT(from_mark.norm(), 0.4) << what;
+    EXPECT_GE(-kicker->pose.position_m.x * p.own, kRobotHalf) << what << ": not in the enemy half";
+    const Vec2 line = (mark - kicker->pose.position_m).normalized();
+    const double goal_x = -p.own * kField.half_length_m();
+    const double crossing_y = mark.y + line.y * (goal_x - mark.x) / line.x;
+    EXPECT_LT(std::abs(crossing_y), kField.goal_width_m / 2 - 0.02) << what << ": misses the goal";
+    EXPECT_GT(std::abs(crossing_y), 0.05) << what << ": at the keeper";
+    EXPECT_GT(std::abs(Vec2::from_polar(1.0, kicker->pose.heading_rad).dot(line)), 0.99) << what;
     for (const PlacedRobot& r : p.robots) {
       if (&r == &*kicker) continue;
       EXPECT_GE(r.pose.position_m.x * p.own, kRobotHalf) << what << " robot " << r.id;
