@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <utility>
 
@@ -69,14 +70,44 @@ std::vector<std::string> StagedOutputDirectory::publish() {
   return on_signal_->hold([this] { return publish_now(); });
 }
 
+namespace {
+
+// The names an earlier run listed in DIR's manifest that are plain file names (no path, nothing
+// hidden): only those may be removed, and only when regular files.
+std::vector<std::string> previous_outputs(const std::string& manifest) {
+  std::vector<std::string> names;
+  struct stat st {};
+  if (::lstat(manifest.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return names;
+  std::ifstream in(manifest);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line.front() != '.' && line.find('/') == std::string::npos &&
+        line.find('\0') == std::string::npos)
+      names.push_back(line);
+  return names;
+}
+
+}  // namespace
+
 std::vector<std::string> StagedOutputDirectory::publish_now() {
   if (done_) throw std::logic_error(target_.path + ": output already published");
   done_ = true;
-  const std::vector<std::string> names = staged_names();
+  std::vector<std::string> names = staged_names();
+  const std::string manifest = (fs::path(target_.path) / kManifestName).string();
+  const std::vector<std::string> before = previous_outputs(manifest);
+  {
+    std::ofstream list((fs::path(staging_) / kManifestName).string());
+    for (const std::string& name : names) list << name << '\n';
+    if (!list.flush()) {
+      clean_up();
+      throw std::runtime_error(target_.option + " " + target_.path +
+                               ": cannot write the list of its files; nothing was written into it");
+    }
+  }
   const auto target_of = [&](const std::string& name) {
     return OutputTarget{target_.option, (fs::path(target_.path) / name).string(), target_.force,
                         target_.companions};
   };
+  names.push_back(kManifestName);  // checked with the others, moved in last
   for (const std::string& name : names) {
     try {
       check_output_file(target_of(name));
@@ -89,6 +120,10 @@ std::vector<std::string> StagedOutputDirectory::publish_now() {
   }
   for (const std::string& name : names)
     publish_output_file((fs::path(staging_) / name).string(), target_of(name));
+  names.pop_back();
+  for (const std::string& old : before)
+    if (!std::binary_search(names.begin(), names.end(), old))
+      discard_output_file((fs::path(target_.path) / old).string());
   ::rmdir(staging_.c_str());
   return names;
 }

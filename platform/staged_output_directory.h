@@ -1,9 +1,11 @@
 // A directory output (a report) whose files are written into a staging directory inside it,
 // DIR/partial-XXXXXX, and moved into DIR only once all are written, each checked first as
 // platform/output_path.h says: an existing DIR is used only when empty, or with --force, and
-// then only the files written replace theirs; nothing else in DIR is touched. A run that fails
-// leaves DIR as it was, and so does one interrupted by a signal that abandon()s it; one that is
-// killed (SIGKILL) leaves the staging directory, named so that it is found.
+// then only the files written replace theirs. DIR/.vsss-files lists what was published; a later
+// --force run into DIR removes the files of that list it does not write again (a report of fewer
+// goals leaves no snapshot of the earlier one's last goal), and nothing else in DIR is touched.
+// A run that fails leaves DIR as it was, and so does one interrupted by a signal that abandon()s
+// it; one that is killed (SIGKILL) leaves the staging directory, named so that it is found.
 #pragma once
 #include <memory>
 #include <string>
@@ -30,10 +32,14 @@ class StagedOutputDirectory {
   const std::string& path() const { return staging_; }
 
   // Moves every file of the staging directory into DIR: all are checked first (nothing is moved
-  // when one may not be), then each is renamed; removes the staging directory. Returns the
-  // names moved, sorted. Throws (leaving what is not yet moved in the staging directory, which is
-  // then kept) on any error. At most once.
+  // when one may not be), then each is renamed, and DIR/.vsss-files written; then removes the
+  // files the previous DIR/.vsss-files listed that were not written again, and the staging
+  // directory. Returns the names moved, sorted (not .vsss-files). Throws (leaving what is not yet
+  // moved in the staging directory, which is then kept) on any error. At most once.
   std::vector<std::string> publish();
+
+  // The list of what was published, in DIR.
+  static constexpr const char* kManifestName = ".vsss-files";
 
  private:
   std::vector<std::string> staged_names() const;

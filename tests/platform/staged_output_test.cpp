@@ -92,8 +92,9 @@ TEST(StagedOutputDirectory, CreatesTheDirectoryAndMovesTheFilesIn) {
     write_file(out.path() + "/a.csv", "table");
     EXPECT_EQ(out.publish(), (std::vector<std::string>{"a.csv", "index.html"}));
   }
-  EXPECT_EQ(entries(p), (std::vector<std::string>{"a.csv", "index.html"}));
+  EXPECT_EQ(entries(p), (std::vector<std::string>{".vsss-files", "a.csv", "index.html"}));
   EXPECT_EQ(read_file(p + "/index.html"), "page");
+  EXPECT_EQ(read_file(p + "/.vsss-files"), "a.csv\nindex.html\n");
 }
 
 TEST(StagedOutputDirectory, FailedRunLeavesNothing) {
@@ -123,9 +124,49 @@ TEST(StagedOutputDirectory, NonEmptyNeedsForceAndKeepsOtherFiles) {
   StagedOutputDirectory out({"--out", p, true, {}});
   write_file(out.path() + "/index.html", "new page");
   out.publish();
-  EXPECT_EQ(entries(p), (std::vector<std::string>{"index.html", "notes.txt"}));
+  EXPECT_EQ(entries(p), (std::vector<std::string>{".vsss-files", "index.html", "notes.txt"}));
   EXPECT_EQ(read_file(p + "/index.html"), "new page");
   EXPECT_EQ(read_file(p + "/notes.txt"), "mine");
+}
+
+// A --force run into the directory of an earlier one: the earlier run's files that this one does
+// not write again go (a report of fewer goals keeps no snapshot of the earlier one's last goal);
+// the user's files stay, and so does whatever the list names that is not a plain file of DIR.
+TEST(StagedOutputDirectory, ForceRemovesWhatTheEarlierRunWroteAndThisOneDoesNot) {
+  test::TempDir dir;
+  const std::string p = dir / "report";
+  {
+    StagedOutputDirectory out({"--out", p, false, {}});
+    write_file(out.path() + "/index.html", "page 1");
+    write_file(out.path() + "/goal_1.png", "1");
+    write_file(out.path() + "/goal_2.png", "2");
+    out.publish();
+  }
+  write_file(p + "/notes.txt", "mine");
+  {
+    StagedOutputDirectory out({"--out", p, true, {}});
+    write_file(out.path() + "/index.html", "page 2");
+    write_file(out.path() + "/goal_1.png", "1 again");
+    EXPECT_EQ(out.publish(), (std::vector<std::string>{"goal_1.png", "index.html"}));
+  }
+  EXPECT_EQ(entries(p),
+            (std::vector<std::string>{".vsss-files", "goal_1.png", "index.html", "notes.txt"}));
+  EXPECT_EQ(read_file(p + "/goal_1.png"), "1 again");
+
+  // A list edited to name other things: only plain files of DIR that it names go.
+  fs::create_directory(p + "/figures");
+  write_file(dir / "outside.txt", "outside");
+  write_file(p + "/.hidden", "hidden");
+  write_file(p + "/.vsss-files", "figures\n../outside.txt\n.hidden\ngoal_1.png\nindex.html\n");
+  {
+    StagedOutputDirectory out({"--out", p, true, {}});
+    write_file(out.path() + "/index.html", "page 3");
+    out.publish();
+  }
+  EXPECT_EQ(entries(p), (std::vector<std::string>{".hidden", ".vsss-files", "figures", "index.html",
+                                                  "notes.txt"}));
+  EXPECT_EQ(read_file(dir / "outside.txt"), "outside");
+  EXPECT_EQ(read_file(p + "/.vsss-files"), "index.html\n");
 }
 
 TEST(StagedOutputDirectory, OneFileThatMayNotBeReplacedStopsThemAll) {
