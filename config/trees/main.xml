@@ -4,17 +4,9 @@
 <root BTCPP_format="4" main_tree_to_execute="Main">
   <BehaviorTree ID="Main">
     <Fallback name="Main">
-      <!-- Not in the source design: a robot that makes no progress backs off and tries again,
-           also from a spin at the ball that a scrum of opponents holds still (against a single
-           opponent the spin keeps contesting the ball). -->
+      <!-- Not in the source design: a robot that makes no progress backs off and tries again. -->
       <Sequence name="Recover">
-        <Fallback name="Blocked">
-          <Stuck/>
-          <Sequence name="Spin held by a scrum">
-            <OpponentNearBall count="2"/>
-            <Stuck held_spins="true"/>
-          </Sequence>
-        </Fallback>
+        <Stuck/>
         <BackOff/>
       </Sequence>
       <Sequence name="Wait for Ball to leave Ally Goalie Area">
@@ -39,6 +31,18 @@
       <Sequence name="Free Ball">
         <FreeBallRestart/>
         <FreeBallFoulFollowLine/>
+      </Sequence>
+      <!-- Not in the source design: with two opponents or more at a ball in a corner or against a
+           side wall the main keeps out of the heap, at the trained place between the ball and
+           the own goal, ready for the ball that comes out (spinning into a heap holds the robot
+           still; against a single opponent it spins, below). -->
+      <Sequence name="Stay out of a heap">
+        <Fallback name="Corner or side wall">
+          <BallInCornerQuadrant/>
+          <BallAgainstSideWall/>
+        </Fallback>
+        <OpponentNearBall count="2"/>
+        <PositionAtOptimalPlace/>
       </Sequence>
       <!-- The design spins the ball out of a corner; a ball pinned against a side wall is played
            the same way. -->

@@ -299,7 +299,7 @@ std::vector<ConfigKey> make_schema() {
           [](auto& v) -> auto& { return v.behaviour.progress.max_travel_m; }),
       number(
           "behaviour", "stuck_turn_rad", "rad", 0, std::numbers::pi,
-          "... (a held spin, which the main's tree asks for: and its heading within this) ...",
+          "... (a held spin, where a tree's Stuck asks for it: and its heading within this) ...",
           [](auto& v) -> auto& { return v.behaviour.progress.max_turn_rad; }),
       number(
           "behaviour", "stuck_drive_radps", "rad/s", 0, 1000,

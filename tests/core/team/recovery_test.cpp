@@ -1,8 +1,8 @@
 // The recovery behaviours (not in the source design; docs/tree-format.md): a robot of any role
 // told to drive that makes no progress for about a second (against a wall, in a jam, pushing the
 // ball into an opponent) backs off toward the open field and then plays again; a ball pinned
-// against a side wall away from the corners is spun off it, as one in a corner is; a spin at the
-// ball that a scrum of opponents holds still is backed off from too.
+// against a side wall away from the corners is spun off it, as one in a corner is, unless a heap
+// of opponents is at it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -189,10 +189,10 @@ TEST(ProgressMonitor, ASpinThatTurnsIsProgress) {
   EXPECT_FALSE(held_for_a_second({5.0, -5.0}).stuck({}, true));
 }
 
-// The main spinning at a ball against the side wall, held still (the scenario never moves it):
-// with two opponents at the ball it backs off, away from the ball, once the stuck window has
-// passed; against a single one it keeps spinning, contesting the ball.
-TEST(Recovery, ASpinHeldByAScrumBacksOffAndOneHeldByASingleOpponentDoesNot) {
+// A ball against the side wall: with two opponents at it the main stays out of the heap (at the
+// trained place between the ball and the own goal) instead of spinning into it; against a single
+// opponent it spins, contesting the ball, and keeps spinning though held still.
+TEST(Recovery, TheMainStaysOutOfAHeapAtTheWallAndSpinsAgainstASingleOpponent) {
   const Vec2 ball{0.10, 0.625};
   const Vec2 me{0.10, 0.555};
   for (const int opponents_at_ball : {2, 1}) {
@@ -204,27 +204,51 @@ TEST(Recovery, ASpinHeldByAScrumBacksOffAndOneHeldByASingleOpponentDoesNot) {
     s.ball(ball);
     s.tick();
     ASSERT_EQ(s.role(1), Role::Main);
-    ASSERT_EQ(running_action(s.team(), s.robot(1)), "SpinPrincipal");
-    const WheelCommand& w = s.robot(1).command;
-    ASSERT_TRUE(w.left_radps == -w.right_radps && std::abs(w.left_radps) > 8.0) << "not spinning";
-    int frames = 0;
-    while (running_action(s.team(), s.robot(1)) != "BackOff" && frames < 120) {
-      s.tick();
-      ++frames;
-    }
-    if (opponents_at_ball == 1) {
-      EXPECT_EQ(running_action(s.team(), s.robot(1)), "SpinPrincipal") << "after 2 s";
+    if (opponents_at_ball == 2) {
+      EXPECT_TRUE(ticked_with(s.team(), s.robot(1), "OpponentNearBall", Status::Success));
+      EXPECT_EQ(running_action(s.team(), s.robot(1)), "PositionAtOptimalPlace");
       continue;
     }
-    ASSERT_EQ(running_action(s.team(), s.robot(1)), "BackOff") << "never backed off";
-    const double window_s = s.config().behaviour.progress.window_s;
-    EXPECT_GE(frames * kFrameDt, window_s - 2 * kFrameDt) << "backed off before the window";
-    EXPECT_TRUE(ticked_with(s.team(), s.robot(1), "OpponentNearBall", Status::Success));
-    // The wheels ramp from the spin to the back-off (the controller's acceleration limit).
-    s.run(10);
-    ASSERT_EQ(running_action(s.team(), s.robot(1)), "BackOff");
-    EXPECT_LT(s.motion(1).velocity_mps.dot(ball - me), 0.0) << "backs into the ball";
+    ASSERT_EQ(running_action(s.team(), s.robot(1)), "SpinPrincipal");
+    for (int i = 0; i < 120; ++i) s.tick();
+    EXPECT_EQ(running_action(s.team(), s.robot(1)), "SpinPrincipal") << "after 2 s";
   }
+}
+
+// Stuck's held_spins, in a tree that asks for it: a spin at the ball that two opponents hold
+// still backs off, away from the ball, once the stuck window has passed.
+TEST(Recovery, AHeldSpinBacksOffWhereTheTreeAsks) {
+  const Vec2 ball{0.10, 0.625};
+  const Vec2 me{0.10, 0.555};
+  ScenarioOptions o;
+  o.replace["trees/main.xml"] =
+      R"(<root BTCPP_format="4" main_tree_to_execute="Main"><BehaviorTree ID="Main">
+  <Fallback>
+    <Sequence><Stuck held_spins="true"/><BackOff/></Sequence>
+    <SpinPrincipal/>
+  </Fallback>
+</BehaviorTree></root>)";
+  Scenario s =
+      team_scenario({{-0.70, 0.0}, std::numbers::pi / 2}, {me, 1.0}, {{-0.40, -0.30}, 0.0}, o);
+  s.opponent(0, {0.19, 0.60}, std::numbers::pi).opponent(1, {0.01, 0.60}, 0.0);
+  s.ball(ball);
+  s.tick();
+  ASSERT_EQ(s.role(1), Role::Main);
+  ASSERT_EQ(running_action(s.team(), s.robot(1)), "SpinPrincipal");
+  const WheelCommand& w = s.robot(1).command;
+  ASSERT_TRUE(w.left_radps == -w.right_radps && std::abs(w.left_radps) > 8.0) << "not spinning";
+  int frames = 0;
+  while (running_action(s.team(), s.robot(1)) != "BackOff" && frames < 120) {
+    s.tick();
+    ++frames;
+  }
+  ASSERT_EQ(running_action(s.team(), s.robot(1)), "BackOff") << "never backed off";
+  const double window_s = s.config().behaviour.progress.window_s;
+  EXPECT_GE(frames * kFrameDt, window_s - 2 * kFrameDt) << "backed off before the window";
+  // The wheels ramp from the spin to the back-off (the controller's acceleration limit).
+  s.run(10);
+  ASSERT_EQ(running_action(s.team(), s.robot(1)), "BackOff");
+  EXPECT_LT(s.motion(1).velocity_mps.dot(ball - me), 0.0) << "backs into the ball";
 }
 
 }  // namespace
