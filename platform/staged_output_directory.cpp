@@ -91,7 +91,7 @@ std::vector<std::string> previous_outputs(const std::string& manifest) {
 std::vector<std::string> StagedOutputDirectory::publish_now() {
   if (done_) throw std::logic_error(target_.path + ": output already published");
   done_ = true;
-  std::vector<std::string> names = staged_names();
+  const std::vector<std::string> names = staged_names();
   const std::string manifest = (fs::path(target_.path) / kManifestName).string();
   const std::vector<std::string> before = previous_outputs(manifest);
   {
@@ -107,8 +107,9 @@ std::vector<std::string> StagedOutputDirectory::publish_now() {
     return OutputTarget{target_.option, (fs::path(target_.path) / name).string(), target_.force,
                         target_.companions};
   };
-  names.push_back(kManifestName);  // checked with the others, moved in last
-  for (const std::string& name : names) {
+  std::vector<std::string> moved = names;
+  moved.push_back(kManifestName);  // checked with the others, moved in last
+  for (const std::string& name : moved) {
     try {
       check_output_file(target_of(name));
     } catch (const std::runtime_error& e) {
@@ -118,9 +119,8 @@ std::vector<std::string> StagedOutputDirectory::publish_now() {
                                target_.path);
     }
   }
-  for (const std::string& name : names)
+  for (const std::string& name : moved)
     publish_output_file((fs::path(staging_) / name).string(), target_of(name));
-  names.pop_back();
   for (const std::string& old : before)
     if (!std::binary_search(names.begin(), names.end(), old))
       discard_output_file((fs::path(target_.path) / old).string());

@@ -120,6 +120,14 @@ double held_margin(const bt::Params& p, const char* name, bool held) {
   return held ? p.get_double(name) : 0.0;
 }
 
+// Play resumed (GAME_ON) less than the leaf's window_s ago, and the set piece it resumed was
+// `piece`.
+bool resumed_after(const RobotContext& c, const bt::Params& p, Foul piece) {
+  const GameState& g = c.world->game;
+  return g.foul == Foul::GameOn && g.last_set_piece == piece &&
+         g.since_command_s < p.get_double("window_s");
+}
+
 }  // namespace
 
 void register_conditions(bt::Factory<RobotContext>& f) {
@@ -267,17 +275,13 @@ void register_conditions(bt::Factory<RobotContext>& f) {
       {bt::number_param("window_s", "how long after GAME_ON the restart lasts")},
       "play has just resumed after a FREE_BALL",
       [](const RobotContext& c, const bt::Params& p, bool) {
-        const GameState& g = c.world->game;
-        return g.foul == Foul::GameOn && g.last_set_piece == Foul::FreeBall &&
-               g.since_command_s < p.get_double("window_s");
+        return resumed_after(c, p, Foul::FreeBall);
       });
   add(f, "PenaltyRestart",
       {bt::number_param("window_s", "how long after GAME_ON the kick lasts", "0.8")},
       "play has just resumed after a PENALTY_KICK of ours",
       [](const RobotContext& c, const bt::Params& p, bool) {
-        const GameState& g = c.world->game;
-        return g.foul == Foul::GameOn && g.last_set_piece == Foul::PenaltyKick &&
-               g.last_set_piece_ours && g.since_command_s < p.get_double("window_s");
+        return resumed_after(c, p, Foul::PenaltyKick) && c.world->game.last_set_piece_ours;
       });
 }
 
