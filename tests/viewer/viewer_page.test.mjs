@@ -17,6 +17,8 @@ import puppeteer from "puppeteer-core";
 
 const vsss = process.env.VSSS;
 assert.ok(vsss, "set VSSS to the vsss binary");
+const pacedRecord = process.env.PACED_RECORD;
+assert.ok(pacedRecord, "set PACED_RECORD to tests/viewer's viewer_paced_record");
 const shots = process.env.SCREENSHOTS || join(tmpdir(), "vsss-viewer-screenshots");
 mkdirSync(shots, { recursive: true });
 const dir = mkdtempSync(join(tmpdir(), "vsss-viewer-"));
@@ -252,18 +254,18 @@ test("a #frame= URL opens at that frame and team, and follows the frame shown", 
 });
 
 test("--follow shows the frames appended while the page is open, and scrubbing back pauses it", async () => {
-  // A full match takes the simulator about 10 s: its LOG.partial grows meanwhile.
+  // The match log recorded again at the pace of live play (60 frames a second, whatever the
+  // machine's speed: a simulation grows its log as fast as the machine plays, and on a fast one
+  // the match was over before the page had watched it grow), its first second at once.
   const growing = join(dir, "growing.vsslog");
-  const sim = spawn(vsss, ["simulate", "--seed", "9", "--duration", "600", "--yellow", "vsss",
-    "--blue", "vsss", "--out", growing], { stdio: "ignore" });
-  children.push(sim);
-  const partial = growing + ".partial";
+  const recorder = spawn(pacedRecord, [log, growing, "28", "60"], { stdio: "ignore" });
+  children.push(recorder);
   for (let i = 0; i < 200; ++i) {
-    try { if (readFileSync(partial).length > 0) break; } catch { /* not there yet */ }
+    try { if (readFileSync(growing).length > 0) break; } catch { /* not there yet */ }
     await new Promise((r) => setTimeout(r, 25));
   }
   await new Promise((r) => setTimeout(r, 300));  // a first commit
-  const live = await startView([partial, "--follow"]);
+  const live = await startView([growing, "--follow"]);
   const saved = url;
   url = live.url;
   try {
@@ -271,7 +273,7 @@ test("--follow shows the frames appended while the page is open, and scrubbing b
     const first = await shownFrame(page);
     assert.ok(await page.evaluate(() => window.vsssViewer.state.live), "a followed log opens live");
     // Live: the page shows newer frames as they are committed.
-    await page.waitForFunction((f) => window.vsssViewer.state.drawn.frame > f + 600, { timeout: 10000 }, first)
+    await page.waitForFunction((f) => window.vsssViewer.state.drawn.frame > f + 120, { timeout: 10000 }, first)
       .catch(async () => assert.fail(`still at frame ${await shownFrame(page)} (opened at ${first})`));
     await page.screenshot({ path: join(shots, "follow-live.png") });
     // One frame back: the view stays there while the recording goes on.
@@ -284,7 +286,7 @@ test("--follow shows the frames appended while the page is open, and scrubbing b
     });
     const held = await shownFrame(page);
     const known = await page.evaluate(() => window.vsssViewer.state.match.last_frame);
-    await page.waitForFunction((k) => window.vsssViewer.state.match.last_frame > k + 300, { timeout: 10000 }, known);
+    await page.waitForFunction((k) => window.vsssViewer.state.match.last_frame > k + 120, { timeout: 10000 }, known);
     assert.equal(await shownFrame(page), held);
     // Back to live.
     await page.click("#go-live");
@@ -294,7 +296,7 @@ test("--follow shows the frames appended while the page is open, and scrubbing b
     await page.close();
   } finally {
     url = saved;
-    sim.kill("SIGTERM");
+    recorder.kill("SIGTERM");
     live.child.kill("SIGTERM");
   }
 });
