@@ -32,16 +32,17 @@
         <FreeBallRestart/>
         <FreeBallFoulFollowLine/>
       </Sequence>
-      <!-- Not in the source design: with two opponents or more at a ball in a corner or against a
-           side wall the main keeps out of the heap, at the trained place between the ball and
-           the own goal, ready for the ball that comes out (spinning into a heap holds the robot
-           still; against a single opponent it spins, below). -->
+      <!-- Not in the source design: with two opponents or more within 0.3 m of a ball in a
+           corner or against a side wall the main keeps out of the heap, at the trained place
+           between the ball and the own goal, ready for the ball that comes out (spinning into a
+           heap holds the robot still, and the opponents arriving behind it pin it to the wall;
+           against a single opponent it spins, below). -->
       <Sequence name="Stay out of a heap">
         <Fallback name="Corner or side wall">
           <BallInCornerQuadrant/>
           <BallAgainstSideWall/>
         </Fallback>
-        <OpponentNearBall count="2"/>
+        <OpponentNearBall count="2" distance_m="0.30"/>
         <PositionAtOptimalPlace/>
       </Sequence>
       <!-- The design spins the ball out of a corner; a ball pinned against a side wall is played

@@ -386,10 +386,18 @@ TEST(Main, OurPenaltyKickDrivesFromTheRunUpThroughTheBallAtTheSideOfTheGoal) {
 
 // --- Spin Principal -------------------------------------------------------------------------
 
+// One opponent at most near the ball in these: with two the main keeps out of the heap instead
+// (tests/core/team/recovery_test.cpp).
+Scenario spin_scenario(Vec2 main, double main_heading, Vec2 assistant) {
+  Scenario s = main_scenario(main, main_heading, assistant);
+  s.opponent(1, {0.10, 0.30}, std::numbers::pi);
+  return s;
+}
+
 TEST(Main, SpinPrincipalComesToACornerBall) {
   const Vec2 ball{0.67, 0.55};
   const Vec2 me{0.40, 0.40};
-  Scenario s = main_scenario(me, (ball - me).angle_rad(), {-0.30, -0.30});
+  Scenario s = spin_scenario(me, (ball - me).angle_rad(), {-0.30, -0.30});
   s.ball(ball);
   s.tick();
   ASSERT_EQ(s.role(1), Role::Main);
@@ -416,7 +424,7 @@ TEST(Main, SpinPrincipalPushesToTheCentreInAnAttackingCornerElseForward) {
       {{-0.30, 0.625}, {0.0, -0.065}, {1.0, 0.0}},
   };
   for (const Case& c : cases) {
-    Scenario s = main_scenario(c.ball + c.offset, std::numbers::pi / 2, {0.0, 0.0});
+    Scenario s = spin_scenario(c.ball + c.offset, std::numbers::pi / 2, {0.0, 0.0});
     s.ball(c.ball);
     s.tick();
     ASSERT_EQ(s.role(1), Role::Main);

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "core/behaviours/progress_monitor.h"
@@ -189,22 +190,32 @@ TEST(ProgressMonitor, ASpinThatTurnsIsProgress) {
   EXPECT_FALSE(held_for_a_second({5.0, -5.0}).stuck({}, true));
 }
 
-// A ball against the side wall: with two opponents at it the main stays out of the heap (at the
-// trained place between the ball and the own goal) instead of spinning into it; against a single
-// opponent it spins, contesting the ball, and keeps spinning though held still.
+// A ball against the side wall: with two opponents within 0.3 m of it (at the ball, or the second
+// arriving behind the main, where it would pin the main to the wall) the main stays out of the
+// heap (at the trained place between the ball and the own goal) instead of spinning into it;
+// against a single opponent, or a second one farther off, it spins, contesting the ball, and keeps
+// spinning though held still.
 TEST(Recovery, TheMainStaysOutOfAHeapAtTheWallAndSpinsAgainstASingleOpponent) {
   const Vec2 ball{0.10, 0.625};
   const Vec2 me{0.10, 0.555};
-  for (const int opponents_at_ball : {2, 1}) {
-    SCOPED_TRACE(std::to_string(opponents_at_ball) + " opponents at the ball");
+  struct Case {
+    const char* what;
+    std::optional<Vec2> second;
+    bool stays_out;
+  };
+  for (const Case& c : {Case{"a second opponent at the ball", Vec2{0.01, 0.60}, true},
+                        Case{"a second arriving 0.26 m off", Vec2{0.10, 0.365}, true},
+                        Case{"a second 0.42 m off", Vec2{0.10, 0.205}, false},
+                        Case{"a single opponent", std::nullopt, false}}) {
+    SCOPED_TRACE(c.what);
     Scenario s =
         team_scenario({{-0.70, 0.0}, std::numbers::pi / 2}, {me, 1.0}, {{-0.40, -0.30}, 0.0});
     s.opponent(0, {0.19, 0.60}, std::numbers::pi);
-    if (opponents_at_ball == 2) s.opponent(1, {0.01, 0.60}, 0.0);
+    if (c.second) s.opponent(1, *c.second, std::numbers::pi / 2);
     s.ball(ball);
     s.tick();
     ASSERT_EQ(s.role(1), Role::Main);
-    if (opponents_at_ball == 2) {
+    if (c.stays_out) {
       EXPECT_TRUE(ticked_with(s.team(), s.robot(1), "OpponentNearBall", Status::Success));
       EXPECT_EQ(running_action(s.team(), s.robot(1)), "PositionAtOptimalPlace");
       continue;
