@@ -110,11 +110,14 @@ class ReversalCounter {
  public:
   explicit ReversalCounter(double threshold) : threshold_(threshold) {}
   void reset() { direction_ = 0; }
-  void add(double v) {
+  // Whether `v` completes a reversal.
+  bool add(double v) {
     const int d = v > threshold_ ? 1 : v < -threshold_ ? -1 : 0;
-    if (d == 0) return;
-    if (direction_ == -d) ++count_;
+    if (d == 0) return false;
+    const bool reversed = direction_ == -d;
+    if (reversed) ++count_;
     direction_ = d;
+    return reversed;
   }
   int count() const { return count_; }
 
@@ -321,6 +324,8 @@ QualityAnalysis QualityAnalysisBuilder::finish() const {
     q.team = team_of_order(t.order);
     q.robot_id = t.id;
     ReversalCounter travel(o.reversal_speed_mps);
+    const std::size_t first_reversal = out.reversals.size();
+    std::vector<int> reversal_index;  // each of this robot's reversals: its frame index
     int last_seg = -1;
     std::int64_t seen = 0, near_ball = 0, wall = 0;
     for (int i = 0; i < n; ++i) {
@@ -332,7 +337,20 @@ QualityAnalysis QualityAnalysisBuilder::finish() const {
         travel.reset();
         last_seg = s;
       }
-      if (auto v = velocity(i, h_reversal)) travel.add(v->dot(at(forward, i)));
+      if (auto v = velocity(i, h_reversal)) {
+        const double along = v->dot(at(forward, i));
+        if (travel.add(along)) {
+          const FrameRow& f = at(frames_, i);
+          out.reversals.push_back({.team = q.team,
+                                   .robot_id = q.robot_id,
+                                   .frame = f.number,
+                                   .time_s = f.time_s,
+                                   .place_m = p,
+                                   .speed_mps = along,
+                                   .role = std::nullopt});
+          reversal_index.push_back(i);
+        }
+      }
       const auto v = velocity(i, h_still);
       at(speed_sq, i) = v ? v->dot(*v) : kNaN;
       at(t.jam_still, i) = at(speed_sq, i) < jam_still_sq;
@@ -389,6 +407,8 @@ QualityAnalysis QualityAnalysisBuilder::finish() const {
         if (!in_play || (i > 0 && at(stretch, i - 1) != at(stretch, i))) reversals.reset();
         if (in_play) reversals.add(at(forward_radps, i));
       }
+      for (std::size_t k = 0; k < reversal_index.size(); ++k)
+        out.reversals[first_reversal + k].role = at(role, reversal_index[k]);
       q.commanded_reversals = reversals.count();
       q.commanded_reversals_per_min = per_min(reversals.count());
 
@@ -663,6 +683,18 @@ std::vector<Table> tables(const QualityAnalysis& quality) {
                           int_cell(e.last_frame), real_cell(e.start_s), real_cell(e.duration_s),
                           real_cell(e.place_m.x), real_cell(e.place_m.y)});
   out.push_back(std::move(stuck));
+
+  Table reversals{"quality_reversals",
+                  "Direction reversals: each frame at which a robot's travel along its heading "
+                  "turned the other way, with its role then (a team with traces)",
+                  {"team", "robot", "role", "frame", "time_s", "x_m", "y_m", "speed_mps"},
+                  {}};
+  for (const Reversal& r : quality.reversals)
+    reversals.rows.push_back({text_cell(to_string(r.team)), int_cell(r.robot_id),
+                              r.role ? text_cell(to_string(*r.role)) : Cell{}, int_cell(r.frame),
+                              real_cell(r.time_s), real_cell(r.place_m.x), real_cell(r.place_m.y),
+                              real_cell(r.speed_mps)});
+  out.push_back(std::move(reversals));
   return out;
 }
 

@@ -80,6 +80,19 @@ struct StuckEpisode {
   Role role = Role::Assistant;  // its role at the episode's first frame
 };
 
+// One direction reversal of a robot's travel (see RobotQuality::reversals): the frame at which
+// its velocity along the heading crossed to beyond the threshold the other way, for finding the
+// behaviours that rock it.
+struct Reversal {
+  TeamColor team = TeamColor::None;
+  int robot_id = 0;
+  std::int64_t frame = 0;
+  double time_s = 0.0;
+  Vec2 place_m;              // the robot's centre at that frame
+  double speed_mps = 0.0;    // along the heading: the sign is the new direction
+  std::optional<Role> role;  // its role at that frame, for a team with traces
+};
+
 struct QualityAnalysis {
   std::int64_t game_on_frames = 0;
   double game_on_s = 0.0;
@@ -87,9 +100,10 @@ struct QualityAnalysis {
   std::vector<TeamQuality> teams;    // yellow first; teams with a robot seen during play
   std::vector<JamEpisode> jams;      // in frame order
   std::vector<StuckEpisode> stuck;   // yellow first, by robot id, then in frame order
+  std::vector<Reversal> reversals;   // yellow first, by robot id, then in frame order
 };
 
-// quality_teams, quality_robots, quality_jams, quality_stuck.
+// quality_teams, quality_robots, quality_jams, quality_stuck, quality_reversals.
 std::vector<Table> tables(const QualityAnalysis& quality);
 
 }  // namespace vsss::analysis

@@ -149,6 +149,27 @@ TEST(AnalysisQuality, DrivingBackAndForthReversesTheTravelButTurningRoundDoesNot
   EXPECT_EQ(*turner.commanded_reversals, 0);  // -8/+8 is a turn: (l + r) / 2 = 0
   EXPECT_EQ(*turner.stuck_s, 0.0);            // it turned: progress
   EXPECT_EQ(team(q, TeamColor::Yellow).reversals_per_min.max, rocking.reversals_per_min);
+  // Each reversal listed, at a turn of the rocking robot's commands (every 30 frames, the travel
+  // following a few frames later), its sign the new direction, none for the turner.
+  std::vector<Reversal> listed;
+  for (const Reversal& r : q.reversals)
+    if (r.team == TeamColor::Yellow) listed.push_back(r);
+  ASSERT_EQ(listed.size(), 19u);
+  for (std::size_t k = 0; k < listed.size(); ++k) {
+    const Reversal& r = listed[k];
+    SCOPED_TRACE(k);
+    EXPECT_EQ(r.robot_id, 1);
+    const std::int64_t turn = 30 * static_cast<std::int64_t>(k + 1);
+    EXPECT_GE(r.frame, turn - 6);
+    EXPECT_LE(r.frame, turn + 6);
+    EXPECT_GT(r.speed_mps * (k % 2 == 0 ? -1.0 : 1.0), 0.05) << "the new direction";
+    EXPECT_NEAR(r.place_m.y, 0.2, 1e-9);
+    ASSERT_TRUE(r.role);
+  }
+  const auto csv = table_named(tables(q), "quality_reversals");
+  ASSERT_EQ(csv.rows.size(), q.reversals.size());
+  EXPECT_EQ(cell_text(csv.at(0, "robot")), "1");
+  EXPECT_EQ(cell_text(csv.at(0, "frame")), std::to_string(listed[0].frame));
 
   // Only speeds beyond the hysteresis count: at +-0.5 m/s, 0.3 m/s never flips.
   AnalysisOptions o;
