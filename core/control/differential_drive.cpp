@@ -68,12 +68,20 @@ WheelCommand steer(const Pose& pose, double direction_rad, double speed_mps, dou
   return wheels_from_twist(v, w, s);
 }
 
+// Which way the robot is moving along its heading (steer's moving_sign), from the velocity the
+// request carries (zero when the requester gave none: no hysteresis then).
+double moving_sign(const Pose& pose, const MotionRequest& r, const DriveSettings& s) {
+  const double along = r.velocity_mps.dot(pose.forward());
+  return along > s.moving_mps ? 1.0 : along < -s.moving_mps ? -1.0 : 0.0;
+}
+
 // Drives toward `aim`, forwards or backwards, slowing near `final_target`.
 WheelCommand drive_to(const Pose& pose, Vec2 aim, Vec2 final_target, double cruise_mps,
-                      bool allow_reverse, const DriveSettings& s) {
+                      bool allow_reverse, double moving_sign, const DriveSettings& s) {
   const double remaining = distance(pose.position_m, final_target);
   const double speed = cruise_mps * std::min(1.0, remaining / s.slow_radius_m + 0.15);
-  return steer(pose, (aim - pose.position_m).angle_rad(), speed, 0.0, allow_reverse, 0.0, s);
+  return steer(pose, (aim - pose.position_m).angle_rad(), speed, 0.0, allow_reverse, moving_sign,
+               s);
 }
 
 // Near the keep-out box (outside it), the part of `direction` into the box is taken away: the
@@ -115,9 +123,7 @@ WheelCommand approach(const Pose& pose, const MotionRequest& r, double cruise_mp
     }
   }
   if (aim_m) *aim_m = pose.position_m + Vec2::from_polar(s.lookahead_m, direction);
-  const double along = r.velocity_mps.dot(pose.forward());
-  const double moving_sign = along > s.moving_mps ? 1.0 : along < -s.moving_mps ? -1.0 : 0.0;
-  return steer(pose, direction, cruise_mps, curvature, r.allow_reverse, moving_sign, s);
+  return steer(pose, direction, cruise_mps, curvature, r.allow_reverse, moving_sign(pose, r, s), s);
 }
 
 WheelCommand align(const Pose& pose, double heading, const DriveSettings& s) {
@@ -157,7 +163,7 @@ WheelCommand follow(const Pose& pose, const MotionRequest& r, const DriveSetting
                            ? end
                            : pursuit_point(r.path_m, pose.position_m, s.lookahead_m);
       report(aim);
-      return drive_to(pose, aim, end, cruise, r.allow_reverse, s);
+      return drive_to(pose, aim, end, cruise, r.allow_reverse, moving_sign(pose, r, s), s);
     }
   }
   return {};

@@ -27,8 +27,8 @@ struct DriveSettings {
   double field_lookahead_s = 0.05;
   double curvature_step_m = 0.01;
   double min_turn_radius_m = 0.04;
-  // An approaching robot moving faster than moving_mps one way keeps that way until the field
-  // points reverse_hysteresis_rad past its side.
+  // A robot moving faster than moving_mps one way (the request's velocity_mps) keeps that way
+  // until the field, the path or the target is reverse_hysteresis_rad past its side.
   double moving_mps = 0.05;
   double reverse_hysteresis_rad = 0.35;
 };

@@ -32,6 +32,8 @@ struct MotionRequest {
   double approach_rad = 0.0;
   std::vector<UnivectorObstacle> obstacles;
   std::optional<KeepOutBox> keep_out;
+  // The robot's velocity (field frame). Approach: see above; Approach, GoTo and FollowPath: a
+  // robot moving one way keeps that way (DriveSettings::reverse_hysteresis_rad). Zero: none.
   Vec2 velocity_mps;
 
   static MotionRequest stop() { return {}; }

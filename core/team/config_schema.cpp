@@ -192,11 +192,12 @@ std::vector<ConfigKey> make_schema() {
           [](auto& v) -> auto& { return v.control.min_turn_radius_m; }),
       number(
           "control", "moving_mps", "m/s", 0, 5,
-          "an approaching robot moving faster than this one way (forwards or backwards) ...",
+          "a robot moving faster than this one way (forwards or backwards; every approach, and the "
+          "goalkeeper's and the assistant's paths and targets) ...",
           [](auto& v) -> auto& { return v.control.moving_mps; }),
       number(
           "control", "reverse_hysteresis_rad", "rad", 0, std::numbers::pi / 2,
-          "... keeps that way until the field points this far past its side",
+          "... keeps that way until the field, its path or its target is this far past its side",
           [](auto& v) -> auto& { return v.control.reverse_hysteresis_rad; }),
   };
   ConfigKey algorithm{"planning",

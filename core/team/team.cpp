@@ -161,6 +161,12 @@ const TickTrace& Team::tick(const Frame& frame, const RefereeCommand& referee) {
     rt.tree_ns = t_control - t_tree;
     if (me.present && roles[i] != Role::Goalkeeper)
       keep_out_of_own_goal_area(w.field, me.pose, behaviour_, ctx.motion);
+    // The goalkeeper and the assistant keep the way they are moving (the controller's
+    // drive-direction hysteresis, which approaches always have): the places they hold follow the
+    // ball, and a place near the robot's side would flip it forward and backward. The main plays
+    // the ball, and reversing at once when the ball has passed it wins it back sooner: with the
+    // hysteresis for every role the team lost more to univector (docs/control.md).
+    if (roles[i] != Role::Main) ctx.motion.velocity_mps = me.velocity_mps;
     rt.command =
         me.present ? follow(me.pose, ctx.motion, config_->control, &rt.target_m) : WheelCommand{};
     rt.control_ns = clock_.now_ns() - t_control;

@@ -84,6 +84,34 @@ TEST(Follow, TargetBehindDrivesBackwards) {
   }
 }
 
+// A target a little behind the robot's side: standing, it backs toward it; moving forward (the
+// request's velocity), it keeps forward and turns, until the target is reverse_hysteresis_rad past
+// the side; moving backward, it keeps backing.
+TEST(Follow, AMovingRobotKeepsItsWayToATargetNearItsSide) {
+  const Pose p{{0.0, 0.0}, 0.0};
+  const double past_side = std::numbers::pi / 2 + 0.2;  // inside the 0.35 rad hysteresis
+  for (const auto kind : {MotionRequest::Kind::GoTo, MotionRequest::Kind::FollowPath}) {
+    SCOPED_TRACE(kind == MotionRequest::Kind::GoTo ? "GoTo" : "FollowPath");
+    MotionRequest m = MotionRequest::go_to(Vec2::from_polar(0.3, past_side));
+    if (kind == MotionRequest::Kind::FollowPath) {
+      m.kind = kind;
+      m.path_m = {p.position_m, m.target_m};
+    }
+    EXPECT_LT(forward_mps(follow(p, m, kDrive)), -0.01) << "standing: backs";
+    m.velocity_mps = {0.3, 0.0};
+    const WheelCommand ahead = follow(p, m, kDrive);
+    EXPECT_GE(forward_mps(ahead), 0.0) << "moving forward: keeps forward";
+    EXPECT_GT(turn_radps(ahead), 5.0) << "and turns toward the target";
+    m.velocity_mps = {-0.3, 0.0};
+    EXPECT_LT(forward_mps(follow(p, m, kDrive)), -0.01) << "moving backward: keeps backing";
+    // Beyond the hysteresis it reverses though moving forward.
+    m.velocity_mps = {0.3, 0.0};
+    m.target_m = Vec2::from_polar(0.3, std::numbers::pi / 2 + 0.5);
+    if (kind == MotionRequest::Kind::FollowPath) m.path_m = {p.position_m, m.target_m};
+    EXPECT_LT(forward_mps(follow(p, m, kDrive)), -0.01) << "far past the side";
+  }
+}
+
 TEST(Follow, NoReverseWhenForbidden) {
   MotionRequest m = MotionRequest::go_to({-0.5, 0.0});
   m.allow_reverse = false;
