@@ -13,8 +13,9 @@ class PositionAtOptimalPlace final : public StrategyAction {
  protected:
   bt::Status tick(bt::TickRecorder*) override {
     const Pose p = ctx().assistant_positions->query(ctx().ball().position_m);
-    ctx().plan_and_follow(p.position_m, "PositionAtOptimalPlace",
-                          {.avoid_ball = true, .final_heading_rad = p.heading_rad});
+    ctx().plan_and_follow(
+        p.position_m, "PositionAtOptimalPlace",
+        {.avoid_ball = true, .final_heading_rad = p.heading_rad, .wait_when_boxed_in = true});
     return bt::Status::Running;
   }
 };

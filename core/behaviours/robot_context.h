@@ -68,6 +68,9 @@ struct RobotContext {
     bool avoid_own_goal_area = true;  // every robot but the goalkeeper
     std::optional<double> final_heading_rad;
     double speed_mps = 0.0;
+    // Stop, rather than turn on the spot, when the planner finds no way out (a robot holding a
+    // place: against chasers at a wall it would turn its wheels for seconds and not move).
+    bool wait_when_boxed_in = false;
   };
   // Plans with RRT from the robot to `goal_m` (recording the call in the trace) and sets this
   // tick's motion to follow the path.

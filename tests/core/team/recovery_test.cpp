@@ -262,5 +262,41 @@ TEST(Recovery, AHeldSpinBacksOffWhereTheTreeAsks) {
   EXPECT_LT(s.motion(1).velocity_mps.dot(ball - me), 0.0) << "backs into the ball";
 }
 
+// The assistant at the side wall with opponents round it: every obstacle grown by the clearance,
+// the planner finds no way out (the call unsolved, its path the point where the robot stands), and
+// the assistant waits there, wheels still, instead of turning on the spot toward its place's
+// heading, which the wall and the robots beside it do not let it do. With the way open it goes.
+TEST(Recovery, ABoxedInAssistantWaitsInsteadOfTurningOnTheSpot) {
+  const Pose assistant{{0.40, 0.605}, -1.8};
+  const Vec2 ball{0.05, -0.25};
+  for (const bool boxed_in : {true, false}) {
+    SCOPED_TRACE(boxed_in ? "boxed in" : "the way open");
+    Scenario s =
+        team_scenario({{-0.70, 0.0}, std::numbers::pi / 2}, {{-0.05, -0.25}, 0.0}, assistant);
+    if (boxed_in) {
+      s.opponent(0, {0.39, 0.53}, 1.35).opponent(1, {0.31, 0.60}, 0.8);
+      s.opponent(2, {0.48, 0.53}, 1.35);
+    }
+    s.ball(ball);
+    s.tick();
+    ASSERT_EQ(s.role(2), Role::Assistant)
+        << to_string(s.role(0)) << " " << to_string(s.role(1)) << " " << to_string(s.role(2));
+    const RobotTrace& r = s.robot(2);
+    ASSERT_EQ(running_action(s.team(), r), "PositionAtOptimalPlace");
+    ASSERT_EQ(r.rrt_calls.size(), 1u);
+    const RrtCall& call = r.rrt_calls[0];
+    if (boxed_in) {
+      ASSERT_FALSE(call.solved);
+      ASSERT_FALSE(call.path_m.empty());
+      EXPECT_LT(distance(call.path_m.back(), call.start_m), 0.02) << "a way out was found";
+      EXPECT_EQ(r.command.left_radps, 0.0);
+      EXPECT_EQ(r.command.right_radps, 0.0);
+    } else {
+      EXPECT_GT(std::abs(r.command.left_radps) + std::abs(r.command.right_radps), 5.0)
+          << "does not go to its place";
+    }
+  }
+}
+
 }  // namespace
 }  // namespace vsss::testing
