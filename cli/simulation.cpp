@@ -101,8 +101,13 @@ nlohmann::ordered_json spread_json(const analysis::RobotSpread& s) {
   return {{"mean", s.mean}, {"max", s.max}};
 }
 
-// The team figures of docs/analysis.md's quality_teams; null where the team has no traces.
-nlohmann::ordered_json quality_json(const analysis::TeamQuality& t) {
+// The team figures of docs/analysis.md's quality_teams, and each robot's of quality_robots; null
+// where the team has no traces.
+nlohmann::ordered_json quality_json(const analysis::TeamQuality& t,
+                                    const std::vector<analysis::RobotQuality>& robots) {
+  auto optional = [](const std::optional<double>& v) -> nlohmann::ordered_json {
+    return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+  };
   nlohmann::ordered_json j;
   j["robots"] = t.robots;
   j["reversals_per_min"] = spread_json(t.reversals_per_min);
@@ -112,6 +117,19 @@ nlohmann::ordered_json quality_json(const analysis::TeamQuality& t) {
   j["wall_pct"] = spread_json(t.wall_pct);
   j["stationary_near_ball_pct"] = spread_json(t.stationary_near_ball_pct);
   j["jams"] = {{"count", t.jams}, {"seconds", t.jam_s}};
+  j["per_robot"] = nlohmann::ordered_json::array();
+  for (const analysis::RobotQuality& r : robots) {
+    if (r.team != t.team) continue;
+    j["per_robot"].push_back(
+        {{"robot", r.robot_id},
+         {"seen_s", r.seen_s},
+         {"reversals_per_min", r.reversals_per_min},
+         {"commanded_reversals_per_min", optional(r.commanded_reversals_per_min)},
+         {"stuck_pct", optional(r.stuck_pct)},
+         {"wall_pct", r.wall_pct},
+         {"stationary_near_ball_pct", r.stationary_near_ball_pct},
+         {"jams", r.jams}});
+  }
   return j;
 }
 
@@ -189,7 +207,7 @@ nlohmann::ordered_json result_json(const SimulationResult& r, const std::string&
   j["game_on_s"] = r.quality.game_on_s;
   j["quality"] = nlohmann::ordered_json::object();
   for (const analysis::TeamQuality& t : r.quality.teams)
-    j["quality"][to_string(t.team)] = quality_json(t);
+    j["quality"][to_string(t.team)] = quality_json(t, r.quality.robots);
   j["roles"] = nlohmann::ordered_json::object();
   for (const analysis::TeamSwitchRate& t : r.roles.rates)
     j["roles"][to_string(t.team)] = {{"switches", t.switches},

@@ -11,9 +11,22 @@ b=$("$vsss" simulate --seed 5 --duration 20 --yellow vsss --blue chaser --json -
 for key in '"score":{"yellow":' '"fouls":' '"frames":1200' '"wall_s":' '"real_time_factor":' \
            '"game_on_s":' '"quality":{"yellow":{"robots":3,"reversals_per_min":{"mean":' \
            '"stuck_pct":{"mean":' '"blue":{"robots":3,' '"commanded_reversals_per_min":null' \
-           '"jams":{"count":' '"tick_ms":{"yellow":{"median":' '"roles":{"yellow":{"switches":'; do
+           '"jams":{"count":' '"per_robot":[{"robot":0,"seen_s":' '"stuck_pct":null,"wall_pct":' \
+           '"tick_ms":{"yellow":{"median":' '"roles":{"yellow":{"switches":'; do
   echo "$a" | grep -qF "$key" || { echo "missing $key in $a"; exit 1; }
 done
+# Each robot's figures, three a team, and the team's mean is theirs.
+python3 - "$a" <<'PY' || exit 1
+import json, sys
+q = json.loads(sys.argv[1])["quality"]
+for team in ("yellow", "blue"):
+    robots = q[team]["per_robot"]
+    assert [r["robot"] for r in robots] == [0, 1, 2], robots
+    mean = sum(r["reversals_per_min"] for r in robots) / 3
+    assert abs(mean - q[team]["reversals_per_min"]["mean"]) < 1e-9, (team, mean)
+stuck = [r["stuck_pct"] for r in q["yellow"]["per_robot"]]
+assert abs(max(stuck) - q["yellow"]["stuck_pct"]["max"]) < 1e-9, stuck
+PY
 hash_of() { echo "$1" | sed -E 's/.*"final_state_hash":([0-9]+).*/\1/'; }
 [ "$(hash_of "$a")" = "$(hash_of "$b")" ] || { echo "same seed, different matches"; exit 1; }
 [ -s "$dir/a.vsslog" ] || { echo "no log written"; exit 1; }
