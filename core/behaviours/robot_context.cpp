@@ -48,10 +48,9 @@ void RobotContext::plan_and_follow(Vec2 goal_m, const char* purpose, const PathO
   // out, and the path ends where the robot stands, so following it would only turn the robot on
   // the spot toward the final heading, which the robots and the wall hold still. Where the caller
   // asks, it waits instead, until the robots move and a way opens.
-  constexpr double kNoProgressM = 0.02;
+  constexpr double kWhereItStandsM = 0.02;
   if (o.wait_when_boxed_in && !call.solved && !call.path_m.empty() &&
-      distance(call.path_m.back(), me.pose.position_m) < kNoProgressM &&
-      distance(call.path_m.back(), goal_m) > distance(me.pose.position_m, goal_m) - kNoProgressM)
+      distance(call.path_m.back(), me.pose.position_m) < kWhereItStandsM)
     m = MotionRequest::stop();
   motion = m;
   if (trace) trace->rrt_calls.push_back(std::move(call));
