@@ -331,13 +331,23 @@ std::optional<std::vector<RoleSince>> recorded_roles(const MatchLogReader& log, 
   return roles;
 }
 
-// Ticks `rx` over the frames of `log` from `from` to `frame`; the trace of `frame`.
-std::optional<TickTrace> tick_through(const MatchLogReader& log, Reexecution& rx, std::int64_t from,
+// Ticks `rx` over the frames of `log` from `from` to `frame`; the trace of `frame`. The frames
+// from `prime_from` to `from` only prime its world model, with the commands the record shows.
+std::optional<TickTrace> tick_through(const MatchLogReader& log, Reexecution& rx,
+                                      std::int64_t prime_from, std::int64_t from,
                                       std::int64_t frame, std::int64_t& ticked) {
   std::optional<TickTrace> out;
+  std::vector<SentCommand> sent;
   try {
     log.for_each_frame([&](const Frame& f) {
-      if (f.number < from) return;
+      if (f.number < prime_from) return;
+      if (f.number < from) {
+        sent.clear();
+        if (const auto t = log.trace(rx.team().setup().color, f.number))
+          for (const RobotTrace& r : t->robots) sent.push_back({r.robot_id, r.command});
+        rx.team().observe(f, log.referee_at(f.number), sent);
+        return;
+      }
       if (f.number > frame) throw StopScan{};
       const TickTrace& t = rx.tick(f, log.referee_at(f.number));
       ++ticked;
@@ -353,6 +363,10 @@ std::optional<TickTrace> tick_through(const MatchLogReader& log, Reexecution& rx
 
 }  // namespace
 
+std::int64_t quick_start_frames(const WarmStartSettings& warm, const TeamConfig& config) {
+  return std::max<std::int64_t>(warm.settle_frames, 2 * config.world.memory_frames());
+}
+
 std::optional<Regeneration> regenerate_at(const std::string& path, TeamColor team,
                                           std::int64_t frame, const Clock& clock,
                                           const WarmStartSettings& warm) {
@@ -362,10 +376,8 @@ std::optional<Regeneration> regenerate_at(const std::string& path, TeamColor tea
   if (!recorded || !head.frame(frame) || head.last_frame() != frame) return std::nullopt;
   const auto config = recorded_config(head.metadata(), team);
   const double min_role_time_s = config->coach.min_role_time_s;
-  // The world model forgets everything older than its memory_frames() (core/world/kalman_track.h):
-  // a start that far back at least reproduces its state, whatever its configuration.
   WarmStartSettings settle = warm;
-  settle.settle_frames = std::max<std::int64_t>(warm.settle_frames, config->world.memory_frames());
+  settle.settle_frames = quick_start_frames(warm, *config);
 
   // The start that sees the referee command in force and the last set piece begin, and, when
   // that is far back, first a start only settle_frames before: the commands' timing matters
@@ -378,8 +390,11 @@ std::optional<Regeneration> regenerate_at(const std::string& path, TeamColor tea
   starts.push_back(safe);
   // A second of frames at 60 Hz before the start, for the coach's last switches; more is read
   // when the log's frames come slower.
-  const std::int64_t lookback =
-      static_cast<std::int64_t>(std::ceil(min_role_time_s * kCameraRateHz * 2.0)) + 2;
+  // ... and the world model's memory, which the frames before the start prime
+  // (Team::observe).
+  const std::int64_t prime = config->world.memory_frames();
+  const std::int64_t lookback = std::max<std::int64_t>(
+      prime, static_cast<std::int64_t>(std::ceil(min_role_time_s * kCameraRateHz * 2.0)) + 2);
   if (starts.back() > 0) {
     const MatchLogReader window =
         MatchLogReader::open(path, ReadWindow{starts.back() - lookback, frame});
@@ -392,7 +407,8 @@ std::optional<Regeneration> regenerate_at(const std::string& path, TeamColor tea
       Regeneration r;
       r.from_frame = from;
       r.warm = true;
-      auto t = tick_through(window, rx, from, frame, r.frames_ticked);
+      auto t = tick_through(window, rx, std::max(window.first_frame(), from - prime), from, frame,
+                            r.frames_ticked);
       if (t && !first_difference(*recorded, *t)) {
         r.trace = std::move(*t);
         return r;
@@ -405,7 +421,7 @@ std::optional<Regeneration> regenerate_at(const std::string& path, TeamColor tea
   Reexecution rx(whole.metadata(), team, config, true, clock);
   Regeneration r;
   r.from_frame = whole.first_frame();
-  auto t = tick_through(whole, rx, r.from_frame, frame, r.frames_ticked);
+  auto t = tick_through(whole, rx, r.from_frame, r.from_frame, frame, r.frames_ticked);
   if (!t) return std::nullopt;
   r.trace = std::move(*t);
   return r;

@@ -149,11 +149,16 @@ struct Regeneration {
 // Opens the log at `path` itself, reading only the frames it needs. Nullopt when the log holds
 // no complete frame `frame` or no strategy team of that colour.
 struct WarmStartSettings {
-  // The quick start, and the least any start settles; never less than the recorded
-  // configuration's world.memory_frames().
+  // The quick start, and the least any start settles; never less than twice the recorded
+  // configuration's world.memory_frames() (quick_start_frames).
   std::int64_t settle_frames = 120;
   std::int64_t quick_when_further_than = 600;  // frames beyond settle_frames
 };
+// How far before the frame the quick warm start begins: settle_frames, and at least twice the
+// world model's memory: its frames before the start prime it (Team::observe), and the delay
+// estimate (core/world/delay_estimator.h) reads the commands the re-executed team sends for as
+// long again, a difference at the start echoing that long.
+std::int64_t quick_start_frames(const WarmStartSettings& warm, const TeamConfig& config);
 std::optional<Regeneration> regenerate_at(const std::string& path, TeamColor team,
                                           std::int64_t frame, const Clock& clock,
                                           const WarmStartSettings& warm = {});

@@ -337,6 +337,28 @@ std::vector<ConfigKey> make_schema() {
           "frames between sending a wheel command and its first effect (FIRASim: 2; our "
           "simulator's `firasim` profile: 1, `legacy`: 0)",
           [](auto& v) -> auto& { return v.world.command_delay_frames; }),
+      boolean(
+          "world", "estimate_delay",
+          "measure the horizon (latency plus dead time) from the own robots' response to their "
+          "commands, the two figures above its prior (core/world/delay_estimator.h)",
+          [](auto& v) -> auto& { return v.world.delay.estimate; }),
+      integer(
+          "world", "delay_max_frames", "frames", 0, kMaxHorizonFrames,
+          "the estimate's candidates: 0 to this many frames",
+          [](auto& v) -> auto& { return v.world.delay.max_frames; }),
+      integer(
+          "world", "delay_window_frames", "frames", 1, 600,
+          "the estimate weighs the evidence of this many frames",
+          [](auto& v) -> auto& { return v.world.delay.window_frames; }),
+      number(
+          "world", "delay_prior_cost", "", 0, 1000,
+          "the estimate's cost per frame away from the configured horizon (what keeps it without "
+          "evidence)",
+          [](auto& v) -> auto& { return v.world.delay.prior_cost; }),
+      integer(
+          "world", "delay_lead_frames", "frames", 0, kMaxHorizonFrames,
+          "the state is predicted this many frames past the measured delay",
+          [](auto& v) -> auto& { return v.world.delay.lead_frames; }),
       integer(
           "world", "filter_memory_frames", "frames", 10, 3600,
           "each of a track's two filters restarts this often (the memory bound of "

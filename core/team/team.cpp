@@ -182,6 +182,13 @@ const TickTrace& Team::tick(const Frame& frame, const RefereeCommand& referee) {
   return tr;
 }
 
+void Team::observe(const Frame& frame, const RefereeCommand& referee,
+                   std::span<const SentCommand> sent) {
+  follow_half(referee.half);
+  world_.update(frame, referee);
+  world_.commands_sent(frame.number, sent);
+}
+
 std::vector<PlacedRobot> Team::placement(const RefereeCommand& command, const Frame& frame) const {
   const FieldGeometry& f = config_->field;
   const TeamFrame side =

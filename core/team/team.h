@@ -6,6 +6,7 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "core/bt/bt.h"
@@ -59,6 +60,12 @@ class Team {
   // forget every frame older than world.memory_frames() and restart at each new referee command
   // (core/world/kalman_track.h), and the warm start begins before the referee command in force.
   void resume_roles(const std::vector<RoleSince>& roles) { coach_.resume(roles); }
+  // Replay's warm start, before its first tick: the world model sees a recorded frame and the
+  // commands recorded after it, and nothing decides. What the model remembers of the frames
+  // before the start (the delay estimate's commands above all, core/world/delay_estimator.h)
+  // is then what the recording team had.
+  void observe(const Frame& frame, const RefereeCommand& referee,
+               std::span<const SentCommand> sent);
 
   const TeamSetup& setup() const { return setup_; }
   const TeamConfig& config() const { return *config_; }

@@ -4,27 +4,9 @@
 #include <cmath>
 
 #include "core/geometry/angle.h"
+#include "core/world/wheel_model.h"
 
 namespace vsss {
-
-namespace {
-
-// One wheel's ground speed after `dt` of driving toward `target` (both m/s): it slows at `brake`
-// while its speed shrinks or reverses, and speeds up at `accel` away from zero.
-double wheel_step(double v, double target, double dt, double accel, double brake) {
-  double left_s = dt;
-  if (v != 0.0 && (target * v <= 0.0 || std::abs(target) < std::abs(v))) {
-    // Slowing: toward the target if it lies on the same side, else toward zero first.
-    const double goal = target * v > 0.0 ? target : 0.0;
-    const double need_s = std::abs(v - goal) / brake;
-    if (need_s >= left_s) return v + (goal > v ? 1.0 : -1.0) * brake * left_s;
-    v = goal;
-    left_s -= need_s;
-  }
-  return v + std::clamp(target - v, -accel * left_s, accel * left_s);
-}
-
-}  // namespace
 
 TrackSettings WorldModelSettings::ball_track(const FieldGeometry& field) const {
   TrackSettings t;
@@ -66,7 +48,10 @@ WorldModel::WorldModel(const FieldGeometry& field, TeamColor color, bool defends
       frame_(TeamFrame::defending_positive_x(defends_positive_x)),
       settings_(settings),
       robot_track_(settings.robot_track()),
-      ball_(settings.ball_track(field)) {
+      ball_(settings.ball_track(field)),
+      delay_(settings.delay, settings.drive(),
+             std::max(0, settings.horizon_frames() - settings.delay.lead_frames)),
+      horizon_(settings.horizon_frames()) {
   state_.field = field;
 }
 
@@ -88,7 +73,7 @@ void WorldModel::update_ball(const BallObservation& obs, std::int64_t frame, dou
   const TrackVerdict v = ball_.update(frame, time_s, seen ? &d : nullptr, gate_open, restart);
   counters_.outliers_ball += v == TrackVerdict::Outlier;
   counters_.jumps_ball += v == TrackVerdict::Jump;
-  const TrackEstimate e = ball_.predicted(step_s_, settings_.horizon_frames());
+  const TrackEstimate e = ball_.predicted(step_s_, horizon_);
   BallState& b = state_.ball;
   b.present = e.present;
   b.frames_unseen = e.frames_unseen;
@@ -100,7 +85,7 @@ void WorldModel::update_ball(const BallObservation& obs, std::int64_t frame, dou
 TrackEstimate WorldModel::predicted_own(const Robot& r, std::int64_t frame) const {
   // The commands sent in the last horizon frames have not all acted yet when this frame's image
   // was taken: the one sent at frame - H + j drives the j-th step ahead.
-  const int h = settings_.horizon_frames();
+  const int h = horizon_;
   TrackEstimate e = r.track.estimate();
   if (!e.present || h == 0) return e;
   const double b = settings_.half_track_m, radius = settings_.wheel_radius_m, dt = step_s_;
@@ -170,8 +155,7 @@ void WorldModel::update_team(std::vector<Robot>& robots, std::vector<RobotState>
     const TrackVerdict v = r.track.update(frame, time_s, seen ? &d : nullptr, gate_open, restart);
     counters_.outliers_robots += v == TrackVerdict::Outlier;
     counters_.jumps_robots += v == TrackVerdict::Jump;
-    const TrackEstimate e =
-        own ? predicted_own(r, frame) : r.track.predicted(step_s_, settings_.horizon_frames());
+    const TrackEstimate e = own ? predicted_own(r, frame) : r.track.predicted(step_s_, horizon_);
     RobotState& s = states[i];
     s.present = e.present;
     s.frames_unseen = e.frames_unseen;
@@ -191,6 +175,7 @@ void WorldModel::commands_sent(std::int64_t frame, std::span<const SentCommand> 
                                                kMaxHorizonFrames);
     it->command_frame[slot] = frame;
     it->command[slot] = c.command;
+    delay_.command_sent(c.robot_id, frame, c.command);
   }
 }
 
@@ -232,6 +217,13 @@ const WorldState& WorldModel::update(const Frame& frame, const RefereeCommand& r
   const bool gate_open = referee.foul != Foul::GameOn;
   state_.frame = frame.number;
   state_.time_s = frame.time_s;
+  if (settings_.delay.estimate) {
+    for (const RobotObservation& o : frame.team(color_))
+      if (o.seen && valid(o.pose.position_m) && std::isfinite(o.pose.heading_rad))
+        delay_.detected(o.id, frame.number, frame.time_s, o.pose);
+    delay_.end_frame(frame.number);
+    horizon_ = std::min(delay_.horizon_frames() + settings_.delay.lead_frames, kMaxHorizonFrames);
+  }
   update_ball(frame.ball, frame.number, frame.time_s, gate_open, restart);
   update_team(allies_, state_.allies, frame.team(color_), true, frame.number, frame.time_s,
               gate_open, restart);

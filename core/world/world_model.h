@@ -16,6 +16,7 @@
 //   frame can change (the teams change ends at half time) without disturbing them.
 // docs/world-model.md gives the models, the numbers and the rules.
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -23,6 +24,7 @@
 
 #include "core/control/wheel_command.h"
 #include "core/referee/referee_command.h"
+#include "core/world/delay_estimator.h"
 #include "core/world/frame.h"
 #include "core/world/kalman_track.h"
 #include "core/world/team_frame.h"
@@ -40,6 +42,9 @@ struct WorldModelSettings {
   int command_delay_frames = 0;   // frames between sending a wheel command and its effect
   int filter_memory_frames = 60;  // each filter restarts this often (replay's warm start)
   int confirm_frames = 2;         // consistent detections outside the gate that make a jump real
+  // The horizon measured from the own robots' response instead (core/world/delay_estimator.h);
+  // the configured one is its prior.
+  DelaySettings delay;
 
   // The ball (measurement and process noise, gate, model).
   double ball_position_sigma_m = 0.002;
@@ -67,11 +72,18 @@ struct WorldModelSettings {
   double wheel_radius_m = 0.020;   // from the "control" section
   double half_track_m = 0.040;     // from the "control" section
 
-  // Frames ahead the strategy's state is predicted.
+  // Frames ahead the strategy's state is predicted, as configured.
   int horizon_frames() const { return vision_latency_frames + command_delay_frames; }
   // How far back a frame (or a command sent) can still change the state: a warm start must begin
   // at least this many frames before the frame it wants to reproduce.
-  int memory_frames() const { return filter_memory_frames + horizon_frames(); }
+  int memory_frames() const {
+    return delay.estimate ? std::max(filter_memory_frames + delay.max_frames + delay.lead_frames,
+                                     DelayEstimator::memory_frames(delay))
+                          : filter_memory_frames + horizon_frames();
+  }
+  DriveModel drive() const {
+    return {robot_accel_mps2, robot_brake_mps2, wheel_radius_m, half_track_m};
+  }
   TrackSettings ball_track(const FieldGeometry& field) const;
   TrackSettings robot_track() const;
 };
@@ -107,6 +119,8 @@ class WorldModel {
 
   const WorldState& state() const { return state_; }
   const WorldModelCounters& counters() const { return counters_; }
+  // Frames ahead the last state was predicted: the configured horizon, or the estimate.
+  int horizon_frames() const { return horizon_; }
   const WorldModelSettings& settings() const { return settings_; }
 
   TeamColor color() const { return color_; }
@@ -152,6 +166,8 @@ class WorldModel {
   std::vector<Robot> allies_, opponents_;  // in id order, like the state's
   bool has_previous_ = false;
   double step_s_ = 1.0 / 60.0;  // the last frame period, for the prediction ahead
+  DelayEstimator delay_;
+  int horizon_ = 0;
   RefereeCommand last_command_;
   std::optional<Foul> pending_set_piece_;  // given, its GAME_ON not yet come
   bool pending_set_piece_ours_ = false;

@@ -15,8 +15,12 @@ trap 'rm -rf "$dir"' EXIT
 log=$dir/m.vsslog
 "$vsss" simulate --seed 1 --duration 10 --yellow vsss --blue chaser --out "$log" >/dev/null ||
   fail "simulate"
-# Frame 533: yellow's robot 1 has just switched from main to assistant (role_switches.csv).
-frame=533
+# A frame where yellow's robot 1 plays assistant, after the kick-off (the log's plain columns).
+frame=$(sqlite3 "$log" "SELECT t.frame FROM ticks t JOIN team_colors c ON c.team = t.team
+  JOIN roles r ON r.name = 'assistant' WHERE c.color = 'yellow' AND t.frame > 300 AND
+  ((t.robot0 = 1 AND t.role0 = r.role) OR (t.robot1 = 1 AND t.role1 = r.role) OR
+   (t.robot2 = 1 AND t.role2 = r.role)) ORDER BY t.frame LIMIT 1")
+[ -n "$frame" ] || fail "no frame with yellow's robot 1 as assistant"
 
 # PDF: 8.5 cm = 240.945 pt wide by default; 6 cm = 170.079 pt when asked.
 "$vsss" figure "$log" --frame $frame --out "$dir/field.pdf" >/dev/null || fail "field pdf"
@@ -93,7 +97,7 @@ cmp -s "$dir/want" "$dir/got" || fail "statuses differ: want $(cat "$dir/want") 
 # vertices and edges the log records: a dot for each vertex and a line for each edge in the
 # call's group, at the first of the match's frames where yellow's robot grew a tree.
 rrt=
-for f in $(seq 20 20 580); do
+for f in $(seq 10 10 590) $(seq 5 10 595); do
   "$vsss" replay inspect "$log" --frame $f --team yellow --json >"$dir/r.json" || fail "inspect $f"
   rrt=$(grep -oE '"robot":[0-9]+,"role"|"tree_vertices":[0-9]+,"tree_edges":[0-9]+' "$dir/r.json" |
     awk -F'[:,]' '/robot/ {r = $2; k = -1} /tree_vertices/ {++k; if ($2 > 3) {print r, k, $2, $4; exit}}')

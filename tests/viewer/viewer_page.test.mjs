@@ -84,7 +84,7 @@ async function press(page, key, shift = false) {
 }
 
 before(async () => {
-  execFileSync(vsss, ["simulate", "--seed", "4", "--duration", "30", "--yellow", "vsss",
+  execFileSync(vsss, ["simulate", "--seed", "5", "--duration", "30", "--yellow", "vsss",
     "--blue", "vsss", "--out", log], { stdio: "ignore" });
   const first = await startView([log]);
   const timing = await (await fetch(first.url + "api/timing")).json();

@@ -20,9 +20,11 @@ TeamConfig load_config(const std::vector<std::string>& overrides,
                        const std::map<std::string, std::string>& replace) {
   ConfigFiles files = load_team_config("config").files;
   // A scenario's frames show the world as it is, and a command acts at once (drive_allies): no
-  // latency to compensate, whatever the shipped configuration expects of a camera and a radio.
+  // latency to compensate, whatever the shipped configuration expects of a camera and a radio,
+  // and none to measure (its robots have no drive to read a delay off).
   apply_override(files, "world.vision_latency_frames=0");
   apply_override(files, "world.command_delay_frames=0");
+  apply_override(files, "world.estimate_delay=false");
   for (const std::string& o : overrides) apply_override(files, o);
   for (const auto& [name, text] : replace) files[name] = text;
   return team_config_from_files(files, "config");

@@ -31,11 +31,18 @@ TEST(WorldConfig, TheShippedNumbersReachTheWorldModel) {
         ConfigFiles f = shipped_config_files();
         apply_override(f, "world.vision_latency_frames=2");
         apply_override(f, "world.command_delay_frames=2");
+        apply_override(f, "world.estimate_delay=false");
         return f;
       }(),
       "config");
   EXPECT_EQ(later.world.horizon_frames(), 4);
   EXPECT_EQ(later.world.memory_frames(), 64);
+  // The shipped configuration measures the delay: its memory is the estimate's window and runs
+  // (core/world/delay_estimator.h), longer than a filter's.
+  EXPECT_TRUE(c.world.delay.estimate);
+  EXPECT_EQ(c.world.delay.lead_frames, 1);
+  EXPECT_EQ(c.world.memory_frames(), DelayEstimator::memory_frames(c.world.delay));
+  EXPECT_GT(c.world.memory_frames(), c.world.filter_memory_frames + c.world.horizon_frames());
 }
 
 TEST(WorldConfig, EveryBadValueIsNamed) {

@@ -341,9 +341,10 @@ TEST_F(ReexecutionTest, AWarmStartRegeneratesTheTreesOfTheWholeReexecution) {
       const auto fast = regenerate_at(path(), team, frame, clock_);
       const auto full = regenerate(log, team, frame, clock_);
       ASSERT_TRUE(fast && full);
-      const std::int64_t safe = warm_start_frame(log.referee_commands(), frame);
+      const std::int64_t quick = quick_start_frames({}, *recorded_config(log.metadata(), team));
+      const std::int64_t safe = warm_start_frame(log.referee_commands(), frame, quick);
       EXPECT_TRUE(fast->from_frame == safe ||
-                  (fast->from_frame == frame - 120 && safe < frame - 720))
+                  (fast->from_frame == frame - quick && safe < frame - quick - 600))
           << fast->from_frame;
       EXPECT_TRUE(fast->warm);
       EXPECT_EQ(fast->frames_ticked, frame - fast->from_frame + 1);
@@ -394,12 +395,14 @@ TEST_F(ReexecutionTest, AQuickWarmStartIsTriedFirstAndChecked) {
     const auto frames = late_frames_with_trees(log, team);
     ASSERT_FALSE(frames.empty());
     const std::int64_t frame = frames.back();
-    ASSERT_LT(warm_start_frame(log.referee_commands(), frame), frame - 120);
+    const std::int64_t before =
+        quick_start_frames({120, 0}, *recorded_config(log.metadata(), team));
+    ASSERT_LT(warm_start_frame(log.referee_commands(), frame), frame - before);
     const auto r = regenerate_at(path(), team, frame, clock_, {120, 0});
     const auto full = regenerate(log, team, frame, clock_);
     ASSERT_TRUE(r && full);
     EXPECT_TRUE(r->warm);
-    quick += r->from_frame == frame - 120;
+    quick += r->from_frame == frame - before;
     EXPECT_FALSE(first_difference(*full, r->trace));
     for (std::size_t i = 0; i < full->robots.size(); ++i)
       for (std::size_t c = 0; c < full->robots[i].rrt_calls.size(); ++c)
