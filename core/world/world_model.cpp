@@ -218,8 +218,10 @@ const WorldState& WorldModel::update(const Frame& frame, const RefereeCommand& r
   state_.frame = frame.number;
   state_.time_s = frame.time_s;
   if (settings_.delay.estimate) {
+    // The ids the tracks accept (update_team): a garbled id never becomes a robot to score.
     for (const RobotObservation& o : frame.team(color_))
-      if (o.seen && valid(o.pose.position_m) && std::isfinite(o.pose.heading_rad))
+      if (o.id >= 0 && o.id <= 255 && o.seen && valid(o.pose.position_m) &&
+          std::isfinite(o.pose.heading_rad))
         delay_.detected(o.id, frame.number, frame.time_s, o.pose);
     delay_.end_frame(frame.number);
     horizon_ = std::min(delay_.horizon_frames() + settings_.delay.lead_frames, kMaxHorizonFrames);
