@@ -5,18 +5,10 @@
 #include <cstdlib>
 
 #include "core/geometry/angle.h"
+#include "core/world/frame_ring.h"
 #include "core/world/wheel_model.h"
 
 namespace vsss {
-
-namespace {
-
-std::size_t slot(std::int64_t frame, std::size_t ring) {
-  const auto n = static_cast<std::int64_t>(ring);
-  return static_cast<std::size_t>(((frame % n) + n) % n);
-}
-
-}  // namespace
 
 int DelayEstimator::memory_frames(const DelaySettings& s) {
   // A run ending at the centre of the newest speed spans run_frames frames, its commands reach
@@ -47,23 +39,23 @@ DelayEstimator::Robot& DelayEstimator::robot(int id) {
 
 void DelayEstimator::detected(int robot_id, std::int64_t frame, double time_s, const Pose& pose) {
   if (!s_.estimate) return;
-  robot(robot_id).samples[slot(frame, ring_)] = {frame, time_s, pose};
+  robot(robot_id).samples[frame_slot(frame, ring_)] = {frame, time_s, pose};
 }
 
 void DelayEstimator::command_sent(int robot_id, std::int64_t frame, WheelCommand command) {
   if (!s_.estimate) return;
-  robot(robot_id).sent[slot(frame, ring_)] = {frame, command};
+  robot(robot_id).sent[frame_slot(frame, ring_)] = {frame, command};
 }
 
 const DelayEstimator::Speeds* DelayEstimator::speeds_at(const Robot& r, std::int64_t frame) const {
-  const Speeds& s = r.speeds[slot(frame, ring_)];
+  const Speeds& s = r.speeds[frame_slot(frame, ring_)];
   return s.frame == frame ? &s : nullptr;
 }
 
 WheelCommand DelayEstimator::sent_at(const Robot& r, std::int64_t frame) const {
   // No command known (before the team started, or a robot it did not command): zero speeds,
   // as the world model's prediction takes it.
-  const SentCommand& c = r.sent[slot(frame, ring_)];
+  const SentCommand& c = r.sent[frame_slot(frame, ring_)];
   return c.frame == frame ? c.command : WheelCommand{};
 }
 
@@ -73,13 +65,13 @@ double DelayEstimator::loss(double residual_mps) const {
 }
 
 void DelayEstimator::score_run(Robot& r, std::int64_t end_frame) {
-  Run& run = r.runs[slot(end_frame, ring_)];
+  Run& run = r.runs[frame_slot(end_frame, ring_)];
   run.end_frame = end_frame;
   run.cost.clear();
   const std::int64_t start = end_frame - s_.run_frames;
   const Speeds* first = speeds_at(r, start);
-  const Sample& a = r.samples[slot(end_frame + s_.speed_span_frames, ring_)];
-  const Sample& b = r.samples[slot(start - s_.speed_span_frames, ring_)];
+  const Sample& a = r.samples[frame_slot(end_frame + s_.speed_span_frames, ring_)];
+  const Sample& b = r.samples[frame_slot(start - s_.speed_span_frames, ring_)];
   for (std::int64_t f = start; f <= end_frame; ++f)
     if (const Speeds* m = speeds_at(r, f); m && !m->plausible) return;
   if (!first || a.frame != end_frame + s_.speed_span_frames ||
@@ -145,9 +137,9 @@ void DelayEstimator::end_frame(std::int64_t frame) {
   newest_run_ = centre;
   for (Robot& r : robots_) {
     // The wheels' ground speeds at `centre`, from the detections either side of it.
-    const Sample& a = r.samples[slot(frame, ring_)];
-    const Sample& b = r.samples[slot(frame - 2 * span, ring_)];
-    Speeds& out = r.speeds[slot(centre, ring_)];
+    const Sample& a = r.samples[frame_slot(frame, ring_)];
+    const Sample& b = r.samples[frame_slot(frame - 2 * span, ring_)];
+    Speeds& out = r.speeds[frame_slot(centre, ring_)];
     out.frame = -1;
     if (a.frame == frame && b.frame == frame - 2 * span && a.time_s > b.time_s) {
       const double dt = a.time_s - b.time_s;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/geometry/angle.h"
+#include "core/world/frame_ring.h"
 #include "core/world/wheel_model.h"
 
 namespace vsss {
@@ -95,8 +96,7 @@ TrackEstimate WorldModel::predicted_own(const Robot& r, std::int64_t frame) cons
   double forward = e.velocity_mps.dot(Vec2::from_polar(1.0, heading));
   for (int j = 0; j < h; ++j) {
     const std::int64_t sent = frame - h + j;
-    const auto slot = static_cast<std::size_t>(((sent % kMaxHorizonFrames) + kMaxHorizonFrames) %
-                                               kMaxHorizonFrames);
+    const std::size_t slot = frame_slot(sent, kMaxHorizonFrames);
     const WheelCommand c = r.command_frame[slot] == sent ? r.command[slot] : WheelCommand{};
     const double left = wheel_step(forward - turn * b, c.left_radps * radius, dt,
                                    settings_.robot_accel_mps2, settings_.robot_brake_mps2);
@@ -117,12 +117,18 @@ TrackEstimate WorldModel::predicted_own(const Robot& r, std::int64_t frame) cons
   return e;
 }
 
+bool WorldModel::usable(const RobotObservation& o) const {
+  return o.seen && valid(o.pose.position_m) && std::isfinite(o.pose.heading_rad) &&
+         (!o.has_velocity ||
+          (o.velocity_mps.is_finite() && std::isfinite(o.angular_velocity_radps)));
+}
+
 void WorldModel::update_team(std::vector<Robot>& robots, std::vector<RobotState>& states,
                              const std::vector<RobotObservation>& obs, bool own, std::int64_t frame,
                              double time_s, bool gate_open, bool restart) {
   // Every id ever seen keeps a slot; slots stay sorted by id (deterministic order).
   for (const RobotObservation& o : obs) {
-    if (o.id < 0 || o.id > 255) continue;
+    if (!tracked_id(o.id)) continue;
     const auto it = std::lower_bound(robots.begin(), robots.end(), o.id,
                                      [](const Robot& r, int id) { return r.id < id; });
     if (it == robots.end() || it->id != o.id) {
@@ -139,10 +145,7 @@ void WorldModel::update_team(std::vector<Robot>& robots, std::vector<RobotState>
     const RobotObservation* match = nullptr;
     for (const RobotObservation& o : obs)
       if (o.id == r.id) match = &o;
-    const bool seen = match && match->seen && valid(match->pose.position_m) &&
-                      std::isfinite(match->pose.heading_rad) &&
-                      (!match->has_velocity || (match->velocity_mps.is_finite() &&
-                                                std::isfinite(match->angular_velocity_radps)));
+    const bool seen = match && usable(*match);
     if (match && match->seen && !seen) ++counters_.rejected_robots;
     TrackDetection d;
     if (seen) {
@@ -171,8 +174,7 @@ void WorldModel::commands_sent(std::int64_t frame, std::span<const SentCommand> 
     const auto it = std::lower_bound(allies_.begin(), allies_.end(), c.robot_id,
                                      [](const Robot& r, int id) { return r.id < id; });
     if (it == allies_.end() || it->id != c.robot_id) continue;
-    const auto slot = static_cast<std::size_t>(((frame % kMaxHorizonFrames) + kMaxHorizonFrames) %
-                                               kMaxHorizonFrames);
+    const std::size_t slot = frame_slot(frame, kMaxHorizonFrames);
     it->command_frame[slot] = frame;
     it->command[slot] = c.command;
     delay_.command_sent(c.robot_id, frame, c.command);
@@ -218,11 +220,9 @@ const WorldState& WorldModel::update(const Frame& frame, const RefereeCommand& r
   state_.frame = frame.number;
   state_.time_s = frame.time_s;
   if (settings_.delay.estimate) {
-    // The ids the tracks accept (update_team): a garbled id never becomes a robot to score.
+    // The detections the tracks take (update_team): a garbled id never becomes a robot to score.
     for (const RobotObservation& o : frame.team(color_))
-      if (o.id >= 0 && o.id <= 255 && o.seen && valid(o.pose.position_m) &&
-          std::isfinite(o.pose.heading_rad))
-        delay_.detected(o.id, frame.number, frame.time_s, o.pose);
+      if (tracked_id(o.id) && usable(o)) delay_.detected(o.id, frame.number, frame.time_s, o.pose);
     delay_.end_frame(frame.number);
     horizon_ = std::min(delay_.horizon_frames() + settings_.delay.lead_frames, kMaxHorizonFrames);
   }

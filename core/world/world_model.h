@@ -147,6 +147,10 @@ class WorldModel {
   };
 
   bool valid(Vec2 p) const;
+  // A robot id the tracks keep a slot for, and a detection they take (seen, every number
+  // finite, in the field).
+  static bool tracked_id(int id) { return id >= 0 && id <= 255; }
+  bool usable(const RobotObservation& o) const;
   void update_ball(const BallObservation& obs, std::int64_t frame, double time_s, bool gate_open,
                    bool restart);
   void update_team(std::vector<Robot>& robots, std::vector<RobotState>& states,
