@@ -235,9 +235,12 @@ ExportSummary export_mcap(const std::string& log_path, const std::string& out_pa
     const bool inside = frame.time_s >= from_s && frame.time_s <= to_s;
     // The trees' re-execution ticks every frame up to the window's end.
     std::map<TeamColor, const TickTrace*> regenerated;
+    std::map<TeamColor, std::optional<TickTrace>> traces;
     for (TreeRegeneration& g : regenerations) {
       if (frame.time_s > to_s) break;
-      regenerated[g.team] = &g.run->tick(frame, log.referee_at(frame.number));
+      const auto& recorded = traces[g.team] = log.trace(g.team, frame.number);
+      regenerated[g.team] =
+          &g.run->tick(frame, log.referee_at(frame.number), recorded ? &*recorded : nullptr);
     }
     if (!inside) {
       // Events before the window are not exported.
@@ -255,8 +258,8 @@ ExportSummary export_mcap(const std::string& log_path, const std::string& out_pa
     while (next_event < events.size() && events[next_event].frame <= frame.number)
       write_event(events[next_event++], ns);
 
-    std::map<TeamColor, std::optional<TickTrace>> traces;
-    for (TeamColor team : traced) traces[team] = log.trace(team, frame.number);
+    for (TeamColor team : traced)
+      if (!traces.contains(team)) traces[team] = log.trace(team, frame.number);
 
     std::vector<RobotMarker> robots;
     for (TeamColor team : {TeamColor::Yellow, TeamColor::Blue}) {

@@ -64,11 +64,11 @@ std::int64_t run_against_recorded(const MatchLogReader& log, const RecordedInput
   try {
     log.for_each_trace(team, [&](const TickTrace& recorded) {
       for (; i < frames.size() && frames[i].number < recorded.frame_number; ++i) {
-        rx.tick(frames[i], inputs.referee_at(frames[i].number));
+        rx.tick(frames[i], inputs.referee_at(frames[i].number), nullptr);
         ++missing;
       }
       if (i == frames.size() || frames[i].number != recorded.frame_number) return;
-      const TickTrace& actual = rx.tick(frames[i], inputs.referee_at(frames[i].number));
+      const TickTrace& actual = rx.tick(frames[i], inputs.referee_at(frames[i].number), &recorded);
       ++i;
       if (!compare(recorded, actual)) throw StopScan{};
     });
@@ -143,6 +143,26 @@ Reexecution::Reexecution(const MatchMetadata& meta, TeamColor color,
                          const Clock& clock)
     : team_(config ? std::move(config) : recorded_config(meta, color),
             recorded_setup(meta, color, keep_rrt_trees), clock) {}
+
+namespace {
+
+// The commands a recorded tick sent.
+void recorded_commands(const TickTrace& t, std::vector<SentCommand>& out) {
+  out.clear();
+  for (const RobotTrace& r : t.robots) out.push_back({r.robot_id, r.command});
+}
+
+}  // namespace
+
+const TickTrace& Reexecution::tick(const Frame& frame, const RefereeCommand& referee,
+                                   const TickTrace* recorded) {
+  const TickTrace& t = team_.tick(frame, referee);
+  if (recorded) {
+    recorded_commands(*recorded, sent_);
+    team_.sent_instead(frame.number, sent_);
+  }
+  return t;
+}
 
 namespace {
 
@@ -275,7 +295,8 @@ std::map<std::int64_t, TickTrace> regenerate(const MatchLogReader& log, TeamColo
       for (; next_command < referee.size() && referee[next_command].first <= f.number;
            ++next_command)
         command = referee[next_command].second;
-      const TickTrace& t = rx.tick(f, command);
+      const auto recorded = log.trace(team, f.number);
+      const TickTrace& t = rx.tick(f, command, recorded ? &*recorded : nullptr);
       if (f.number == wanted[next_wanted]) out.emplace(f.number, t);
     });
   } catch (const StopScan&) {
@@ -344,12 +365,13 @@ std::optional<TickTrace> tick_through(const MatchLogReader& log, Reexecution& rx
       if (f.number < from) {
         sent.clear();
         if (const auto t = log.trace(rx.team().setup().color, f.number))
-          for (const RobotTrace& r : t->robots) sent.push_back({r.robot_id, r.command});
+          recorded_commands(*t, sent);
         rx.team().observe(f, log.referee_at(f.number), sent);
         return;
       }
       if (f.number > frame) throw StopScan{};
-      const TickTrace& t = rx.tick(f, log.referee_at(f.number));
+      const auto recorded = log.trace(rx.team().setup().color, f.number);
+      const TickTrace& t = rx.tick(f, log.referee_at(f.number), recorded ? &*recorded : nullptr);
       ++ticked;
       if (f.number == frame) {
         out = t;
@@ -364,7 +386,7 @@ std::optional<TickTrace> tick_through(const MatchLogReader& log, Reexecution& rx
 }  // namespace
 
 std::int64_t quick_start_frames(const WarmStartSettings& warm, const TeamConfig& config) {
-  return std::max<std::int64_t>(warm.settle_frames, 2 * config.world.memory_frames());
+  return std::max<std::int64_t>(warm.settle_frames, config.world.memory_frames());
 }
 
 std::optional<Regeneration> regenerate_at(const std::string& path, TeamColor team,

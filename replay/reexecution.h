@@ -57,14 +57,19 @@ class Reexecution {
   Reexecution(const MatchMetadata& meta, TeamColor color, std::shared_ptr<const TeamConfig> config,
               bool keep_rrt_trees, const Clock& clock);
 
-  const TickTrace& tick(const Frame& frame, const RefereeCommand& referee) {
-    return team_.tick(frame, referee);
-  }
+  // `recorded`: the trace the log holds for this frame, or nullptr. Its commands, which moved
+  // the robots of the recorded frames after this one, are what the world model takes as sent
+  // (Team::sent_instead): where the re-execution decides otherwise, its world still follows the
+  // record and the difference stays in the frames it decided otherwise, instead of shifting the
+  // measured delay and every prediction after them.
+  const TickTrace& tick(const Frame& frame, const RefereeCommand& referee,
+                        const TickTrace* recorded);
   const Team& team() const { return team_; }
   Team& team() { return team_; }
 
  private:
   Team team_;
+  std::vector<SentCommand> sent_;  // reused each tick
 };
 
 // verify: every decision of every strategy team re-executed and compared with the recorded one.
@@ -144,20 +149,24 @@ struct Regeneration {
 
 // The trace of `frame` re-executed with every RRT tree, from a warm start when its decisions at
 // `frame` equal the recorded ones (checked with first_difference), from the log's first frame
-// otherwise. When warm_start_frame() is more than 12 s back (a long GAME_ON, a live friendly
-// without a referee), a start 2 s before the frame is tried first, under the same check.
+// otherwise. When warm_start_frame() is more than quick_when_further_than frames further back
+// than the quick start (a long GAME_ON, a live friendly without a referee), the quick start
+// (quick_start_frames(), 2 s by default) is tried first, under the same check. Every start
+// ticks with the recorded commands as sent (Reexecution::tick), so a decision that differs in
+// the first frames after the start, before the trees have settled, does not shift the world.
 // Opens the log at `path` itself, reading only the frames it needs. Nullopt when the log holds
 // no complete frame `frame` or no strategy team of that colour.
 struct WarmStartSettings {
-  // The quick start, and the least any start settles; never less than twice the recorded
+  // The quick start, and the least any start settles; never less than the recorded
   // configuration's world.memory_frames() (quick_start_frames).
   std::int64_t settle_frames = 120;
-  std::int64_t quick_when_further_than = 600;  // frames beyond settle_frames
+  // A failed quick try costs its frames again; it fails seldom (1 in 54 and 1 in 85 regenerations
+  // on two 600 s matches, docs/replay.md), so it is tried whenever it saves more than this.
+  std::int64_t quick_when_further_than = 100;  // frames beyond settle_frames
 };
-// How far before the frame the quick warm start begins: settle_frames, and at least twice the
-// world model's memory: its frames before the start prime it (Team::observe), and the delay
-// estimate (core/world/delay_estimator.h) reads the commands the re-executed team sends for as
-// long again, a difference at the start echoing that long.
+// How far before the frame the quick warm start begins: settle_frames, and at least the world
+// model's memory, whose frames before the start prime it (Team::observe) with the recorded
+// commands, as the delay estimate (core/world/delay_estimator.h) needs.
 std::int64_t quick_start_frames(const WarmStartSettings& warm, const TeamConfig& config);
 std::optional<Regeneration> regenerate_at(const std::string& path, TeamColor team,
                                           std::int64_t frame, const Clock& clock,

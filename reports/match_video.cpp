@@ -91,7 +91,8 @@ VideoSummary write_match_video(const replay::MatchLogReader& log, const std::str
       shown_command = command;
       shown_traces.clear();
       for (auto& [team, rx] : teams) {
-        const TickTrace& t = rx->tick(f, command);
+        const auto recorded = log.trace(team, f.number);
+        const TickTrace& t = rx->tick(f, command, recorded ? &*recorded : nullptr);
         if (f.time_s + kKeepBeforeS > summary.from_s) shown_traces.emplace_back(team, t);
       }
     });

@@ -66,6 +66,13 @@ class Team {
   // is then what the recording team had.
   void observe(const Frame& frame, const RefereeCommand& referee,
                std::span<const SentCommand> sent);
+  // After the tick of frame `frame`: what the robots were really sent, where it was not what
+  // the tick decided. Replay re-executing a record gives the recorded commands: those moved the
+  // robots of the frames that follow, and the world model predicts (and measures its delay) by
+  // them. A robot not in `sent` keeps the tick's own command.
+  void sent_instead(std::int64_t frame, std::span<const SentCommand> sent) {
+    world_.commands_sent(frame, sent);
+  }
 
   const TeamSetup& setup() const { return setup_; }
   const TeamConfig& config() const { return *config_; }

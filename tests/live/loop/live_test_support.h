@@ -169,7 +169,7 @@ inline std::vector<std::vector<RobotWheels>> reexecuted_commands(const std::stri
   std::vector<std::vector<RobotWheels>> out;
   for (const Frame& f : inputs.frames()) {
     const RefereeCommand referee = inputs.referee_at(f.number);
-    const TickTrace& t = rx.tick(f, referee);
+    const TickTrace& t = rx.tick(f, referee, nullptr);
     std::vector<RobotWheels> batch;
     for (const RobotTrace& r : t.robots)
       batch.push_back(referee.foul == Foul::GameOn

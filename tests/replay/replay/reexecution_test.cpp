@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
+#include <bit>
 #include <filesystem>
+#include <set>
 
 #include "replay/replay.h"
 #include "sim/match_recording.h"
@@ -255,6 +257,49 @@ TEST_F(ReexecutionTest, DiffWithAChangedTreeParameterReportsFrames) {
   EXPECT_GT(d.node_status_changes + d.command_changes + d.role_changes, 0);
 }
 
+// The robots of the recorded frames moved by the recorded commands, so a re-execution that
+// decides otherwise (diff's other configuration, a warm start not yet settled) predicts them by
+// those, and its world stays the record's: the difference stays in the frames it decided
+// otherwise instead of shifting the measured delay and every prediction after them.
+TEST_F(ReexecutionTest, AReexecutionThatDecidesOtherwiseSeesTheRecordedWorld) {
+  const auto log = MatchLogReader::open(path());
+  const auto inputs = RecordedInputs::load(log);
+  ConfigFiles files = find_team(log.metadata(), TeamColor::Yellow)->config_files;
+  apply_override(files, "nodes.BallFar.distance_m=1.5");  // the goalkeeper stops centring
+  const auto changed = std::make_shared<const TeamConfig>(
+      team_config_from_files(files, "test", log.metadata().field));
+  Reexecution as_recorded(log.metadata(), TeamColor::Yellow, nullptr, false, clock_);
+  Reexecution otherwise(log.metadata(), TeamColor::Yellow, changed, false, clock_);
+  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  int commands_differ = 0, worlds_differ = 0;
+  for (const Frame& f : inputs.frames()) {
+    const auto recorded = log.trace(TeamColor::Yellow, f.number);
+    ASSERT_TRUE(recorded);
+    const RefereeCommand referee = inputs.referee_at(f.number);
+    const TickTrace& a = as_recorded.tick(f, referee, &*recorded);
+    const TickTrace& b = otherwise.tick(f, referee, &*recorded);
+    ASSERT_EQ(a.robots.size(), b.robots.size());
+    for (std::size_t i = 0; i < a.robots.size(); ++i)
+      commands_differ += !(a.robots[i].command == b.robots[i].command);
+    const WorldModel& x = as_recorded.team().world_model();
+    const WorldModel& y = otherwise.team().world_model();
+    bool same = x.horizon_frames() == y.horizon_frames() &&
+                x.state().allies.size() == y.state().allies.size();
+    for (std::size_t i = 0; same && i < x.state().allies.size(); ++i) {
+      const RobotState& p = x.state().allies[i];
+      const RobotState& q = y.state().allies[i];
+      same = p.present == q.present && bits(p.pose.position_m.x) == bits(q.pose.position_m.x) &&
+             bits(p.pose.position_m.y) == bits(q.pose.position_m.y) &&
+             bits(p.pose.heading_rad) == bits(q.pose.heading_rad) &&
+             bits(p.velocity_mps.x) == bits(q.velocity_mps.x) &&
+             bits(p.velocity_mps.y) == bits(q.velocity_mps.y);
+    }
+    worlds_differ += !same;
+  }
+  EXPECT_GT(commands_differ, 100);  // the change decides otherwise
+  EXPECT_EQ(worlds_differ, 0);
+}
+
 TEST_F(ReexecutionTest, RegeneratedRrtTreesHaveTheRecordedSize) {
   const auto log = MatchLogReader::open(path());
   // The first frame with an RRT call that grew a tree (a call whose start sees its goal grows
@@ -343,8 +388,9 @@ TEST_F(ReexecutionTest, AWarmStartRegeneratesTheTreesOfTheWholeReexecution) {
       ASSERT_TRUE(fast && full);
       const std::int64_t quick = quick_start_frames({}, *recorded_config(log.metadata(), team));
       const std::int64_t safe = warm_start_frame(log.referee_commands(), frame, quick);
+      const std::int64_t further = WarmStartSettings{}.quick_when_further_than;
       EXPECT_TRUE(fast->from_frame == safe ||
-                  (fast->from_frame == frame - quick && safe < frame - quick - 600))
+                  (fast->from_frame == frame - quick && safe < frame - quick - further))
           << fast->from_frame;
       EXPECT_TRUE(fast->warm);
       EXPECT_EQ(fast->frames_ticked, frame - fast->from_frame + 1);
@@ -414,17 +460,21 @@ TEST_F(ReexecutionTest, AQuickWarmStartIsTriedFirstAndChecked) {
 
 TEST_F(ReexecutionTest, WithoutTheTraceBeforeTheWarmStartItReexecutesFromTheFirstFrame) {
   const std::string file = copy("gap.vsslog");
-  std::int64_t frame = -1, from = -1;
+  std::int64_t frame = -1, quick = -1, safe = -1;
   {
     const auto log = MatchLogReader::open(file);
     const auto frames = late_frames_with_trees(log, TeamColor::Yellow);
     ASSERT_FALSE(frames.empty());
     frame = frames.back();
-    from = warm_start_frame(log.referee_commands(), frame);
+    quick = frame - quick_start_frames({}, *recorded_config(log.metadata(), TeamColor::Yellow));
+    safe = warm_start_frame(log.referee_commands(), frame, frame - quick);
   }
-  // The coach's roles before the warm start are unknown without that trace.
-  sql(file, "DELETE FROM ticks WHERE id = " +
-                std::to_string((from - 1) * 2 + static_cast<int>(TeamColor::Yellow)));
+  // The coach's roles before each warm start (the quick one and the safe one) are unknown
+  // without the trace before it.
+  for (const std::int64_t from : std::set<std::int64_t>{quick, safe})
+    if (from > 0)
+      sql(file, "DELETE FROM ticks WHERE id = " +
+                    std::to_string((from - 1) * 2 + static_cast<int>(TeamColor::Yellow)));
   const auto r = regenerate_at(file, TeamColor::Yellow, frame, clock_);
   ASSERT_TRUE(r);
   EXPECT_FALSE(r->warm);
