@@ -334,8 +334,10 @@ std::vector<ConfigKey> make_schema() {
           [](auto& v) -> auto& { return v.world.vision_latency_frames; }),
       integer(
           "world", "command_delay_frames", "frames", 0, kMaxHorizonFrames,
-          "frames between sending a wheel command and its first effect (FIRASim: 2; our "
-          "simulator's `firasim` profile: 1, `legacy`: 0)",
+          "frames between sending a wheel command and its first effect, 0 for a command that "
+          "moves the robot in the next frame (FIRASim and our simulator's `firasim` profile: 1, "
+          "their first motion in the second frame after; `legacy`: 0); the shipped 2 is that 1 "
+          "and a frame of lead, which played better (docs/world-model.md)",
           [](auto& v) -> auto& { return v.world.command_delay_frames; }),
       boolean(
           "world", "estimate_delay",
