@@ -102,20 +102,42 @@ class GoalClear final : public StrategyAction {
     const FieldGeometry& f = ctx().field();
     const Vec2 me = ctx().self().pose.position_m;
     Vec2 push = (b.position_m - f.own_goal_centre()).normalized();
-    if (b.position_m.x < -f.half_length_m() + param("end_wall_m") || push == Vec2{})
-      push = {0.0, b.position_m.y >= 0.0 ? 1.0 : -1.0};
+    const bool at_end_wall = b.position_m.x < -f.half_length_m() + param("end_wall_m");
+    if (at_end_wall || push == Vec2{}) push = {0.0, b.position_m.y >= 0.0 ? 1.0 : -1.0};
     const double d = distance(me, b.position_m);
     // From the goal side only (or beside the ball): a spin from the field side would throw the
-    // ball toward the goal.
+    // ball toward the goal. Not at the end wall when no opponent contests the ball: a robot
+    // beside a ball there stands nearer the wall than its half diagonal and cannot turn (it spun
+    // on the spot, held, until the 3 s were up), and the ball can only go along the wall, where
+    // the approach below pushes it. An opponent on the ball's other side would hold that push,
+    // and a keeper that gave way let it through to the goal: it spins there and keeps its place
+    // between the ball and the goal.
     const bool goal_side = (me - b.position_m).dot(push) < 0.0;
-    if (d < param("spin_distance_m") && goal_side)
+    // Contested as the approaches count it (behaviour.contest_radius_m).
+    bool contested = false;
+    for (const RobotState& o : ctx().world->opponents)
+      contested = contested || (o.present && distance(o.pose.position_m, b.position_m) <
+                                                 ctx().settings->contest_radius_m);
+    if (d < param("spin_distance_m") && goal_side && (!at_end_wall || contested))
       return run(
           MotionRequest::spin(spin_sign_toward(me, b.position_m, push) * param("spin_radps")));
     const Vec2 contact = b.position_m - push * param("approach_m");
     // Steered by the univector field, the keeper comes round the ball and meets it moving along
     // the push, at speed: it pushes the ball out instead of arriving beside it to spin.
     if (param("field_speed_mps") > 0.0) {
-      ctx().approach(b.position_m, push.angle_rad(), param("field_speed_mps"),
+      // Along the end wall the keeper drives on the line its centre can keep (half its size and
+      // a margin off the wall), which meets the ball: on the ball's own line it ran into the
+      // goal post coming out of the goal mouth, and stayed there until the 3 s were up.
+      Vec2 aim = b.position_m;
+      if (at_end_wall) {
+        const double line_x = -f.half_length_m() + 0.6 * f.robot_size_m;
+        aim.x = std::max(aim.x, line_x);
+        // From the goal mouth, first out to that line (the field would join it too late).
+        if (me.x < line_x - 0.005 && std::abs(me.y) < std::abs(b.position_m.y))
+          return run(
+              MotionRequest::go_to({line_x, me.y + push.y * 0.02}, param("field_speed_mps")));
+      }
+      ctx().approach(aim, push.angle_rad(), param("field_speed_mps"),
                      {.avoid_own_goal_area = false});
       return bt::Status::Running;
     }
@@ -163,7 +185,10 @@ void register_goalkeeper_behaviours(bt::Factory<RobotContext>& f) {
        number_param("approach_m", "the point behind the ball, from its centre", "0.06"),
        number_param("direct_m", "within this of the ball, the keeper drives straight", "0.15"),
        number_param("approach_speed_mps", "speed of that last stretch", "0.3"),
-       number_param("end_wall_m", "a ball this close to the end wall is thrown along it", "0.05"),
+       number_param("end_wall_m",
+                    "a ball this close to the end wall is thrown along it (pushed when no opponent "
+                    "is within behaviour.contest_radius_m of it, else spun)",
+                    "0.05"),
        number_param("field_speed_mps",
                     "steer to the ball by the univector field at this speed (0: plan, then drive "
                     "straight the last stretch)",

@@ -264,7 +264,8 @@ std::vector<ConfigKey> make_schema() {
           [](auto& v) -> auto& { return v.behaviour.own_goal_area_exit_margin_m; }),
       number(
           "behaviour", "contest_radius_m", "m", 0, 0.5,
-          "approaches by the univector field leave out robots this near the ball (contest it)",
+          "approaches by the univector field leave out robots this near the ball (contest it); an "
+          "opponent this near a ball at the end wall makes GoalClear spin there, not push",
           [](auto& v) -> auto& { return v.behaviour.contest_radius_m; }),
       number(
           "behaviour", "wall_obstacle_m", "m", 0, 0.5,

@@ -234,6 +234,60 @@ TEST(Goalkeeper, GoalClearThrowsABallInTheAreaOutEvenWithAnOpponentNear) {
   }
 }
 
+// A ball against the end wall beside the goal, no opponent near: the keeper beside it on the
+// goal side pushes it along the wall, away from the goal, instead of spinning (a robot that close
+// to the wall cannot turn: the keeper had spun on the spot, held, until the 3 s rule gave the
+// opponent a penalty). With an opponent at the ball's other side it spins where it stands
+// (GoalClearThrowsABallInTheAreaOutEvenWithAnOpponentNear): the push would be held, and a keeper
+// that gave way let the opponent through to the goal.
+TEST(Goalkeeper, GoalClearPushesAnUncontestedBallAlongTheEndWall) {
+  for (const double side : {1.0, -1.0}) {
+    SCOPED_TRACE(side);
+    ScenarioOptions o;
+    o.drive_allies = true;
+    const Vec2 ball{-0.729, 0.27 * side};
+    Scenario s = keeper_scenario({-0.705, 0.20 * side}, kHalfPi, o);
+    s.ball(ball);
+    // Up to the frame its front reaches the ball (the scenario does not push the ball on).
+    bool spun = false, reached = false;
+    for (int i = 0; i < 40 && !reached; ++i) {
+      s.tick();
+      ASSERT_EQ(running_action(s.team(), s.robot(0)), "GoalClear") << "at frame " << i;
+      const WheelCommand& w = s.robot(0).command;
+      spun = spun || (w.left_radps == -w.right_radps && std::abs(w.left_radps) > 1.0);
+      EXPECT_GE(s.motion(0).velocity_mps.y * side, 0.0) << "away from the ball at frame " << i;
+      reached = (ball.y - s.ally_pose(0).position_m.y) * side < 0.0375 + 0.0215;
+    }
+    EXPECT_TRUE(reached) << "never drove along the wall to the ball";
+    EXPECT_FALSE(spun);
+  }
+}
+
+// A keeper in the goal mouth and a ball against the end wall beyond the post: the keeper comes
+// out along the line its centre can keep off the wall (it had driven along the ball's own line,
+// into the post, and stayed there until the 3 s were up), and reaches the ball there.
+TEST(Goalkeeper, GoalClearComesOutOfTheGoalMouthPastThePost) {
+  ScenarioOptions o;
+  o.drive_allies = true;
+  const Vec2 ball{-0.729, -0.28};
+  Scenario s = keeper_scenario({-0.735, -0.04}, -kHalfPi, o);
+  s.ball(ball);
+  const FieldGeometry& f = s.config().field;
+  const double post_y = f.goal_width_m / 2;
+  bool reached = false;
+  for (int i = 0; i < 90 && !reached; ++i) {
+    s.tick();
+    ASSERT_EQ(running_action(s.team(), s.robot(0)), "GoalClear") << "at frame " << i;
+    const Vec2 k = s.ally_pose(0).position_m;
+    // Level with the post or beyond, the robot's square must clear the end wall.
+    if (std::abs(k.y) > post_y - f.robot_size_m / 2) {
+      ASSERT_GE(k.x, -f.half_length_m() + f.robot_size_m / 2) << "into the post at frame " << i;
+    }
+    reached = distance(k, ball) < 0.07;
+  }
+  EXPECT_TRUE(reached);
+}
+
 TEST(Goalkeeper, GoalCatchFollowsTheBallAlongTheLine) {
   Scenario s = keeper_scenario();
   s.ball({-0.35, -0.10}, {0.0, -0.2});  // near enough, slow, not toward the goal
