@@ -97,6 +97,10 @@ class GoalClear final : public StrategyAction {
   using StrategyAction::StrategyAction;
 
  protected:
+  double speed() const {
+    return param("field_speed_mps") > 0.0 ? param("field_speed_mps") : param("approach_speed_mps");
+  }
+
   bt::Status tick(bt::TickRecorder*) override {
     const BallState& b = ctx().ball();
     const FieldGeometry& f = ctx().field();
@@ -122,30 +126,30 @@ class GoalClear final : public StrategyAction {
       return run(
           MotionRequest::spin(spin_sign_toward(me, b.position_m, push) * param("spin_radps")));
     const Vec2 contact = b.position_m - push * param("approach_m");
+    // Along the end wall the keeper drives on the line its centre can keep (half its size and a
+    // margin off the wall), which meets the ball: on the ball's own line it ran into the goal
+    // post coming out of the goal mouth, and stayed there until the 3 s were up.
+    const double line_x = -f.half_length_m() + 0.6 * f.robot_size_m;
+    const bool push_along_wall = at_end_wall && !contested;
+    // From the goal mouth, first out to that line (the field would join it too late).
+    if (at_end_wall && me.x < line_x - 0.005 && std::abs(me.y) < std::abs(b.position_m.y))
+      return run(MotionRequest::go_to({line_x, me.y + push.y * 0.02}, speed()));
     // Steered by the univector field, the keeper comes round the ball and meets it moving along
     // the push, at speed: it pushes the ball out instead of arriving beside it to spin.
     if (param("field_speed_mps") > 0.0) {
-      // Along the end wall the keeper drives on the line its centre can keep (half its size and
-      // a margin off the wall), which meets the ball: on the ball's own line it ran into the
-      // goal post coming out of the goal mouth, and stayed there until the 3 s were up.
-      Vec2 aim = b.position_m;
-      if (at_end_wall) {
-        const double line_x = -f.half_length_m() + 0.6 * f.robot_size_m;
-        aim.x = std::max(aim.x, line_x);
-        // From the goal mouth, first out to that line (the field would join it too late).
-        if (me.x < line_x - 0.005 && std::abs(me.y) < std::abs(b.position_m.y))
-          return run(
-              MotionRequest::go_to({line_x, me.y + push.y * 0.02}, param("field_speed_mps")));
-      }
+      const Vec2 aim{at_end_wall ? std::max(b.position_m.x, line_x) : b.position_m.x,
+                     b.position_m.y};
       ctx().approach(aim, push.angle_rad(), param("field_speed_mps"),
                      {.avoid_own_goal_area = false});
       return bt::Status::Running;
     }
     // Near the ball the planner, which keeps clear of it, cannot bring the keeper into reach:
     // the last stretch is driven straight, slowly (against a wall the robot stops on it, close
-    // enough to spin).
+    // enough to spin; along the end wall, uncontested, on through the ball).
     if (d < param("direct_m") && goal_side)
-      return run(MotionRequest::go_to(contact, param("approach_speed_mps")));
+      return run(MotionRequest::go_to(
+          push_along_wall ? Vec2{line_x, b.position_m.y} + push * param("approach_m") : contact,
+          param("approach_speed_mps")));
     ctx().plan_and_follow(
         contact, "GoalClear",
         {.avoid_ball = true, .avoid_own_goal_area = false, .final_heading_rad = push.angle_rad()});

@@ -241,10 +241,13 @@ TEST(Goalkeeper, GoalClearThrowsABallInTheAreaOutEvenWithAnOpponentNear) {
 // (GoalClearThrowsABallInTheAreaOutEvenWithAnOpponentNear): the push would be held, and a keeper
 // that gave way let the opponent through to the goal.
 TEST(Goalkeeper, GoalClearPushesAnUncontestedBallAlongTheEndWall) {
-  for (const double side : {1.0, -1.0}) {
-    SCOPED_TRACE(side);
+  // Steered by the univector field (shipped) and planned, then driven straight.
+  for (const auto& [side, field] :
+       {std::pair{1.0, true}, {-1.0, true}, {1.0, false}, {-1.0, false}}) {
+    SCOPED_TRACE(std::to_string(side) + (field ? " field" : " planned"));
     ScenarioOptions o;
     o.drive_allies = true;
+    if (!field) o.overrides.push_back("nodes.GoalClear.field_speed_mps=0");
     const Vec2 ball{-0.729, 0.27 * side};
     Scenario s = keeper_scenario({-0.705, 0.20 * side}, kHalfPi, o);
     s.ball(ball);
