@@ -130,6 +130,8 @@ nlohmann::ordered_json to_json(const live::LiveSummary& m, const std::string& lo
   j["latency_ms"] = {{"p50", ns_to_ms(m.latency_p50_ns)},
                      {"p99", ns_to_ms(m.latency_p99_ns)},
                      {"max", ns_to_ms(m.latency_max_ns)}};
+  j["horizon_frames"] = nlohmann::ordered_json::object();
+  for (const auto& [k, v] : m.horizon_frames) j["horizon_frames"][std::to_string(k)] = v;
   j["output"] = nlohmann::ordered_json::object();
   for (const auto& [k, v] : m.output_counters) j["output"][k] = v;
   j["scheduling"] = scheduling;
@@ -244,6 +246,8 @@ int run_live_command(const LiveOptions& o) {
     log->set_final("score_yellow", std::to_string(m.score_yellow));
     log->set_final("score_blue", std::to_string(m.score_blue));
     log->set_final("safety_stops", std::to_string(m.safety_stops));
+    for (const auto& [k, v] : m.horizon_frames)
+      log->set_final("horizon_frames_" + std::to_string(k), std::to_string(v));
     log->set_final("stop_reason", m.stop_reason);
     log->set_final("scheduling", scheduling);
     log->close();
@@ -262,6 +266,13 @@ int run_live_command(const LiveOptions& o) {
   fmt::print("latency arrival to command written: p50 {:.3f} ms, p99 {:.3f} ms, max {:.3f} ms\n",
              ns_to_ms(m.latency_p50_ns), ns_to_ms(m.latency_p99_ns), ns_to_ms(m.latency_max_ns));
   fmt::print("score (from the referee): yellow {} - {} blue\n", m.score_yellow, m.score_blue);
+  if (!m.horizon_frames.empty() && m.frames_ticked > 0) {
+    std::string shares;
+    for (const auto& [k, v] : m.horizon_frames)
+      shares += fmt::format("{}{} in {:.0f} %", shares.empty() ? "" : ", ", k,
+                            100.0 * static_cast<double>(v) / static_cast<double>(m.frames_ticked));
+    fmt::print("predicted ahead (frames, docs/world-model.md): {}\n", shares);
+  }
   fmt::print("scheduling: {}\n", scheduling);
   if (log) fmt::print("match log: {}\n", log_path);
   if (status != 0)

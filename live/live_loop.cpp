@@ -241,6 +241,7 @@ class LiveLoop {
     frame.time_s =
         timeline_.accept(packet.step_ms, static_cast<double>(arrival_ns - start_real_ns_) / 1e9);
     const TickTrace& trace = team_.tick(frame, referee_);
+    ++summary_.horizon_frames[team_.world_model().horizon_frames()];
     // Robots stop on every command but GAME_ON (docs/protocols.md); the core does so too, and this
     // keeps it true whatever a tree does.
     const bool playing = referee_.foul == Foul::GameOn;

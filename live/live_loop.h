@@ -66,6 +66,10 @@ struct LiveSummary {
   std::string stop_reason;
   int score_yellow = 0, score_blue = 0;
   std::int64_t latency_p50_ns = 0, latency_p99_ns = 0, latency_max_ns = 0;
+  // Frames ticked at each horizon the world model predicted ahead by (frames: with
+  // world.estimate_delay, the delay it measured plus its lead; docs/world-model.md). The place
+  // played in shows here: FIRASim's timing gives 2 with the shipped configuration.
+  std::map<int, std::int64_t> horizon_frames;
   std::vector<std::pair<std::string, std::int64_t>> output_counters;
 };
 

@@ -190,6 +190,16 @@ TEST(live_loopback, CommandsForEveryFrameEqualReexecutionOfTheLog) {
   EXPECT_EQ(s.summary["garbage_total"], 0);
   EXPECT_EQ(s.summary["stop_reason"], "SIGINT");
 
+  // The horizons the world model predicted ahead by, as the summary counts them, are those of
+  // the re-execution, frame for frame in total.
+  std::map<int, std::int64_t> horizons;
+  for (const auto& [k, v] : s.summary["horizon_frames"].items())
+    horizons[std::stoi(k)] = v.get<std::int64_t>();
+  std::int64_t counted = 0;
+  for (const auto& [k, v] : horizons) counted += v;
+  EXPECT_EQ(counted, static_cast<std::int64_t>(frames.size()));
+  EXPECT_EQ(horizons, test::reexecuted_horizons(s.log, TeamColor::Yellow));
+
   const auto expected = test::reexecuted_commands(s.log, TeamColor::Yellow);
   ASSERT_EQ(expected.size(), frames.size());
   int moving = 0;

@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -176,6 +177,22 @@ inline std::vector<std::vector<RobotWheels>> reexecuted_commands(const std::stri
                           ? RobotWheels{r.robot_id, r.command.left_radps, r.command.right_radps}
                           : RobotWheels{r.robot_id, 0.0, 0.0});
     out.push_back(batch);
+  }
+  return out;
+}
+
+// How many of the recorded frames of `team` the core, re-executed from the log, ticked at each
+// world-model horizon (frames predicted ahead).
+inline std::map<int, std::int64_t> reexecuted_horizons(const std::string& log_path,
+                                                       TeamColor team) {
+  const auto log = replay::MatchLogReader::open(log_path);
+  const auto inputs = replay::RecordedInputs::load(log);
+  SteppingClock clock;
+  replay::Reexecution rx(log.metadata(), team, nullptr, false, clock);
+  std::map<int, std::int64_t> out;
+  for (const Frame& f : inputs.frames()) {
+    rx.tick(f, inputs.referee_at(f.number), nullptr);
+    ++out[rx.team().world_model().horizon_frames()];
   }
   return out;
 }
