@@ -184,10 +184,7 @@ void register_conditions(bt::Factory<RobotContext>& f) {
       [](const RobotContext& c, const bt::Params& p, bool held) {
         if (!c.ball().present) return false;
         const double d = p.get_double("distance_m") + held_margin(p, "hysteresis_m", held);
-        std::int64_t near = 0;
-        for (const RobotState& o : c.world->opponents)
-          near += o.present && distance(o.pose.position_m, c.ball().position_m) < d;
-        return near >= p.get_int("count");
+        return c.opponents_near_ball(d) >= p.get_int("count");
       });
   add(f, "BallInAllyGoalArea", {bt::number_param("margin_m", "grows the area"), hyst_m("0.03")},
       "the ball is inside the own goal area (a second defender there is a penalty)",

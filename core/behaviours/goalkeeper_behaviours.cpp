@@ -118,10 +118,7 @@ class GoalClear final : public StrategyAction {
     // between the ball and the goal.
     const bool goal_side = (me - b.position_m).dot(push) < 0.0;
     // Contested as the approaches count it (behaviour.contest_radius_m).
-    bool contested = false;
-    for (const RobotState& o : ctx().world->opponents)
-      contested = contested || (o.present && distance(o.pose.position_m, b.position_m) <
-                                                 ctx().settings->contest_radius_m);
+    const bool contested = ctx().opponents_near_ball(ctx().settings->contest_radius_m) > 0;
     if (d < param("spin_distance_m") && goal_side && (!at_end_wall || contested))
       return run(
           MotionRequest::spin(spin_sign_toward(me, b.position_m, push) * param("spin_radps")));

@@ -100,4 +100,11 @@ void RobotContext::approach(Vec2 target_m, double approach_rad, double speed_mps
   motion = std::move(m);
 }
 
+int RobotContext::opponents_near_ball(double radius_m) const {
+  int near = 0;
+  for (const RobotState& o : world->opponents)
+    near += o.present && distance(o.pose.position_m, ball().position_m) < radius_m;
+  return near;
+}
+
 }  // namespace vsss

@@ -62,6 +62,8 @@ struct RobotContext {
   const RobotState& self() const { return world->allies[robot_index]; }
   const FieldGeometry& field() const { return world->field; }
   const BallState& ball() const { return world->ball; }
+  // The opponents present within `radius_m` of the ball (OpponentNearBall, GoalClear's contest).
+  int opponents_near_ball(double radius_m) const;
 
   struct PathOptions {
     bool avoid_ball = false;

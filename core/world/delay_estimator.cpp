@@ -155,12 +155,19 @@ void DelayEstimator::end_frame(std::int64_t frame) {
     score_run(r, centre);
   }
   // The candidates' costs over the window, and the cheapest.
-  const std::vector<double> c = costs();
-  horizon_ = static_cast<int>(std::min_element(c.begin(), c.end()) - c.begin());
+  sum_costs(scratch_total_);
+  horizon_ = static_cast<int>(std::min_element(scratch_total_.begin(), scratch_total_.end()) -
+                              scratch_total_.begin());
 }
 
 std::vector<double> DelayEstimator::costs() const {
-  std::vector<double> total(static_cast<std::size_t>(s_.max_frames + 1), 0.0);
+  std::vector<double> total;
+  sum_costs(total);
+  return total;
+}
+
+void DelayEstimator::sum_costs(std::vector<double>& total) const {
+  total.assign(static_cast<std::size_t>(s_.max_frames + 1), 0.0);
   for (int h = 0; h <= s_.max_frames; ++h)
     total[static_cast<std::size_t>(h)] = s_.prior_cost * std::abs(h - prior_);
   for (const Robot& r : robots_)
@@ -168,7 +175,6 @@ std::vector<double> DelayEstimator::costs() const {
       if (run.cost.empty() || run.end_frame <= newest_run_ - s_.window_frames) continue;
       for (std::size_t h = 0; h < total.size(); ++h) total[h] += run.cost[h];
     }
-  return total;
 }
 
 }  // namespace vsss

@@ -100,6 +100,8 @@ class DelayEstimator {
   WheelCommand sent_at(const Robot& r, std::int64_t frame) const;
   void score_run(Robot& r, std::int64_t end_frame);
   double loss(double residual_mps) const;
+  // The window's cost of each candidate into `total` (sized here).
+  void sum_costs(std::vector<double>& total) const;
 
   DelaySettings s_;
   DriveModel drive_;
@@ -109,7 +111,8 @@ class DelayEstimator {
   std::int64_t newest_run_ = -1;
   // A run's wheel speeds, and their running sums.
   std::vector<double> scratch_left_, scratch_right_, scratch_left_sum_, scratch_right_sum_;
-  std::vector<Robot> robots_;  // by id
+  std::vector<double> scratch_total_;  // the candidates' costs, each frame
+  std::vector<Robot> robots_;          // by id
 };
 
 }  // namespace vsss
