@@ -198,9 +198,10 @@ TEST(live_loopback, CommandsForEveryFrameEqualReexecutionOfTheLog) {
   std::int64_t counted = 0;
   for (const auto& [k, v] : horizons) counted += v;
   EXPECT_EQ(counted, static_cast<std::int64_t>(frames.size()));
-  EXPECT_EQ(horizons, test::reexecuted_horizons(s.log, TeamColor::Yellow));
+  const test::Reexecuted reexecuted = test::reexecute(s.log, TeamColor::Yellow);
+  EXPECT_EQ(horizons, reexecuted.horizons);
 
-  const auto expected = test::reexecuted_commands(s.log, TeamColor::Yellow);
+  const auto& expected = reexecuted.commands;
   ASSERT_EQ(expected.size(), frames.size());
   int moving = 0;
   for (std::size_t i = 0; i < frames.size(); ++i) {
@@ -262,7 +263,7 @@ TEST(live_loopback, GarbageInTheVisionStreamChangesNoDecision) {
     ASSERT_EQ(*b, *a) << "frame " << i;
   }
   // Every command the dirty run sent is what the core decides on those frames.
-  const auto expected = test::reexecuted_commands(dirty.log, TeamColor::Blue);
+  const auto expected = test::reexecute(dirty.log, TeamColor::Blue).commands;
   ASSERT_EQ(expected.size(), frames.size());
   for (std::size_t i = 0; i < frames.size(); ++i)
     ASSERT_EQ(dirty.batches[i], expected[i]) << "frame " << i;

@@ -198,7 +198,7 @@ TEST(live_serial, PacketsDecodeWithTheCoresSpeedsAcrossAReopenAndStopOnSilenceAn
     EXPECT_EQ(p->incomplete(), 0);
   }
   // The speeds are the core's, as re-executing the log decides them, at the wire's 0.01 rad/s.
-  const auto expected = test::reexecuted_commands(log, TeamColor::Yellow);
+  const auto expected = test::reexecute(log, TeamColor::Yellow).commands;
   ASSERT_EQ(expected.size(), next);
   int moving = 0;
   for (const auto& [frame, batch] : answered) {

@@ -160,14 +160,18 @@ inline bool all_zero(const std::vector<RobotWheels>& robots) {
 }
 
 // What the core decides for every recorded frame of `team`, re-executed from the log (the
-// robots stop on every command but GAME_ON, as the live loop sends them).
-inline std::vector<std::vector<RobotWheels>> reexecuted_commands(const std::string& log_path,
-                                                                 TeamColor team) {
+// robots stop on every command but GAME_ON, as the live loop sends them), and how many of those
+// frames it ticked at each world-model horizon (frames predicted ahead).
+struct Reexecuted {
+  std::vector<std::vector<RobotWheels>> commands;
+  std::map<int, std::int64_t> horizons;
+};
+inline Reexecuted reexecute(const std::string& log_path, TeamColor team) {
   const auto log = replay::MatchLogReader::open(log_path);
   const auto inputs = replay::RecordedInputs::load(log);
   SteppingClock clock;
   replay::Reexecution rx(log.metadata(), team, nullptr, false, clock);
-  std::vector<std::vector<RobotWheels>> out;
+  Reexecuted out;
   for (const Frame& f : inputs.frames()) {
     const RefereeCommand referee = inputs.referee_at(f.number);
     const TickTrace& t = rx.tick(f, referee, nullptr);
@@ -176,23 +180,8 @@ inline std::vector<std::vector<RobotWheels>> reexecuted_commands(const std::stri
       batch.push_back(referee.foul == Foul::GameOn
                           ? RobotWheels{r.robot_id, r.command.left_radps, r.command.right_radps}
                           : RobotWheels{r.robot_id, 0.0, 0.0});
-    out.push_back(batch);
-  }
-  return out;
-}
-
-// How many of the recorded frames of `team` the core, re-executed from the log, ticked at each
-// world-model horizon (frames predicted ahead).
-inline std::map<int, std::int64_t> reexecuted_horizons(const std::string& log_path,
-                                                       TeamColor team) {
-  const auto log = replay::MatchLogReader::open(log_path);
-  const auto inputs = replay::RecordedInputs::load(log);
-  SteppingClock clock;
-  replay::Reexecution rx(log.metadata(), team, nullptr, false, clock);
-  std::map<int, std::int64_t> out;
-  for (const Frame& f : inputs.frames()) {
-    rx.tick(f, inputs.referee_at(f.number), nullptr);
-    ++out[rx.team().world_model().horizon_frames()];
+    out.commands.push_back(batch);
+    ++out.horizons[rx.team().world_model().horizon_frames()];
   }
   return out;
 }
